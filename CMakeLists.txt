@@ -1,0 +1,105 @@
+cmake_minimum_required(VERSION 3.18)
+
+# The version lives here and only here: the Python package, the generated header and the
+# catkin package.xml all take it from this line.
+project(vofleet VERSION 0.1.0 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(VOFLEET_TOP_LEVEL ON)
+else()
+  set(VOFLEET_TOP_LEVEL OFF)
+endif()
+
+option(VOFLEET_BUILD_TESTS "Build the GoogleTest suite" ${VOFLEET_TOP_LEVEL})
+option(VOFLEET_BUILD_EXAMPLES "Build the C++ examples" OFF)
+option(VOFLEET_BUILD_PYTHON "Build the pybind11 module vofleet._core" OFF)
+option(VOFLEET_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl 0.6 REQUIRED)
+
+configure_file(cpp/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/vofleet/version.hpp @ONLY)
+
+add_library(vofleet
+  cpp/src/collision_world.cpp
+  cpp/src/detour.cpp
+  cpp/src/diff_drive.cpp
+  cpp/src/error.cpp
+  cpp/src/formation.cpp
+  cpp/src/geometry.cpp
+  cpp/src/human.cpp
+  cpp/src/pure_pursuit.cpp
+  cpp/src/simulation.cpp
+  cpp/src/types.cpp
+  cpp/src/vo_planner.cpp
+)
+add_library(vofleet::vofleet ALIAS vofleet)
+target_compile_features(vofleet PUBLIC cxx_std_17)
+set_target_properties(vofleet PROPERTIES
+  CXX_EXTENSIONS OFF
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME vofleet)
+target_include_directories(vofleet PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The public headers need Eigen only; FCL is private to the collision world.
+target_link_libraries(vofleet PUBLIC Eigen3::Eigen PRIVATE fcl)
+
+# Warnings on our own targets only, never pushed on the directory.
+function(vofleet_warnings target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+      -Wno-sign-conversion)
+    if(VOFLEET_WARNINGS_AS_ERRORS)
+      target_compile_options(${target} PRIVATE -Werror)
+    endif()
+  endif()
+endfunction()
+vofleet_warnings(vofleet)
+
+if(VOFLEET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(VOFLEET_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(VOFLEET_BUILD_PYTHON)
+  find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  file(GLOB VOFLEET_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/src/*.cpp)
+  pybind11_add_module(_core ${VOFLEET_BINDING_SOURCES})
+  target_link_libraries(_core PRIVATE vofleet::vofleet)
+  target_compile_definitions(_core PRIVATE VOFLEET_VERSION_STRING="${PROJECT_VERSION}")
+  vofleet_warnings(_core)
+  install(TARGETS _core LIBRARY DESTINATION vofleet COMPONENT python)
+endif()
+
+# The C++ package for firmware: find_package(vofleet) + vofleet::vofleet.
+if(NOT SKBUILD)
+  install(TARGETS vofleet EXPORT vofleetTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY cpp/include/vofleet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/vofleet/version.hpp
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vofleet)
+  set(VOFLEET_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vofleet)
+  install(EXPORT vofleetTargets NAMESPACE vofleet:: DESTINATION ${VOFLEET_CMAKE_DIR})
+  configure_package_config_file(cmake/vofleetConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/vofleetConfig.cmake INSTALL_DESTINATION ${VOFLEET_CMAKE_DIR})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/vofleetConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vofleetConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/vofleetConfigVersion.cmake DESTINATION ${VOFLEET_CMAKE_DIR})
+endif()

@@ -1,0 +1,45 @@
+# make demo: the main job.   make test: every test (C++, Python, the installed package).
+# Both install what is missing first: Debian packages with apt-get, Python packages in .venv.
+
+SHELL := /bin/bash
+# Debian's own interpreter, so that the same venv also sees ROS 1's Debian packages.
+PYTHON ?= /usr/bin/python3
+VENV ?= .venv
+BUILD ?= build/cpp
+OUT ?= out
+JOBS ?= $(shell nproc)
+VPY := $(VENV)/bin/python
+
+.PHONY: demo test deps venv install cpp-build cpp-test py-test clean
+
+demo: install
+	$(VENV)/bin/vofleet demo
+
+test: cpp-test py-test
+
+deps:
+	@tools/install-debian-deps.sh
+
+$(VPY): | deps
+	$(PYTHON) -m venv --system-site-packages $(VENV)
+	$(VPY) -m pip install --quiet --upgrade "pip>=23"
+
+venv: $(VPY)
+
+# Builds the extension in build/py-* (kept between runs, so a rebuild is incremental).
+install: venv
+	$(VPY) -m pip install --quiet "scikit-build-core>=0.10" "pybind11>=2.11"
+	$(VPY) -m pip install --quiet --no-build-isolation ".[test]"
+
+cpp-build: deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOFLEET_WARNINGS_AS_ERRORS=ON
+	cmake --build $(BUILD) -j $(JOBS)
+
+cpp-test: cpp-build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+py-test: install
+	$(VPY) -m pytest tests/python -q
+
+clean:
+	rm -rf build $(OUT)
