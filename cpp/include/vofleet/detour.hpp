@@ -1,0 +1,46 @@
+// Steering around a static obstacle that stands between a robot and its target.
+//
+// A velocity obstacle only says which commands are safe over its horizon; when a static
+// obstacle lies right between the robot and its target, every safe command is worse than
+// stopping and the robot waits for ever (a local minimum). The detour turns the target
+// direction towards the nearer tangent of the blocking obstacle, so the preferred command
+// leads around it; the VO planner keeps the command safe as before.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "vofleet/geometry.hpp"
+#include "vofleet/types.hpp"
+
+namespace vofleet {
+
+struct DetourParams {
+  bool enabled = true;
+  /// The straight line to the target is blocked when it passes closer than the robot's radius
+  /// plus the planner's safety margin plus this much to a static obstacle (m); >= 0.
+  double extra_clearance_m = 0.2;
+  /// The detour point is never closer than this to the robot (m), so the turn stays smooth; > 0.
+  double min_distance_m = 0.5;
+
+  void validate(const std::string& prefix = "detour") const;
+};
+
+/// Which side a robot passes the obstacle it is going round; kept between calls so that it
+/// does not change its mind (and oscillate) while it passes.
+struct DetourState {
+  int obstacle = -1;  ///< index into the statics, -1 when not detouring
+  int side = 0;       ///< +1 passes with the obstacle on its right (goes left), -1 the other way
+};
+
+/// Returns `target` when the segment from `position` to near it (short of it by the detour
+/// clearance, clearance_m + extra_clearance_m) keeps `clearance_m` from every static obstacle,
+/// or when the target lies inside the blocking obstacle. Otherwise returns a point on the tangent from
+/// `position` to the nearest blocking obstacle inflated by `clearance_m + extra`, on the side
+/// that deviates less from the target direction (or the side chosen before for the same
+/// obstacle), at the tangent's length but no closer than min_distance_m. Never throws.
+Vec2 detour_target(const Vec2& position, const Vec2& target,
+                   const std::vector<StaticObstacle>& statics, double clearance_m,
+                   const DetourParams& params, DetourState& state);
+
+}  // namespace vofleet

@@ -1,0 +1,73 @@
+// Differential-drive kinematics, command limits and exact unicycle integration.
+#pragma once
+
+#include <limits>
+#include <string>
+
+#include "vofleet/types.hpp"
+
+namespace vofleet {
+
+/// Angular speeds of the two wheels (rad/s), positive driving forwards.
+struct WheelSpeeds {
+  double left = 0.0;   ///< rad/s
+  double right = 0.0;  ///< rad/s
+};
+
+/// Geometry and limits of a differential-drive robot. Defaults are the paper's Table I
+/// (track width 0.5 m, v_max 0.5 m/s, w_max 1 rad/s) where it gives one.
+struct DiffDriveParams {
+  double wheel_radius_m = 0.1;   ///< R in eq (1), (2); > 0
+  double track_width_m = 0.5;    ///< L in eq (1), (2) (the paper's "wheelbase"); > 0
+  double v_max_mps = 0.5;        ///< largest forward speed; > 0
+  double v_min_mps = 0.0;        ///< most negative speed (reverse); <= 0, 0 = never reverse
+  double w_max_radps = 1.0;      ///< largest |w|; > 0
+  /// Largest |wheel speed| (rad/s); +inf = no limit beyond v and w.
+  double wheel_speed_max_radps = std::numeric_limits<double>::infinity();
+  /// Largest |dv/dt| (m/s^2); +inf = none. Used by the planner's dynamic window.
+  double accel_max_mps2 = std::numeric_limits<double>::infinity();
+  /// Largest |dw/dt| (rad/s^2); +inf = none.
+  double angular_accel_max_radps2 = std::numeric_limits<double>::infinity();
+
+  /// Throws ConfigError naming `prefix.field` when a value is out of range.
+  void validate(const std::string& prefix = "drive") const;
+  bool has_acceleration_limits() const;
+};
+
+/// eq (1): v = R/2 (wR + wL), w = R/L (wR - wL).
+Twist forward_kinematics(const WheelSpeeds& wheels, const DiffDriveParams& params);
+
+/// eq (2), corrected: wL = (v - w L/2) / R, wR = (v + w L/2) / R.
+WheelSpeeds inverse_kinematics(const Twist& twist, const DiffDriveParams& params);
+
+/// Scales (v, w) down by one common factor until v, w and both wheel speeds are within
+/// their limits, so that the curvature w / v is kept. A reverse command on a robot that
+/// cannot reverse (v_min = 0) keeps its w and loses its v (it turns in place).
+/// Non-finite input gives a stop.
+Twist clamp_to_limits(const Twist& command, const DiffDriveParams& params);
+
+/// The window of commands reachable from `current` within `dt_s` under the acceleration
+/// limits, intersected with the speed limits.
+struct VelocityWindow {
+  double v_lo = 0.0, v_hi = 0.0;  ///< m/s
+  double w_lo = 0.0, w_hi = 0.0;  ///< rad/s
+  bool contains(const Twist& t, double eps = 1e-9) const {
+    return t.v >= v_lo - eps && t.v <= v_hi + eps && t.w >= w_lo - eps && t.w <= w_hi + eps;
+  }
+};
+VelocityWindow dynamic_window(const Twist& current, double dt_s, const DiffDriveParams& params);
+
+/// Clamps to the speed and wheel limits (clamp_to_limits), then to the acceleration
+/// window around `current`: what the robot can actually execute over the next step.
+Twist apply_limits(const Twist& command, const Twist& current, double dt_s,
+                   const DiffDriveParams& params);
+
+/// Exact integration of the unicycle over `dt_s` with a constant command: the robot moves
+/// along a circular arc of radius v / w (a straight line when w is about zero).
+Pose2 integrate(const Pose2& pose, const Twist& twist, double dt_s);
+
+/// Displacement (m) in the robot's own frame (x forwards, y left) after driving `twist`
+/// for `t_s` from the origin: (v/w sin(w t), v/w (1 - cos(w t))), or (v t, 0) when w = 0.
+Vec2 arc_displacement(const Twist& twist, double t_s);
+
+}  // namespace vofleet

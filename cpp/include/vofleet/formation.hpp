@@ -1,0 +1,55 @@
+// Formation slots computed from the leader's pose (eq 5, 6) and the follower's slot
+// tracker (eq 7-11).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "vofleet/diff_drive.hpp"
+#include "vofleet/types.hpp"
+
+namespace vofleet {
+
+/// A slot's offset in the leader's frame (x forwards, y to the leader's left), in m.
+struct SlotOffset {
+  double forward_m = 0.0;
+  double left_m = 0.0;
+};
+
+/// Which arm of the V a slot sits on, seen from the leader looking forwards.
+enum class FormationSide { left, right };
+
+/// eq (5), (6): xT = xL - d cos(thetaL ± phi), yT = yL - d sin(thetaL ± phi). The slot sits
+/// behind the leader at distance d, at angle phi off its heading: "+phi" puts it on the
+/// right, "-phi" on the left. Returned as an offset in the leader's frame.
+SlotOffset v_slot(double distance_m, double angle_rad, FormationSide side);
+
+/// A V of `followers` slots: pairs alternate right, left, and the k-th pair sits at k times
+/// the distance (follower 0 right at d, follower 1 left at d, follower 2 right at 2 d, ...).
+std::vector<SlotOffset> v_formation(std::size_t followers, double distance_m, double angle_rad);
+
+/// The slot's world position: leader position + R(thetaL) * offset.
+Vec2 slot_position(const Pose2& leader, const SlotOffset& offset);
+
+struct SlotTrackerParams {
+  double time_constant_s = 1.0;      ///< t in v = min(l / t, v_max); > 0
+  double arrival_tolerance_m = 0.05; ///< within this distance of the slot the follower stops; >= 0
+
+  void validate(const std::string& prefix = "tracker") const;
+};
+
+/// The output of one slot-tracker update.
+struct SlotCommand {
+  Twist command;            ///< preferred (v, w), within the drive's limits
+  double distance_m = 0.0;  ///< eq (9): l, the distance to the slot = formation error
+  double heading_error_rad = 0.0;  ///< eq (11), corrected: alpha = wrap(thetaT - thetaF)
+};
+
+/// eq (7)-(11): lx = xT - xF, ly = yT - yF, l = hypot(lx, ly), thetaT = atan2(ly, lx),
+/// alpha = wrap(thetaT - thetaF); v = min(l / t, v_max) and w from the Pure Pursuit law
+/// (steer_towards). Inside arrival_tolerance_m the command is a stop.
+SlotCommand track_slot(const Pose2& follower, const Vec2& slot, const SlotTrackerParams& params,
+                       const DiffDriveParams& drive);
+
+}  // namespace vofleet

@@ -1,0 +1,66 @@
+// Static obstacle shapes and the 2-D distance queries the planner needs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "vofleet/types.hpp"
+
+namespace vofleet {
+
+/// A disc: a static circular obstacle, or the footprint of a robot or human.
+struct Circle {
+  Vec2 center = Vec2::Zero();  ///< m
+  double radius_m = 0.5;       ///< > 0
+};
+
+/// A convex polygon with its vertices in counter-clockwise order (m). Build it with
+/// `make_convex_polygon`, which checks and normalises the order.
+struct ConvexPolygon {
+  std::vector<Vec2> vertices;
+};
+
+/// Checks that `vertices` (at least 3, finite, no repeated point) form a simple, strictly
+/// convex polygon in either orientation, and returns it counter-clockwise. Throws
+/// ConfigError naming `field` otherwise.
+ConvexPolygon make_convex_polygon(std::vector<Vec2> vertices, const std::string& field = "polygon");
+
+/// The rectangle of size (length along its yaw, width across) centred at `center`.
+ConvexPolygon box_polygon(const Vec2& center, double length_m, double width_m, double yaw_rad);
+
+/// A static obstacle: a circle, an oriented box or a convex polygon. The box keeps its
+/// parameters (so that the collision world can use an exact box) and its polygon (which the
+/// planner uses): build it with make_box, and again after changing a box_* field.
+struct StaticObstacle {
+  enum class Kind { circle, box, polygon };
+  Kind kind = Kind::circle;
+  std::string name;
+  Circle circle;             ///< used when kind == circle
+  Vec2 box_center = Vec2::Zero();
+  double box_length_m = 0.0;  ///< along box_yaw_rad
+  double box_width_m = 0.0;
+  double box_yaw_rad = 0.0;
+  ConvexPolygon polygon;     ///< kind == polygon, or the box's corners when kind == box
+
+  static StaticObstacle make_circle(const Vec2& center, double radius_m, std::string name = "");
+  static StaticObstacle make_box(const Vec2& center, double length_m, double width_m,
+                                 double yaw_rad = 0.0, std::string name = "");
+  static StaticObstacle make_polygon(std::vector<Vec2> vertices, std::string name = "");
+
+  void validate(const std::string& prefix = "obstacle") const;
+};
+
+/// Distance (m) from point p to the segment [a, b].
+double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b);
+/// Distance (m) between segments [a0, a1] and [b0, b1] (0 when they cross).
+double segment_segment_distance(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1);
+/// True when p lies inside or on the boundary of the counter-clockwise convex polygon.
+bool polygon_contains(const ConvexPolygon& polygon, const Vec2& p);
+/// Distance (m) from p to the polygon (0 inside).
+double point_polygon_distance(const ConvexPolygon& polygon, const Vec2& p);
+/// Distance (m) from the segment [a, b] to the polygon (0 when it touches or enters it).
+double segment_polygon_distance(const ConvexPolygon& polygon, const Vec2& a, const Vec2& b);
+/// Distance (m) from p to the boundary-or-interior of the obstacle (0 inside).
+double point_obstacle_distance(const StaticObstacle& obstacle, const Vec2& p);
+
+}  // namespace vofleet

@@ -1,0 +1,172 @@
+// A world of robots, humans and static obstacles, stepped in C++.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vofleet/collision_world.hpp"
+#include "vofleet/detour.hpp"
+#include "vofleet/diff_drive.hpp"
+#include "vofleet/formation.hpp"
+#include "vofleet/geometry.hpp"
+#include "vofleet/human.hpp"
+#include "vofleet/pure_pursuit.hpp"
+#include "vofleet/types.hpp"
+#include "vofleet/vo_planner.hpp"
+
+namespace vofleet {
+
+/// A robot that follows its own path (Pure Pursuit) or holds a slot of a named leader.
+struct RobotConfig {
+  std::string name;
+  double radius_m = 0.3;          ///< footprint radius; > 0
+  Pose2 start;
+  DiffDriveParams drive;
+  std::vector<Vec2> path;         ///< waypoints (m): non-empty for a path follower
+  std::string leader;             ///< name of the leader: non-empty for a follower
+  SlotOffset slot;                ///< the follower's slot in the leader's frame
+  PurePursuitParams pursuit;
+  SlotTrackerParams tracker;
+  VoParams vo;
+  DetourParams detour;
+  /// false: the preferred command goes to the wheels unfiltered (to show what VO prevents);
+  /// detours are off too.
+  bool avoidance = true;
+
+  bool is_follower() const { return !leader.empty(); }
+  void validate(const std::string& prefix = "robot") const;
+};
+
+enum class RobotRole { leader, follower, independent };
+const char* to_string(RobotRole role);
+
+struct WorldConfig {
+  double dt_s = 0.1;            ///< control and integration period; > 0
+  double time_limit_s = 120.0;  ///< the run stops here at the latest; > 0
+  /// After every path follower has reached its goal the run goes on this long (s), so that
+  /// followers settle into their slots; >= 0.
+  double linger_s = 0.0;
+  /// Moving discs (robots, humans) given to each robot's planner, nearest first; >= 1.
+  int max_neighbours = 10;
+  bool check_collisions = true;  ///< count contacts with the FCL world every step
+  bool record = true;            ///< keep the time series (off for large benchmarks)
+  double clearance_range_m = 5.0;  ///< clearance is measured up to this distance; > 0
+  std::vector<RobotConfig> robots;
+  std::vector<HumanConfig> humans;
+  std::vector<StaticObstacle> statics;
+
+  /// Checks every field (names like `robots[2].drive.v_max_mps`), unique names, that each
+  /// leader exists, is not the robot itself, and that leaders form no cycle.
+  void validate() const;
+};
+
+/// The state of one robot during a run.
+struct RobotState {
+  Pose2 pose;
+  Twist command;              ///< executed during the last step
+  Twist preferred;            ///< Pure Pursuit or slot tracker output of the last step
+  Vec2 target = Vec2::Zero(); ///< look-ahead point or slot
+  Vec2 steer_target = Vec2::Zero();  ///< the target, or the detour point round a static obstacle
+  PlanStatus status = PlanStatus::free;
+  int samples_evaluated = 0;
+  double formation_error_m = 0.0;  ///< distance to the slot (followers), else NaN
+  bool reached = false;            ///< path followers: goal reached (latched)
+  std::optional<double> time_to_target_s;  ///< first time the goal was reached (s)
+};
+
+/// Time series of one robot, one entry per recorded instant (t = 0 and after each step).
+/// v, w, preferred and status at index k belong to the step that ended at t[k]; at t = 0
+/// they are zero.
+struct RobotSeries {
+  std::vector<double> x, y, theta;          ///< m, m, rad
+  std::vector<double> v, w;                 ///< executed command, m/s and rad/s
+  std::vector<double> v_preferred, w_preferred;
+  std::vector<double> target_x, target_y;   ///< look-ahead point or slot (m)
+  std::vector<double> formation_error;      ///< m, NaN for robots without a slot
+  std::vector<int> status;                  ///< PlanStatus as int
+  std::vector<int> samples_evaluated;
+};
+
+struct HumanSeries {
+  std::vector<double> x, y;  ///< m
+};
+
+struct Recording {
+  std::vector<double> t;  ///< s
+  std::vector<RobotSeries> robots;
+  std::vector<HumanSeries> humans;
+};
+
+struct FormationErrorStats {
+  double mean = 0.0, rms = 0.0, max = 0.0, final = 0.0;  ///< m
+};
+
+struct RobotMetrics {
+  std::string name;
+  RobotRole role = RobotRole::independent;
+  double mean_v = 0.0;       ///< m/s, over every step of the run (standing still counts)
+  double mean_w = 0.0;       ///< rad/s
+  double mean_abs_w = 0.0;   ///< rad/s
+  double distance_m = 0.0;   ///< path length driven
+  std::optional<double> time_to_target_s;            ///< path followers that arrived
+  std::optional<FormationErrorStats> formation_error; ///< followers
+  CollisionCounts collisions;  ///< contact episodes by class
+  int steps_in_contact = 0;
+  double min_clearance_m = 0.0;  ///< least clearance over the run (negative = overlap)
+  double avoiding_s = 0.0;       ///< time the executed command differed from the preferred one
+  double mean_samples_evaluated = 0.0;
+};
+
+struct RunMetrics {
+  double dt_s = 0.0;
+  double duration_s = 0.0;
+  std::size_t steps = 0;
+  bool completed = false;  ///< every path follower reached its goal before the time limit
+  std::vector<RobotMetrics> robots;
+  CollisionCounts collisions;  ///< episodes over all robots
+  int steps_in_contact = 0;
+  double min_clearance_m = 0.0;
+  double mean_samples_evaluated = 0.0;  ///< per robot per step
+};
+
+enum class RunState { running, completed, time_limit };
+const char* to_string(RunState state);
+
+/// Steps every robot synchronously: preferred commands and plans are computed from the
+/// state at time t, then all robots and humans move by dt.
+class Simulation {
+ public:
+  /// Validates the configuration (throws ConfigError).
+  explicit Simulation(WorldConfig config);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+
+  /// One step of dt. Returns the state after it; a finished run does not step further.
+  RunState step();
+  /// Steps until the run is finished and returns the metrics.
+  RunMetrics run();
+
+  RunState state() const;
+  double time_s() const;
+  std::size_t step_count() const;
+  const WorldConfig& config() const;
+  const std::vector<RobotState>& robots() const;
+  const std::vector<Human>& humans() const;
+  const std::vector<RobotRole>& roles() const;
+  const Recording& recording() const;
+  /// Contacts and clearances of the last step; null when collisions are not checked.
+  const CollisionWorld* collisions() const;
+  RunMetrics metrics() const;
+  /// Index of the robot called `name`, or -1.
+  int robot_index(const std::string& name) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vofleet

@@ -1,0 +1,170 @@
+// Sampling Velocity Obstacle planner in (v, w) for differential-drive robots.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "vofleet/diff_drive.hpp"
+#include "vofleet/geometry.hpp"
+#include "vofleet/types.hpp"
+
+namespace vofleet {
+
+/// Every knob of the planner, with its unit and default.
+struct VoParams {
+  /// tau: the velocity obstacles of moving discs are truncated at this time (s); > 0.
+  double horizon_s = 3.0;
+  /// Truncation time for static obstacles (s); > 0. A robot that can stop at once needs
+  /// only to see as far as it can drive in this time.
+  double static_horizon_s = 2.0;
+  /// Added to the sum of radii of the robot and each obstacle (m); >= 0.
+  double safety_margin_m = 0.1;
+  /// Grid of samples: linear_samples values of v from v_min to v_max (or across the dynamic
+  /// window) times angular_samples values of w from -w_max to w_max. Both >= 2. The
+  /// preferred command and the stop command are always evaluated too.
+  int linear_samples = 11;
+  int angular_samples = 21;
+  /// Penalty = weight_command * |u - u_pref| / v_max + weight_heading * (1 - cos e) / 2, where
+  /// u is the velocity a sample produces over the horizon (its chord divided by the horizon),
+  /// u_pref that of the preferred command, and e the angle between the direction the sample
+  /// drives over the horizon and the direction to the target. Both weights >= 0.
+  double weight_command = 1.0;
+  double weight_heading = 0.5;
+  /// A sample's arc is checked as `arc_segments` chords in sequence, each a straight piece of
+  /// the relative motion (1 = the classic VO of the chord over the whole horizon); >= 1, <= 16.
+  int arc_segments = 3;
+  /// A chord is not its arc: with this on, each piece's cone is inflated by the largest
+  /// distance between the sub-arc and the chord point moving with it (m), so that an admissible
+  /// command's actual rollout keeps the sum of radii plus the margin.
+  bool arc_inflation = true;
+  /// Obstacles farther than this from the robot are ignored (m); > 0.
+  double neighbour_range_m = 10.0;
+
+  void validate(const std::string& prefix = "vo") const;
+  int grid_samples() const { return linear_samples * angular_samples; }
+};
+
+/// A disc that moves at constant velocity over the horizon: another robot or a human.
+struct MovingDisc {
+  Vec2 position = Vec2::Zero();  ///< m
+  Vec2 velocity = Vec2::Zero();  ///< m/s
+  double radius_m = 0.3;         ///< > 0
+};
+
+/// What the planner knows of the robot it plans for.
+struct PlannerRobot {
+  Pose2 pose;
+  Twist current;          ///< the command being executed (for the dynamic window)
+  double radius_m = 0.3;  ///< footprint radius (m)
+};
+
+enum class PlanStatus {
+  free,           ///< the preferred command is admissible and returned unchanged
+  avoiding,       ///< the preferred command is in a cone; the best admissible sample is returned
+  no_admissible,  ///< every sample is in a cone: the one with the longest time to collision
+  invalid_input,  ///< non-finite or negative input: the command is a stop
+};
+const char* to_string(PlanStatus status);
+
+struct PlanResult {
+  Twist command;                    ///< the safe (v, w)
+  PlanStatus status = PlanStatus::free;
+  int samples_evaluated = 0;        ///< samples whose cones were tested
+  int obstacles_considered = 0;     ///< moving discs and static obstacles within range
+  /// With no_admissible: the chosen sample's time to first contact (s), capped at the horizon.
+  double time_to_collision_s = 0.0;
+};
+
+/// One velocity obstacle test, exposed so tests and tools can check commands independently
+/// of the planner: true when the relative motion p(t) = rel_position - rel_velocity * t,
+/// t in [0, horizon_s], comes within `radius_m` of the origin (the truncated cone of eq 12).
+/// When the two already overlap, a velocity is inside when it brings them closer.
+bool in_truncated_cone(const Vec2& rel_position, const Vec2& rel_velocity, double radius_m,
+                       double horizon_s);
+
+/// The shape of a truncated velocity obstacle in velocity space (m/s), for drawing: velocities
+/// of the robot whose relative motion reaches the disc within the horizon. The apex sits at
+/// the obstacle's velocity; the legs are tangent to the cap, the disc of radius r / tau centred
+/// at v_B + p / tau. When the two already overlap the legs are meaningless (`overlapping`).
+struct VoCone {
+  Vec2 apex = Vec2::Zero();
+  Vec2 left = Vec2::UnitX();   ///< unit direction of the left leg
+  Vec2 right = Vec2::UnitX();  ///< unit direction of the right leg
+  Vec2 cap_center = Vec2::Zero();
+  double cap_radius = 0.0;
+  bool overlapping = false;
+};
+VoCone truncated_cone(const Vec2& rel_position, const Vec2& obstacle_velocity, double radius_m,
+                      double horizon_s);
+
+/// Samples (v, w), maps each to the velocity it produces over the horizon, rejects those in a
+/// truncated velocity obstacle (eq 12) of any moving disc or static obstacle, and returns the
+/// admissible sample of least penalty. Samples are tested best-first: the first admissible one
+/// in penalty order is the optimum, so most calls stop early.
+///
+/// The planner owns its buffers: after construction a call to `plan` allocates only when the
+/// number of obstacles in range exceeds what an earlier call needed.
+class VoPlanner {
+ public:
+  /// Throws ConfigError when a parameter is out of range.
+  VoPlanner(VoParams params, DiffDriveParams drive);
+
+  /// `target` is the point the preferred command heads for (the look-ahead point or the
+  /// slot), used for the heading term of the penalty. `dt_s` is the control period (> 0), used for
+  /// the dynamic window when the drive has acceleration limits.
+  PlanResult plan(const PlannerRobot& robot, const Twist& preferred, const Vec2& target,
+                  const std::vector<MovingDisc>& moving, const std::vector<StaticObstacle>& statics,
+                  double dt_s);
+
+  const VoParams& params() const { return params_; }
+  const DiffDriveParams& drive() const { return drive_; }
+
+ private:
+  /// One straight piece of a sample's motion, in the robot's frame: from `start` (m, reached
+  /// at time t0_s) at velocity `velocity` (m/s) until t1_s.
+  struct Piece {
+    Vec2 start = Vec2::Zero();
+    Vec2 velocity = Vec2::Zero();
+    double t0_s = 0.0, t1_s = 0.0;
+    double inflation_m = 0.0;
+  };
+  struct Sample {
+    Twist twist;
+    Vec2 direction = Vec2::UnitX();  ///< unit direction it drives over the horizon (robot frame)
+    Vec2 chord_velocity = Vec2::Zero();  ///< chord over the horizon / horizon (robot frame, m/s)
+    double penalty = 0.0;
+  };
+  /// Obstacles in range for the current call, relative to the robot.
+  struct NearDisc {
+    Vec2 position;      ///< relative to the robot (m)
+    Vec2 velocity;      ///< m/s
+    double radius_m;    ///< sum of radii plus the margin
+    double distance_m;  ///< |position| now
+  };
+  struct NearStatic {
+    const StaticObstacle* obstacle;
+    double distance_m;  ///< from the robot's centre to the obstacle now
+  };
+  void fill_sample(std::size_t index, const Twist& twist);
+  void fill_pieces(Piece* pieces, const Twist& twist, double horizon_s) const;
+  void build_grid(const VelocityWindow& window);
+  bool admissible(std::size_t index, const Pose2& pose) const;
+  /// Time (s) to the first contact of the sample with any obstacle in range, capped.
+  double time_to_collision(std::size_t index, const Pose2& pose) const;
+
+  VoParams params_;
+  DiffDriveParams drive_;
+  std::size_t pieces_per_sample_ = 1;
+  std::vector<Sample> grid_;           // linear_samples * angular_samples, preferred, stop
+  std::vector<Piece> pieces_;          // arc_segments per sample, over horizon_s
+  std::vector<Piece> static_pieces_;   // arc_segments per sample, over static_horizon_s
+  VelocityWindow grid_window_{};       // the window the grid was built for
+  bool grid_valid_ = false;
+  std::vector<int> order_;             // sample indices, best-first
+  std::vector<NearDisc> near_moving_;
+  std::vector<NearStatic> near_statics_;
+  double robot_radius_ = 0.0;
+};
+
+}  // namespace vofleet

@@ -1,0 +1,15 @@
+// Everything of the vofleet core in one include.
+#pragma once
+
+#include "vofleet/collision_world.hpp"
+#include "vofleet/detour.hpp"
+#include "vofleet/diff_drive.hpp"
+#include "vofleet/error.hpp"
+#include "vofleet/formation.hpp"
+#include "vofleet/geometry.hpp"
+#include "vofleet/human.hpp"
+#include "vofleet/pure_pursuit.hpp"
+#include "vofleet/simulation.hpp"
+#include "vofleet/types.hpp"
+#include "vofleet/version.hpp"
+#include "vofleet/vo_planner.hpp"

@@ -1,0 +1,444 @@
+#include "vofleet/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <unordered_map>
+#include <utility>
+
+#include "vofleet/error.hpp"
+
+namespace vofleet {
+
+namespace {
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+std::string indexed(const std::string& name, std::size_t i) {
+  return name + "[" + std::to_string(i) + "]";
+}
+
+/// Running sums for the metrics, so that they do not depend on the recording.
+struct Accumulator {
+  double sum_v = 0.0, sum_w = 0.0, sum_abs_w = 0.0, distance = 0.0;
+  double fe_sum = 0.0, fe_sq = 0.0, fe_max = 0.0, fe_final = 0.0;
+  std::size_t fe_count = 0;
+  std::size_t avoiding_steps = 0;
+  double samples = 0.0;
+  double min_clearance = inf;
+};
+}  // namespace
+
+const char* to_string(RobotRole role) {
+  switch (role) {
+    case RobotRole::leader: return "leader";
+    case RobotRole::follower: return "follower";
+    case RobotRole::independent: return "independent";
+  }
+  return "unknown";
+}
+
+const char* to_string(RunState state) {
+  switch (state) {
+    case RunState::running: return "running";
+    case RunState::completed: return "completed";
+    case RunState::time_limit: return "time_limit";
+  }
+  return "unknown";
+}
+
+void RobotConfig::validate(const std::string& prefix) const {
+  if (name.empty()) throw ConfigError(join_field(prefix, "name"), "must not be empty", "\"\"");
+  require_positive(join_field(prefix, "radius_m"), radius_m);
+  require_finite(join_field(prefix, "start.x"), start.x);
+  require_finite(join_field(prefix, "start.y"), start.y);
+  require_finite(join_field(prefix, "start.theta"), start.theta);
+  drive.validate(join_field(prefix, "drive"));
+  pursuit.validate(join_field(prefix, "pursuit"));
+  tracker.validate(join_field(prefix, "tracker"));
+  vo.validate(join_field(prefix, "vo"));
+  detour.validate(join_field(prefix, "detour"));
+  if (path.empty() && leader.empty()) {
+    throw ConfigError(prefix, "needs a path or a leader", "neither");
+  }
+  if (!path.empty() && !leader.empty()) {
+    throw ConfigError(prefix, "needs a path or a leader, not both", "both");
+  }
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    require_finite(join_field(prefix, indexed("path", i) + ".x"), path[i].x());
+    require_finite(join_field(prefix, indexed("path", i) + ".y"), path[i].y());
+  }
+  require_finite(join_field(prefix, "slot.forward_m"), slot.forward_m);
+  require_finite(join_field(prefix, "slot.left_m"), slot.left_m);
+}
+
+void WorldConfig::validate() const {
+  require_positive("dt_s", dt_s);
+  require_positive("time_limit_s", time_limit_s);
+  require_non_negative("linger_s", linger_s);
+  require_at_least("max_neighbours", max_neighbours, 1);
+  require_positive("clearance_range_m", clearance_range_m);
+  if (robots.empty()) throw ConfigError("robots", "needs at least one robot", "none");
+  std::unordered_map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const std::string prefix = indexed("robots", i);
+    robots[i].validate(prefix);
+    if (!index.emplace(robots[i].name, i).second) {
+      throw ConfigError(join_field(prefix, "name"), "must be unique", "\"" + robots[i].name + "\" again");
+    }
+  }
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const RobotConfig& r = robots[i];
+    if (!r.is_follower()) continue;
+    const std::string field = join_field(indexed("robots", i), "leader");
+    if (r.leader == r.name) throw ConfigError(field, "must name another robot", "\"" + r.leader + "\"");
+    if (index.find(r.leader) == index.end()) {
+      throw ConfigError(field, "must name a robot of this world", "\"" + r.leader + "\"");
+    }
+    // Follow the chain of leaders: it must end at a path follower.
+    std::set<std::string> seen{r.name};
+    const RobotConfig* cur = &r;
+    while (cur->is_follower()) {
+      if (!seen.insert(cur->leader).second) {
+        throw ConfigError(field, "must not form a cycle of leaders", "\"" + r.leader + "\"");
+      }
+      cur = &robots[index.at(cur->leader)];
+    }
+  }
+  std::set<std::string> human_names;
+  for (std::size_t i = 0; i < humans.size(); ++i) {
+    humans[i].validate(indexed("humans", i));
+    if (!humans[i].name.empty() && !human_names.insert(humans[i].name).second) {
+      throw ConfigError(join_field(indexed("humans", i), "name"), "must be unique",
+                        "\"" + humans[i].name + "\" again");
+    }
+  }
+  for (std::size_t i = 0; i < statics.size(); ++i) statics[i].validate(indexed("statics", i));
+}
+
+struct Simulation::Impl {
+  WorldConfig config;
+  std::vector<RobotState> robots;
+  std::vector<RobotRole> roles;
+  std::vector<int> leader;                 // index of the leader, -1 for path followers
+  std::vector<std::optional<PurePursuit>> pursuits;
+  std::vector<VoPlanner> planners;
+  std::vector<DetourState> detours;
+  std::vector<Human> humans;
+  std::optional<CollisionWorld> world;
+  Recording recording;
+  std::vector<Accumulator> acc;
+  std::unordered_map<std::string, int> names;
+  double time = 0.0;
+  std::size_t steps = 0;
+  RunState state = RunState::running;
+  double all_reached_at = -1.0;
+  // Scratch buffers reused every step.
+  std::vector<MovingDisc> neighbours;
+  std::vector<std::pair<double, int>> candidates;
+  std::vector<Vec2> robot_positions, human_positions;
+
+  explicit Impl(WorldConfig cfg) : config(std::move(cfg)) {
+    config.validate();
+    const std::size_t n = config.robots.size();
+    robots.resize(n);
+    roles.assign(n, RobotRole::independent);
+    leader.assign(n, -1);
+    acc.resize(n);
+    detours.resize(n);
+    for (std::size_t i = 0; i < n; ++i) names[config.robots[i].name] = static_cast<int>(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      const RobotConfig& rc = config.robots[i];
+      robots[i].pose = rc.start;
+      if (rc.is_follower()) {
+        leader[i] = names.at(rc.leader);
+        roles[i] = RobotRole::follower;
+        pursuits.emplace_back(std::nullopt);
+      } else {
+        pursuits.emplace_back(PurePursuit(rc.path, rc.pursuit));
+      }
+      planners.emplace_back(rc.vo, rc.drive);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (leader[i] >= 0 && roles[static_cast<std::size_t>(leader[i])] == RobotRole::independent) {
+        roles[static_cast<std::size_t>(leader[i])] = RobotRole::leader;
+      }
+    }
+    for (const HumanConfig& h : config.humans) humans.emplace_back(h);
+    if (config.check_collisions) {
+      std::vector<double> robot_radii, human_radii;
+      for (const RobotConfig& rc : config.robots) robot_radii.push_back(rc.radius_m);
+      for (const Human& h : humans) human_radii.push_back(h.radius_m());
+      world.emplace(robot_radii, human_radii, config.statics, config.clearance_range_m);
+    }
+    recording.robots.resize(n);
+    recording.humans.resize(humans.size());
+    update_formation_errors();
+    check_collisions();
+    record();
+  }
+
+  void update_formation_errors() {
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      if (leader[i] < 0) {
+        robots[i].formation_error_m = nan;
+        continue;
+      }
+      const Vec2 slot = slot_position(robots[static_cast<std::size_t>(leader[i])].pose,
+                                      config.robots[i].slot);
+      robots[i].formation_error_m = (slot - robots[i].pose.position()).norm();
+    }
+  }
+
+  void check_collisions() {
+    if (!world) return;
+    robot_positions.resize(robots.size());
+    human_positions.resize(humans.size());
+    for (std::size_t i = 0; i < robots.size(); ++i) robot_positions[i] = robots[i].pose.position();
+    for (std::size_t h = 0; h < humans.size(); ++h) human_positions[h] = humans[h].position();
+    const CollisionStep& step = world->update(robot_positions, human_positions);
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      acc[i].min_clearance = std::min(acc[i].min_clearance, step.robot_clearance_m[i]);
+    }
+  }
+
+  void record() {
+    if (!config.record) return;
+    recording.t.push_back(time);
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const RobotState& r = robots[i];
+      RobotSeries& s = recording.robots[i];
+      s.x.push_back(r.pose.x);
+      s.y.push_back(r.pose.y);
+      s.theta.push_back(r.pose.theta);
+      s.v.push_back(r.command.v);
+      s.w.push_back(r.command.w);
+      s.v_preferred.push_back(r.preferred.v);
+      s.w_preferred.push_back(r.preferred.w);
+      // Before the first step the target is not computed yet.
+      s.target_x.push_back(steps == 0 ? nan : r.target.x());
+      s.target_y.push_back(steps == 0 ? nan : r.target.y());
+      s.formation_error.push_back(r.formation_error_m);
+      s.status.push_back(static_cast<int>(r.status));
+      s.samples_evaluated.push_back(r.samples_evaluated);
+    }
+    for (std::size_t h = 0; h < humans.size(); ++h) {
+      recording.humans[h].x.push_back(humans[h].position().x());
+      recording.humans[h].y.push_back(humans[h].position().y());
+    }
+  }
+
+  /// The nearest moving discs (other robots, humans) within range of robot i, at most K.
+  void gather_neighbours(std::size_t i) {
+    const Vec2 p = robots[i].pose.position();
+    const double range = config.robots[i].vo.neighbour_range_m;
+    candidates.clear();
+    for (std::size_t j = 0; j < robots.size(); ++j) {
+      if (j == i) continue;
+      const double d = (robots[j].pose.position() - p).norm() - config.robots[j].radius_m;
+      if (d <= range) candidates.emplace_back(d, static_cast<int>(j));
+    }
+    for (std::size_t h = 0; h < humans.size(); ++h) {
+      const double d = (humans[h].position() - p).norm() - humans[h].radius_m();
+      if (d <= range) candidates.emplace_back(d, -1 - static_cast<int>(h));
+    }
+    const std::size_t k = static_cast<std::size_t>(config.max_neighbours);
+    if (candidates.size() > k) {
+      std::nth_element(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(k),
+                       candidates.end());
+      candidates.resize(k);
+    }
+    neighbours.clear();
+    for (const auto& c : candidates) {
+      if (c.second >= 0) {
+        const std::size_t j = static_cast<std::size_t>(c.second);
+        neighbours.push_back({robots[j].pose.position(),
+                              velocity_vector(robots[j].pose, robots[j].command),
+                              config.robots[j].radius_m});
+      } else {
+        const Human& h = humans[static_cast<std::size_t>(-1 - c.second)];
+        neighbours.push_back({h.position(), h.velocity(), h.radius_m()});
+      }
+    }
+  }
+
+  RunState step() {
+    if (state != RunState::running) return state;
+    const double dt = config.dt_s;
+    const std::size_t n = robots.size();
+    // 1. Preferred commands from the state at time t.
+    for (std::size_t i = 0; i < n; ++i) {
+      RobotState& r = robots[i];
+      const RobotConfig& rc = config.robots[i];
+      double time_constant = 0.0, target_distance = 0.0;
+      if (leader[i] >= 0) {
+        const Vec2 slot = slot_position(robots[static_cast<std::size_t>(leader[i])].pose, rc.slot);
+        const SlotCommand sc = track_slot(r.pose, slot, rc.tracker, rc.drive);
+        r.preferred = sc.command;
+        r.target = slot;
+        time_constant = rc.tracker.time_constant_s;
+        target_distance = sc.command.v == 0.0 && sc.command.w == 0.0 ? 0.0 : sc.distance_m;
+      } else {
+        const PursuitCommand pc = pursuits[i]->update(r.pose, rc.drive);
+        r.preferred = pc.command;
+        r.target = pc.target;
+        time_constant = rc.pursuit.time_constant_s;
+        target_distance = pc.reached ? 0.0 : (pc.target - r.pose.position()).norm();
+        if (pc.reached && !r.reached) {
+          r.reached = true;
+          r.time_to_target_s = time;
+        }
+      }
+      r.steer_target = r.target;
+      if (rc.avoidance && rc.detour.enabled && target_distance > 0.0) {
+        r.steer_target = detour_target(r.pose.position(), r.target, config.statics,
+                                       rc.radius_m + rc.vo.safety_margin_m, rc.detour, detours[i]);
+        if (r.steer_target != r.target) {
+          r.preferred = steer_towards(r.pose, r.steer_target, time_constant, rc.drive, target_distance);
+        }
+      }
+    }
+    // 2. Safe commands, all from the same state.
+    std::vector<Twist>& next = next_commands;
+    next.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      RobotState& r = robots[i];
+      const RobotConfig& rc = config.robots[i];
+      Twist cmd = r.preferred;
+      if (rc.avoidance) {
+        gather_neighbours(i);
+        const PlanResult plan = planners[i].plan({r.pose, r.command, rc.radius_m}, r.preferred,
+                                                 r.steer_target, neighbours, config.statics, dt);
+        cmd = plan.command;
+        r.status = plan.status;
+        r.samples_evaluated = plan.samples_evaluated;
+      } else {
+        r.status = PlanStatus::free;
+        r.samples_evaluated = 0;
+      }
+      next[i] = apply_limits(cmd, r.command, dt, rc.drive);
+    }
+    // 3. Move everything by dt.
+    for (std::size_t i = 0; i < n; ++i) {
+      RobotState& r = robots[i];
+      Accumulator& a = acc[i];
+      const Pose2 before = r.pose;
+      r.command = next[i];
+      r.pose = integrate(r.pose, r.command, dt);
+      a.sum_v += r.command.v;
+      a.sum_w += r.command.w;
+      a.sum_abs_w += std::abs(r.command.w);
+      a.distance += (r.pose.position() - before.position()).norm();
+      a.samples += r.samples_evaluated;
+      if (std::abs(r.command.v - r.preferred.v) > 1e-9 || std::abs(r.command.w - r.preferred.w) > 1e-9) {
+        ++a.avoiding_steps;
+      }
+    }
+    for (Human& h : humans) h.step(dt);
+    ++steps;
+    time = static_cast<double>(steps) * dt;
+    update_formation_errors();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (leader[i] < 0) continue;
+      Accumulator& a = acc[i];
+      const double e = robots[i].formation_error_m;
+      a.fe_sum += e;
+      a.fe_sq += e * e;
+      a.fe_max = std::max(a.fe_max, e);
+      a.fe_final = e;
+      ++a.fe_count;
+    }
+    check_collisions();
+    record();
+    // 4. Finished? Every path follower has arrived (and the linger time is over), or time is up.
+    bool all_reached = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (leader[i] < 0 && !robots[i].reached) all_reached = false;
+    }
+    if (all_reached && all_reached_at < 0.0) all_reached_at = time;
+    if (all_reached && time - all_reached_at >= config.linger_s - 1e-9) {
+      state = RunState::completed;
+    } else if (time >= config.time_limit_s - 1e-9) {
+      state = RunState::time_limit;
+    }
+    return state;
+  }
+
+  RunMetrics metrics() const {
+    RunMetrics m;
+    m.dt_s = config.dt_s;
+    m.duration_s = time;
+    m.steps = steps;
+    m.completed = state == RunState::completed;
+    m.min_clearance_m = inf;
+    const double steps_d = std::max<double>(1.0, static_cast<double>(steps));
+    double samples_total = 0.0;
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const Accumulator& a = acc[i];
+      RobotMetrics r;
+      r.name = config.robots[i].name;
+      r.role = roles[i];
+      r.mean_v = a.sum_v / steps_d;
+      r.mean_w = a.sum_w / steps_d;
+      r.mean_abs_w = a.sum_abs_w / steps_d;
+      r.distance_m = a.distance;
+      r.time_to_target_s = robots[i].time_to_target_s;
+      if (leader[i] >= 0 && a.fe_count > 0) {
+        const double count = static_cast<double>(a.fe_count);
+        r.formation_error = FormationErrorStats{a.fe_sum / count, std::sqrt(a.fe_sq / count),
+                                                a.fe_max, a.fe_final};
+      }
+      if (world) {
+        r.collisions = world->robot_episodes()[i];
+        r.steps_in_contact = world->robot_steps_in_contact()[i];
+      }
+      r.min_clearance_m = a.min_clearance;
+      r.avoiding_s = static_cast<double>(a.avoiding_steps) * config.dt_s;
+      r.mean_samples_evaluated = a.samples / steps_d;
+      samples_total += r.mean_samples_evaluated;
+      m.min_clearance_m = std::min(m.min_clearance_m, r.min_clearance_m);
+      m.robots.push_back(std::move(r));
+    }
+    if (world) {
+      m.collisions = world->episodes();
+      m.steps_in_contact = world->steps_in_contact();
+    }
+    m.mean_samples_evaluated = samples_total / std::max<double>(1.0, static_cast<double>(robots.size()));
+    return m;
+  }
+
+  std::vector<Twist> next_commands;
+};
+
+Simulation::Simulation(WorldConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {}
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+RunState Simulation::step() { return impl_->step(); }
+
+RunMetrics Simulation::run() {
+  while (impl_->step() == RunState::running) {
+  }
+  return impl_->metrics();
+}
+
+RunState Simulation::state() const { return impl_->state; }
+double Simulation::time_s() const { return impl_->time; }
+std::size_t Simulation::step_count() const { return impl_->steps; }
+const WorldConfig& Simulation::config() const { return impl_->config; }
+const std::vector<RobotState>& Simulation::robots() const { return impl_->robots; }
+const std::vector<Human>& Simulation::humans() const { return impl_->humans; }
+const std::vector<RobotRole>& Simulation::roles() const { return impl_->roles; }
+const Recording& Simulation::recording() const { return impl_->recording; }
+const CollisionWorld* Simulation::collisions() const {
+  return impl_->world ? &*impl_->world : nullptr;
+}
+RunMetrics Simulation::metrics() const { return impl_->metrics(); }
+int Simulation::robot_index(const std::string& name) const {
+  const auto it = impl_->names.find(name);
+  return it == impl_->names.end() ? -1 : it->second;
+}
+
+}  // namespace vofleet
