@@ -1,0 +1,155 @@
+// Binding of types.hpp and diff_drive.hpp: poses, commands, wheel kinematics and limits.
+#include "bind_common.hpp"
+#include "vofleet/diff_drive.hpp"
+#include "vofleet/types.hpp"
+
+namespace vofleet_py {
+
+using namespace vofleet;
+
+void init_kinematics(py::module_& m) {
+  const Pose2 pose0{};
+  py::class_<Pose2> pose(m, "Pose2",
+                         "Pose in the world frame: x, y in m, theta in rad (counter-clockwise from "
+                         "+x, REP 103).");
+  pose.def(py::init([](double x, double y, double theta) {
+             Pose2 p;
+             p.x = x;
+             p.y = y;
+             p.theta = theta;
+             return p;
+           }),
+           py::arg("x") = pose0.x, py::arg("y") = pose0.y, py::arg("theta") = pose0.theta)
+      .def_readwrite("x", &Pose2::x, "m")
+      .def_readwrite("y", &Pose2::y, "m")
+      .def_readwrite("theta", &Pose2::theta, "rad")
+      .def("position", &Pose2::position, "(x, y) in m.")
+      .def("heading", &Pose2::heading, "Unit vector (cos theta, sin theta).");
+  add_struct_protocols(pose, {"x", "y", "theta"});
+
+  const Twist twist0{};
+  py::class_<Twist> twist(m, "Twist", "A unicycle command (v, w).");
+  twist.def(py::init([](double v, double w) {
+              Twist t;
+              t.v = v;
+              t.w = w;
+              return t;
+            }), py::arg("v") = twist0.v,
+            py::arg("w") = twist0.w)
+      .def_readwrite("v", &Twist::v, "m/s, positive forwards")
+      .def_readwrite("w", &Twist::w, "rad/s, positive counter-clockwise");
+  add_struct_protocols(twist, {"v", "w"});
+
+  const WheelSpeeds wheels0{};
+  py::class_<WheelSpeeds> wheels(m, "WheelSpeeds",
+                                 "Angular speeds of the two wheels (rad/s), positive driving "
+                                 "forwards.");
+  wheels
+      .def(py::init([](double left, double right) {
+             WheelSpeeds s;
+             s.left = left;
+             s.right = right;
+             return s;
+           }),
+           py::arg("left") = wheels0.left, py::arg("right") = wheels0.right)
+      .def_readwrite("left", &WheelSpeeds::left, "rad/s")
+      .def_readwrite("right", &WheelSpeeds::right, "rad/s");
+  add_struct_protocols(wheels, {"left", "right"});
+
+  const DiffDriveParams drive0{};
+  py::class_<DiffDriveParams> drive(
+      m, "DiffDriveParams",
+      "Geometry and limits of a differential-drive robot. Defaults are the paper's Table I "
+      "(track width 0.5 m, v_max 0.5 m/s, w_max 1 rad/s).");
+  drive
+      .def(py::init([](double wheel_radius_m, double track_width_m, double v_max_mps,
+                       double v_min_mps, double w_max_radps, double wheel_speed_max_radps,
+                       double accel_max_mps2, double angular_accel_max_radps2) {
+             DiffDriveParams p;
+             p.wheel_radius_m = wheel_radius_m;
+             p.track_width_m = track_width_m;
+             p.v_max_mps = v_max_mps;
+             p.v_min_mps = v_min_mps;
+             p.w_max_radps = w_max_radps;
+             p.wheel_speed_max_radps = wheel_speed_max_radps;
+             p.accel_max_mps2 = accel_max_mps2;
+             p.angular_accel_max_radps2 = angular_accel_max_radps2;
+             return p;
+           }),
+           py::arg("wheel_radius_m") = drive0.wheel_radius_m,
+           py::arg("track_width_m") = drive0.track_width_m,
+           py::arg("v_max_mps") = drive0.v_max_mps, py::arg("v_min_mps") = drive0.v_min_mps,
+           py::arg("w_max_radps") = drive0.w_max_radps,
+           py::arg("wheel_speed_max_radps") = drive0.wheel_speed_max_radps,
+           py::arg("accel_max_mps2") = drive0.accel_max_mps2,
+           py::arg("angular_accel_max_radps2") = drive0.angular_accel_max_radps2)
+      .def_readwrite("wheel_radius_m", &DiffDriveParams::wheel_radius_m, "R in eq (1), (2) (m); > 0")
+      .def_readwrite("track_width_m", &DiffDriveParams::track_width_m,
+                     "L in eq (1), (2), the paper's 'wheelbase' (m); > 0")
+      .def_readwrite("v_max_mps", &DiffDriveParams::v_max_mps, "Largest forward speed (m/s); > 0")
+      .def_readwrite("v_min_mps", &DiffDriveParams::v_min_mps,
+                     "Most negative speed (m/s); <= 0, 0 = never reverse")
+      .def_readwrite("w_max_radps", &DiffDriveParams::w_max_radps, "Largest |w| (rad/s); > 0")
+      .def_readwrite("wheel_speed_max_radps", &DiffDriveParams::wheel_speed_max_radps,
+                     "Largest |wheel speed| (rad/s); inf = no limit beyond v and w")
+      .def_readwrite("accel_max_mps2", &DiffDriveParams::accel_max_mps2,
+                     "Largest |dv/dt| (m/s^2); inf = none. Used by the planner's dynamic window")
+      .def_readwrite("angular_accel_max_radps2", &DiffDriveParams::angular_accel_max_radps2,
+                     "Largest |dw/dt| (rad/s^2); inf = none")
+      .def("validate", &DiffDriveParams::validate, py::arg("prefix") = "drive",
+           "Raises ConfigError naming `prefix.field` when a value is out of range.")
+      .def("has_acceleration_limits", &DiffDriveParams::has_acceleration_limits);
+  add_struct_protocols(drive, {"wheel_radius_m", "track_width_m", "v_max_mps", "v_min_mps",
+                               "w_max_radps", "wheel_speed_max_radps", "accel_max_mps2",
+                               "angular_accel_max_radps2"});
+
+  const VelocityWindow window0{};
+  py::class_<VelocityWindow> window(
+      m, "VelocityWindow",
+      "Commands reachable within one step: v in [v_lo, v_hi] (m/s), w in [w_lo, w_hi] (rad/s).");
+  window
+      .def(py::init([](double v_lo, double v_hi, double w_lo, double w_hi) {
+             VelocityWindow win;
+             win.v_lo = v_lo;
+             win.v_hi = v_hi;
+             win.w_lo = w_lo;
+             win.w_hi = w_hi;
+             return win;
+           }),
+           py::arg("v_lo") = window0.v_lo, py::arg("v_hi") = window0.v_hi,
+           py::arg("w_lo") = window0.w_lo, py::arg("w_hi") = window0.w_hi)
+      .def_readwrite("v_lo", &VelocityWindow::v_lo, "m/s")
+      .def_readwrite("v_hi", &VelocityWindow::v_hi, "m/s")
+      .def_readwrite("w_lo", &VelocityWindow::w_lo, "rad/s")
+      .def_readwrite("w_hi", &VelocityWindow::w_hi, "rad/s")
+      .def("contains", &VelocityWindow::contains, py::arg("twist"), py::arg("eps") = 1e-9,
+           "True when the command lies in the window, within eps.");
+  add_struct_protocols(window, {"v_lo", "v_hi", "w_lo", "w_hi"});
+
+  m.def("wrap_angle", &wrap_angle, py::arg("angle_rad"), "Wraps an angle to (-pi, pi].");
+  m.def("velocity_vector", &velocity_vector, py::arg("pose"), py::arg("twist"),
+        "The velocity vector (m/s) of a unicycle at `pose` driving with `twist`.");
+  m.def("forward_kinematics", &forward_kinematics, py::arg("wheels"), py::arg("params"),
+        "eq (1): v = R/2 (wR + wL), w = R/L (wR - wL).");
+  m.def("inverse_kinematics", &inverse_kinematics, py::arg("twist"), py::arg("params"),
+        "eq (2), corrected: wL = (v - w L/2) / R, wR = (v + w L/2) / R.");
+  m.def("clamp_to_limits", &clamp_to_limits, py::arg("command"), py::arg("params"),
+        "Scales (v, w) by one common factor until v, w and both wheel speeds are within their "
+        "limits (curvature kept). A reverse command on a robot that cannot reverse turns in "
+        "place; non-finite input gives a stop.");
+  m.def("dynamic_window", &dynamic_window, py::arg("current"), py::arg("dt_s"), py::arg("params"),
+        "The window of commands reachable from `current` within dt_s (s) under the "
+        "acceleration limits, intersected with the speed limits.");
+  m.def("apply_limits", &apply_limits, py::arg("command"), py::arg("current"), py::arg("dt_s"),
+        py::arg("params"),
+        "clamp_to_limits, then the acceleration window around `current`: what the robot can "
+        "execute over the next dt_s (s).");
+  m.def("integrate", &integrate, py::arg("pose"), py::arg("twist"), py::arg("dt_s"),
+        "Exact unicycle integration over dt_s (s) with a constant command: a circular arc of "
+        "radius v / w (a straight line when w is about zero).");
+  m.def("arc_displacement", &arc_displacement, py::arg("twist"), py::arg("t_s"),
+        "Displacement (m) in the robot's frame after driving `twist` for t_s (s) from the "
+        "origin: (v/w sin(w t), v/w (1 - cos(w t))), or (v t, 0) when w = 0.");
+}
+
+}  // namespace vofleet_py

@@ -1,0 +1,189 @@
+// Binding of vo_planner.hpp: the sampling Velocity Obstacle planner in (v, w).
+#include <vector>
+
+#include "bind_common.hpp"
+#include "vofleet/vo_planner.hpp"
+
+namespace vofleet_py {
+
+using namespace vofleet;
+
+void init_planner(py::module_& m) {
+  const VoParams vo0{};
+  py::class_<VoParams> vo(m, "VoParams", "Every knob of the VO planner, with its unit and default.");
+  vo.def(py::init([](double horizon_s, double static_horizon_s, double safety_margin_m,
+                     int linear_samples, int angular_samples, double weight_command,
+                     double weight_heading, int arc_segments, bool arc_inflation,
+                     double neighbour_range_m) {
+           VoParams p;
+           p.horizon_s = horizon_s;
+           p.static_horizon_s = static_horizon_s;
+           p.safety_margin_m = safety_margin_m;
+           p.linear_samples = linear_samples;
+           p.angular_samples = angular_samples;
+           p.weight_command = weight_command;
+           p.weight_heading = weight_heading;
+           p.arc_segments = arc_segments;
+           p.arc_inflation = arc_inflation;
+           p.neighbour_range_m = neighbour_range_m;
+           return p;
+         }),
+         py::arg("horizon_s") = vo0.horizon_s, py::arg("static_horizon_s") = vo0.static_horizon_s,
+         py::arg("safety_margin_m") = vo0.safety_margin_m,
+         py::arg("linear_samples") = vo0.linear_samples,
+         py::arg("angular_samples") = vo0.angular_samples,
+         py::arg("weight_command") = vo0.weight_command,
+         py::arg("weight_heading") = vo0.weight_heading,
+         py::arg("arc_segments") = vo0.arc_segments,
+         py::arg("arc_inflation") = vo0.arc_inflation,
+         py::arg("neighbour_range_m") = vo0.neighbour_range_m)
+      .def_readwrite("horizon_s", &VoParams::horizon_s,
+                     "tau: cones of moving discs are truncated at this time (s); > 0")
+      .def_readwrite("static_horizon_s", &VoParams::static_horizon_s,
+                     "Truncation time for static obstacles (s); > 0")
+      .def_readwrite("safety_margin_m", &VoParams::safety_margin_m,
+                     "Added to the sum of radii of the robot and each obstacle (m); >= 0")
+      .def_readwrite("linear_samples", &VoParams::linear_samples,
+                     "Values of v sampled from v_min to v_max (or across the dynamic window); >= 2")
+      .def_readwrite("angular_samples", &VoParams::angular_samples,
+                     "Values of w sampled from -w_max to w_max; >= 2")
+      .def_readwrite("weight_command", &VoParams::weight_command,
+                     "Weight of |(dv / v_span, dw / w_span)| in the penalty; >= 0")
+      .def_readwrite("weight_heading", &VoParams::weight_heading,
+                     "Weight of (1 - cos e) / 2, e the angle between a sample's chord and the "
+                     "target direction; >= 0")
+      .def_readwrite("arc_segments", &VoParams::arc_segments,
+                     "A sample's arc is checked as this many chords in sequence (1 = the classic "
+                     "VO of one chord over the horizon); >= 1, <= 16")
+      .def_readwrite("arc_inflation", &VoParams::arc_inflation,
+                     "Inflate each piece's cone by the largest distance between its sub-arc and "
+                     "the chord point, so an admissible rollout keeps the margin")
+      .def_readwrite("neighbour_range_m", &VoParams::neighbour_range_m,
+                     "Obstacles farther than this are ignored (m); > 0")
+      .def("validate", &VoParams::validate, py::arg("prefix") = "vo",
+           "Raises ConfigError naming `prefix.field` when a value is out of range.")
+      .def("grid_samples", &VoParams::grid_samples, "linear_samples * angular_samples.");
+  add_struct_protocols(vo, {"horizon_s", "static_horizon_s", "safety_margin_m", "linear_samples",
+                            "angular_samples", "weight_command", "weight_heading",
+                            "arc_segments", "arc_inflation", "neighbour_range_m"});
+
+  const MovingDisc disc0{};
+  py::class_<MovingDisc> disc(m, "MovingDisc",
+                              "A disc moving at constant velocity over the horizon: another robot "
+                              "or a human.");
+  disc.def(py::init([](const Vec2& position, const Vec2& velocity, double radius_m) {
+             MovingDisc d;
+             d.position = position;
+             d.velocity = velocity;
+             d.radius_m = radius_m;
+             return d;
+           }),
+           py::arg("position") = disc0.position, py::arg("velocity") = disc0.velocity,
+           py::arg("radius_m") = disc0.radius_m)
+      .def_readwrite("position", &MovingDisc::position, "m")
+      .def_readwrite("velocity", &MovingDisc::velocity, "m/s")
+      .def_readwrite("radius_m", &MovingDisc::radius_m, "m; > 0");
+  add_struct_protocols(disc, {"position", "velocity", "radius_m"});
+
+  const PlannerRobot robot0{};
+  py::class_<PlannerRobot> robot(m, "PlannerRobot", "What the planner knows of the robot it plans for.");
+  robot
+      .def(py::init([](const Pose2& pose, const Twist& current, double radius_m) {
+             PlannerRobot r;
+             r.pose = pose;
+             r.current = current;
+             r.radius_m = radius_m;
+             return r;
+           }),
+           py::arg_v("pose", robot0.pose, "Pose2()"), py::arg_v("current", robot0.current, "Twist()"),
+           py::arg("radius_m") = robot0.radius_m)
+      .def_readwrite("pose", &PlannerRobot::pose)
+      .def_readwrite("current", &PlannerRobot::current,
+                     "The command being executed (for the dynamic window)")
+      .def_readwrite("radius_m", &PlannerRobot::radius_m, "Footprint radius (m)");
+  add_struct_protocols(robot, {"pose", "current", "radius_m"});
+
+  py::enum_<PlanStatus>(m, "PlanStatus", "What the planner did with the preferred command.")
+      .value("free", PlanStatus::free, "The preferred command is admissible and returned unchanged")
+      .value("avoiding", PlanStatus::avoiding,
+             "The preferred command is in a cone; the best admissible sample is returned")
+      .value("no_admissible", PlanStatus::no_admissible,
+             "Every sample is in a cone: the one with the longest time to collision")
+      .value("invalid_input", PlanStatus::invalid_input,
+             "Non-finite or negative input: the command is a stop");
+
+  const PlanResult result0{};
+  py::class_<PlanResult> result(m, "PlanResult", "The output of VoPlanner.plan.");
+  result
+      .def(py::init([](const Twist& command, PlanStatus status, int samples_evaluated,
+                       int obstacles_considered, double time_to_collision_s) {
+             PlanResult r;
+             r.command = command;
+             r.status = status;
+             r.samples_evaluated = samples_evaluated;
+             r.obstacles_considered = obstacles_considered;
+             r.time_to_collision_s = time_to_collision_s;
+             return r;
+           }),
+           py::arg_v("command", result0.command, "Twist()"), py::arg("status") = result0.status,
+           py::arg("samples_evaluated") = result0.samples_evaluated,
+           py::arg("obstacles_considered") = result0.obstacles_considered,
+           py::arg("time_to_collision_s") = result0.time_to_collision_s)
+      .def_readwrite("command", &PlanResult::command, "The safe (v, w)")
+      .def_readwrite("status", &PlanResult::status)
+      .def_readwrite("samples_evaluated", &PlanResult::samples_evaluated,
+                     "Samples whose cones were tested")
+      .def_readwrite("obstacles_considered", &PlanResult::obstacles_considered,
+                     "Moving discs and static obstacles within range")
+      .def_readwrite("time_to_collision_s", &PlanResult::time_to_collision_s,
+                     "With no_admissible: the chosen sample's time to first contact (s), capped "
+                     "at the horizon");
+  add_struct_protocols(result, {"command", "status", "samples_evaluated", "obstacles_considered",
+                                "time_to_collision_s"});
+
+  m.def("in_truncated_cone", &in_truncated_cone, py::arg("rel_position"), py::arg("rel_velocity"),
+        py::arg("radius_m"), py::arg("horizon_s"),
+        "eq (12): true when p(t) = rel_position - rel_velocity * t, t in [0, horizon_s], comes "
+        "within radius_m (m) of the origin. When already overlapping, true when closing in.");
+
+  py::class_<VoCone> cone(m, "VoCone",
+                          "The shape of a truncated velocity obstacle in velocity space (m/s), "
+                          "for drawing: apex at the obstacle's velocity, legs tangent to the cap "
+                          "(radius r / tau, centred at v_B + p / tau).");
+  cone.def(py::init<>())
+      .def_readwrite("apex", &VoCone::apex)
+      .def_readwrite("left", &VoCone::left, "Unit direction of the left leg")
+      .def_readwrite("right", &VoCone::right, "Unit direction of the right leg")
+      .def_readwrite("cap_center", &VoCone::cap_center)
+      .def_readwrite("cap_radius", &VoCone::cap_radius)
+      .def_readwrite("overlapping", &VoCone::overlapping,
+                     "The discs overlap already: the legs are meaningless");
+  add_struct_protocols(cone, {"apex", "left", "right", "cap_center", "cap_radius", "overlapping"});
+  m.def("truncated_cone", &truncated_cone, py::arg("rel_position"), py::arg("obstacle_velocity"),
+        py::arg("radius_m"), py::arg("horizon_s"),
+        "The truncated VO of a disc at rel_position (m) moving at obstacle_velocity (m/s), "
+        "combined radius radius_m (m), horizon horizon_s (s), for drawing.");
+
+  py::class_<VoPlanner>(m, "VoPlanner",
+                        "Samples (v, w), rejects those in a truncated velocity obstacle (eq 12) "
+                        "of any moving disc or static obstacle, and returns the admissible sample "
+                        "of least penalty.")
+      .def(py::init<VoParams, DiffDriveParams>(),
+           py::arg_v("params", VoParams{}, "VoParams()"),
+           py::arg_v("drive", DiffDriveParams{}, "DiffDriveParams()"),
+           "Raises ConfigError when a parameter is out of range.")
+      .def("plan", &VoPlanner::plan, py::arg("robot"), py::arg("preferred"), py::arg("target"),
+           py::arg_v("moving", std::vector<MovingDisc>{}, "[]"),
+           py::arg_v("statics", std::vector<StaticObstacle>{}, "[]"), py::arg("dt_s") = 0.1,
+           "The safe command for `robot` given its preferred command, the point it heads for "
+           "(`target`, m), moving discs and static obstacles; dt_s (s) is the control period "
+           "(for the dynamic window).")
+      .def_property_readonly("params", [](const VoPlanner& p) { return p.params(); })
+      .def_property_readonly("drive", [](const VoPlanner& p) { return p.drive(); })
+      .def("__repr__", [](const py::object& self) {
+        return "VoPlanner(params=" + std::string(py::repr(self.attr("params"))) +
+               ", drive=" + std::string(py::repr(self.attr("drive"))) + ")";
+      });
+}
+
+}  // namespace vofleet_py

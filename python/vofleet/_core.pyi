@@ -1,0 +1,1076 @@
+"""vofleet core: leader-follower formation control of differential-drive robots with a
+sampling Velocity Obstacle planner in (v, w). SI units throughout (m, s, rad).
+
+Points and vectors are accepted as any array-like of 2 floats (tuple, list, numpy array)
+and returned as float64 numpy arrays of shape (2,). Lists of points are (N, 2) arrays.
+Struct fields that are plain structs (e.g. ``RobotConfig.drive``) are live references into
+their parent; list and array fields (``WorldConfig.robots``, ``RobotConfig.path``) are
+copies: assign the whole value to change one.
+"""
+
+from collections.abc import Sequence
+from typing import Any, ClassVar, SupportsFloat, SupportsIndex, SupportsInt
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__version__: str
+
+_Float = SupportsFloat | SupportsIndex
+_Int = SupportsInt | SupportsIndex
+_FloatArray = NDArray[np.float64]
+_IntArray = NDArray[np.int32]
+
+class ConfigError(ValueError):
+    """A configuration value is out of range; the message names the field and the value."""
+
+    field: str
+
+class _Enum:
+    __members__: ClassVar[dict[str, Any]]
+    def __init__(self, value: _Int) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+    def __ne__(self, other: object) -> bool: ...
+    def __hash__(self) -> int: ...
+    def __int__(self) -> int: ...
+    def __index__(self) -> int: ...
+    def __getstate__(self, /) -> int: ...
+    def __setstate__(self, state: _Int, /) -> None: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
+
+# ---- kinematics (types.hpp, diff_drive.hpp) ----------------------------------------------
+
+class Pose2:
+    """Pose in the world frame: x, y (m), theta (rad, counter-clockwise from +x)."""
+
+    x: float
+    y: float
+    theta: float
+    def __init__(self, x: _Float = 0.0, y: _Float = 0.0, theta: _Float = 0.0) -> None: ...
+    def position(self) -> _FloatArray:
+        """(x, y) in m."""
+    def heading(self) -> _FloatArray:
+        """Unit vector (cos theta, sin theta)."""
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class Twist:
+    """A unicycle command: v (m/s, forwards) and w (rad/s, counter-clockwise)."""
+
+    v: float
+    w: float
+    def __init__(self, v: _Float = 0.0, w: _Float = 0.0) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class WheelSpeeds:
+    """Angular speeds of the two wheels (rad/s), positive driving forwards."""
+
+    left: float
+    right: float
+    def __init__(self, left: _Float = 0.0, right: _Float = 0.0) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class DiffDriveParams:
+    """Geometry and limits of a differential-drive robot (defaults: the paper's Table I)."""
+
+    wheel_radius_m: float
+    """R in eq (1), (2) (m); > 0."""
+    track_width_m: float
+    """L in eq (1), (2) (m); > 0."""
+    v_max_mps: float
+    """Largest forward speed (m/s); > 0."""
+    v_min_mps: float
+    """Most negative speed (m/s); <= 0, 0 = never reverse."""
+    w_max_radps: float
+    """Largest |w| (rad/s); > 0."""
+    wheel_speed_max_radps: float
+    """Largest |wheel speed| (rad/s); inf = no limit."""
+    accel_max_mps2: float
+    """Largest |dv/dt| (m/s^2); inf = none."""
+    angular_accel_max_radps2: float
+    """Largest |dw/dt| (rad/s^2); inf = none."""
+    def __init__(
+        self,
+        wheel_radius_m: _Float = 0.1,
+        track_width_m: _Float = 0.5,
+        v_max_mps: _Float = 0.5,
+        v_min_mps: _Float = 0.0,
+        w_max_radps: _Float = 1.0,
+        wheel_speed_max_radps: _Float = ...,
+        accel_max_mps2: _Float = ...,
+        angular_accel_max_radps2: _Float = ...,
+    ) -> None:
+        """The three last default to inf (no limit)."""
+    def validate(self, prefix: str = "drive") -> None:
+        """Raises ConfigError naming ``prefix.field`` when a value is out of range."""
+    def has_acceleration_limits(self) -> bool: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class VelocityWindow:
+    """Commands reachable within one step: v in [v_lo, v_hi] (m/s), w in [w_lo, w_hi] (rad/s)."""
+
+    v_lo: float
+    v_hi: float
+    w_lo: float
+    w_hi: float
+    def __init__(
+        self, v_lo: _Float = 0.0, v_hi: _Float = 0.0, w_lo: _Float = 0.0, w_hi: _Float = 0.0
+    ) -> None: ...
+    def contains(self, twist: Twist, eps: _Float = 1e-09) -> bool: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+def wrap_angle(angle_rad: _Float) -> float:
+    """Wraps an angle to (-pi, pi]."""
+
+def velocity_vector(pose: Pose2, twist: Twist) -> _FloatArray:
+    """The velocity vector (m/s) of a unicycle at ``pose`` driving with ``twist``."""
+
+def forward_kinematics(wheels: WheelSpeeds, params: DiffDriveParams) -> Twist:
+    """eq (1): v = R/2 (wR + wL), w = R/L (wR - wL)."""
+
+def inverse_kinematics(twist: Twist, params: DiffDriveParams) -> WheelSpeeds:
+    """eq (2), corrected: wL = (v - w L/2) / R, wR = (v + w L/2) / R."""
+
+def clamp_to_limits(command: Twist, params: DiffDriveParams) -> Twist:
+    """Scales (v, w) by one factor into the speed and wheel limits (curvature kept)."""
+
+def dynamic_window(current: Twist, dt_s: _Float, params: DiffDriveParams) -> VelocityWindow:
+    """Commands reachable from ``current`` within dt_s (s) under the acceleration limits."""
+
+def apply_limits(
+    command: Twist, current: Twist, dt_s: _Float, params: DiffDriveParams
+) -> Twist:
+    """clamp_to_limits, then the acceleration window around ``current``."""
+
+def integrate(pose: Pose2, twist: Twist, dt_s: _Float) -> Pose2:
+    """Exact unicycle integration over dt_s (s): a circular arc of radius v / w."""
+
+def arc_displacement(twist: Twist, t_s: _Float) -> _FloatArray:
+    """Displacement (m) in the robot's frame after driving ``twist`` for t_s (s)."""
+
+# ---- geometry (geometry.hpp) ---------------------------------------------------------------
+
+class Circle:
+    """A disc: center (m), radius_m (m, > 0)."""
+
+    radius_m: float
+    def __init__(self, center: ArrayLike = ..., radius_m: _Float = 0.5) -> None: ...
+    @property
+    def center(self) -> _FloatArray: ...
+    @center.setter
+    def center(self, value: ArrayLike) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class StaticObstacleKind(_Enum):
+    circle: ClassVar[StaticObstacleKind]
+    box: ClassVar[StaticObstacleKind]
+    polygon: ClassVar[StaticObstacleKind]
+
+class StaticObstacle:
+    """A static obstacle: a circle, an oriented box or a convex polygon."""
+
+    name: str
+    circle_radius_m: float
+    """Radius of a circle (m); > 0."""
+    box_length_m: float
+    """Size of a box along box_yaw_rad (m); > 0."""
+    box_width_m: float
+    """Size of a box across (m); > 0."""
+    box_yaw_rad: float
+    """Heading of a box's length (rad)."""
+    def __init__(
+        self,
+        kind: StaticObstacleKind = ...,
+        name: str = "",
+        circle_center: ArrayLike = ...,
+        circle_radius_m: _Float = 0.5,
+        box_center: ArrayLike = ...,
+        box_length_m: _Float = 0.0,
+        box_width_m: _Float = 0.0,
+        box_yaw_rad: _Float = 0.0,
+        vertices: ArrayLike = (),
+    ) -> None:
+        """All fields as keywords (kind defaults to circle); prefer the factories."""
+    @staticmethod
+    def circle(center: ArrayLike, radius_m: _Float, name: str = "") -> StaticObstacle:
+        """A circle of radius_m (m) at center (m)."""
+    @staticmethod
+    def box(
+        center: ArrayLike,
+        length_m: _Float,
+        width_m: _Float,
+        yaw_rad: _Float = 0.0,
+        name: str = "",
+    ) -> StaticObstacle:
+        """A rectangle of length_m along yaw_rad and width_m across (m)."""
+    @staticmethod
+    def polygon(vertices: ArrayLike, name: str = "") -> StaticObstacle:
+        """A convex polygon from (N, 2) vertices (m); raises ConfigError if not convex."""
+    @staticmethod
+    def make_circle(center: ArrayLike, radius_m: _Float, name: str = "") -> StaticObstacle: ...
+    @staticmethod
+    def make_box(
+        center: ArrayLike,
+        length_m: _Float,
+        width_m: _Float,
+        yaw_rad: _Float = 0.0,
+        name: str = "",
+    ) -> StaticObstacle: ...
+    @staticmethod
+    def make_polygon(vertices: ArrayLike, name: str = "") -> StaticObstacle: ...
+    @property
+    def kind(self) -> StaticObstacleKind: ...
+    @kind.setter
+    def kind(self, value: StaticObstacleKind) -> None: ...
+    @property
+    def circle_center(self) -> _FloatArray:
+        """Centre of a circle (m)."""
+    @circle_center.setter
+    def circle_center(self, value: ArrayLike) -> None: ...
+    @property
+    def box_center(self) -> _FloatArray:
+        """Centre of a box (m)."""
+    @box_center.setter
+    def box_center(self, value: ArrayLike) -> None: ...
+    @property
+    def vertices(self) -> _FloatArray:
+        """(N, 2) vertices (m): the polygon, or a box's corners (read-only copy)."""
+    @vertices.setter
+    def vertices(self, value: ArrayLike) -> None: ...
+    def validate(self, prefix: str = "obstacle") -> None:
+        """Raises ConfigError naming ``prefix.field`` when a value is out of range."""
+    def __getstate__(self, /) -> tuple[Any, ...]: ...
+    def __setstate__(self, state: tuple[Any, ...], /) -> None: ...
+
+def make_convex_polygon(vertices: ArrayLike, field: str = "polygon") -> _FloatArray:
+    """Checks a simple strictly convex polygon; returns its (N, 2) vertices counter-clockwise."""
+
+def box_polygon(
+    center: ArrayLike, length_m: _Float, width_m: _Float, yaw_rad: _Float = 0.0
+) -> _FloatArray:
+    """The (4, 2) corners, counter-clockwise, of a rectangle (m)."""
+
+def point_segment_distance(p: ArrayLike, a: ArrayLike, b: ArrayLike) -> float:
+    """Distance (m) from point p to the segment [a, b]."""
+
+def segment_segment_distance(
+    a0: ArrayLike, a1: ArrayLike, b0: ArrayLike, b1: ArrayLike
+) -> float:
+    """Distance (m) between segments [a0, a1] and [b0, b1] (0 when they cross)."""
+
+def polygon_contains(polygon: ArrayLike, p: ArrayLike) -> bool:
+    """True when p is inside or on the convex polygon ((N, 2) vertices, checked)."""
+
+def point_polygon_distance(polygon: ArrayLike, p: ArrayLike) -> float:
+    """Distance (m) from p to the convex polygon (0 inside)."""
+
+def segment_polygon_distance(polygon: ArrayLike, a: ArrayLike, b: ArrayLike) -> float:
+    """Distance (m) from the segment [a, b] to the convex polygon (0 when touching)."""
+
+def point_obstacle_distance(obstacle: StaticObstacle, p: ArrayLike) -> float:
+    """Distance (m) from p to the obstacle (0 inside)."""
+
+# ---- control (pure_pursuit.hpp, formation.hpp, detour.hpp) --------------------------------
+
+class PurePursuitParams:
+    """Pure Pursuit (eq 3, 4)."""
+
+    lookahead_m: float
+    """Ld in eq (4) (m); > 0."""
+    time_constant_s: float
+    """t in eq (4): v = min(d / t, v_max) (s); > 0."""
+    goal_tolerance_m: float
+    """The goal counts as reached within this distance (m); > 0."""
+    def __init__(
+        self,
+        lookahead_m: _Float = 1.0,
+        time_constant_s: _Float = 1.0,
+        goal_tolerance_m: _Float = 0.1,
+    ) -> None: ...
+    def validate(self, prefix: str = "pursuit") -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class PursuitCommand:
+    """The output of one Pure Pursuit update."""
+
+    command: Twist
+    distance_to_goal_m: float
+    reached: bool
+    def __init__(
+        self,
+        command: Twist = ...,
+        target: ArrayLike = ...,
+        distance_to_goal_m: _Float = 0.0,
+        reached: bool = False,
+    ) -> None: ...
+    @property
+    def target(self) -> _FloatArray:
+        """The look-ahead point (m)."""
+    @target.setter
+    def target(self, value: ArrayLike) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class PurePursuit:
+    """Follows a polyline of waypoints (m)."""
+
+    def __init__(self, path: ArrayLike, params: PurePursuitParams = ...) -> None: ...
+    def update(self, pose: Pose2, drive: DiffDriveParams) -> PursuitCommand:
+        """eq (3), (4): the preferred command towards the look-ahead point."""
+    @property
+    def path(self) -> _FloatArray:
+        """(N, 2) waypoints (m), a read-only copy."""
+    @property
+    def params(self) -> PurePursuitParams: ...
+    @property
+    def reached(self) -> bool: ...
+    @property
+    def segment(self) -> int: ...
+    def reset(self) -> None: ...
+
+def steer_towards(
+    pose: Pose2,
+    target: ArrayLike,
+    time_constant_s: _Float,
+    drive: DiffDriveParams,
+    speed_distance_m: _Float = -1.0,
+) -> Twist:
+    """The Pure Pursuit law towards a point; speed_distance_m >= 0 (m) replaces d in v."""
+
+class SlotOffset:
+    """A slot's offset in the leader's frame (m): forward_m ahead, left_m to its left."""
+
+    forward_m: float
+    left_m: float
+    def __init__(self, forward_m: _Float = 0.0, left_m: _Float = 0.0) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class FormationSide(_Enum):
+    left: ClassVar[FormationSide]
+    right: ClassVar[FormationSide]
+
+def v_slot(distance_m: _Float, angle_rad: _Float, side: FormationSide) -> SlotOffset:
+    """eq (5), (6): the slot distance_m (m) behind the leader, angle_rad (rad) off its heading."""
+
+def v_formation(followers: _Int, distance_m: _Float, angle_rad: _Float) -> list[SlotOffset]:
+    """A V of slots: pairs alternate right, left; the k-th pair at k * distance_m."""
+
+def slot_position(leader: Pose2, offset: SlotOffset) -> _FloatArray:
+    """The slot's world position (m)."""
+
+class SlotTrackerParams:
+    """The follower's slot tracker."""
+
+    time_constant_s: float
+    """t in v = min(l / t, v_max) (s); > 0."""
+    arrival_tolerance_m: float
+    """Within this distance of the slot the follower stops (m); >= 0."""
+    def __init__(
+        self, time_constant_s: _Float = 1.0, arrival_tolerance_m: _Float = 0.05
+    ) -> None: ...
+    def validate(self, prefix: str = "tracker") -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class SlotCommand:
+    """The output of one slot-tracker update."""
+
+    command: Twist
+    distance_m: float
+    """eq (9): distance to the slot = formation error (m)."""
+    heading_error_rad: float
+    """eq (11), corrected (rad)."""
+    def __init__(
+        self,
+        command: Twist = ...,
+        distance_m: _Float = 0.0,
+        heading_error_rad: _Float = 0.0,
+    ) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+def track_slot(
+    follower: Pose2, slot: ArrayLike, params: SlotTrackerParams, drive: DiffDriveParams
+) -> SlotCommand:
+    """eq (7)-(11): a follower's preferred command towards the slot position (m)."""
+
+class DetourParams:
+    """Steering round a static obstacle that blocks the line to the target."""
+
+    enabled: bool
+    extra_clearance_m: float
+    """Extra clearance (m) beyond radius + safety margin; >= 0."""
+    min_distance_m: float
+    """The detour point is never closer than this (m); > 0."""
+    def __init__(
+        self,
+        enabled: bool = True,
+        extra_clearance_m: _Float = 0.2,
+        min_distance_m: _Float = 0.5,
+    ) -> None: ...
+    def validate(self, prefix: str = "detour") -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class DetourState:
+    """Which side a robot passes the obstacle it goes round (kept between calls)."""
+
+    obstacle: int
+    """Index into the statics, -1 when not detouring."""
+    side: int
+    """+1 goes left of the obstacle, -1 right."""
+    def __init__(self, obstacle: _Int = -1, side: _Int = 0) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+def detour_target(
+    position: ArrayLike,
+    target: ArrayLike,
+    statics: Sequence[StaticObstacle],
+    clearance_m: _Float,
+    params: DetourParams,
+    state: DetourState,
+) -> _FloatArray:
+    """``target``, or a tangent point round the blocking obstacle; updates ``state``."""
+
+# ---- planner (vo_planner.hpp) --------------------------------------------------------------
+
+class VoParams:
+    """Every knob of the VO planner."""
+
+    horizon_s: float
+    """tau: cones of moving discs are truncated here (s); > 0."""
+    static_horizon_s: float
+    """Truncation time for static obstacles (s); > 0."""
+    safety_margin_m: float
+    """Added to the sum of radii (m); >= 0."""
+    linear_samples: int
+    """>= 2."""
+    angular_samples: int
+    """>= 2."""
+    weight_command: float
+    """>= 0."""
+    weight_heading: float
+    """>= 0."""
+    arc_segments: int
+    """Chords per sample's arc; >= 1, <= 16."""
+    arc_inflation: bool
+    neighbour_range_m: float
+    """Obstacles farther than this are ignored (m); > 0."""
+    def __init__(
+        self,
+        horizon_s: _Float = 3.0,
+        static_horizon_s: _Float = 2.0,
+        safety_margin_m: _Float = 0.1,
+        linear_samples: _Int = 11,
+        angular_samples: _Int = 21,
+        weight_command: _Float = 1.0,
+        weight_heading: _Float = 0.5,
+        arc_segments: _Int = 3,
+        arc_inflation: bool = True,
+        neighbour_range_m: _Float = 10.0,
+    ) -> None: ...
+    def validate(self, prefix: str = "vo") -> None: ...
+    def grid_samples(self) -> int: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class MovingDisc:
+    """A disc moving at constant velocity: position (m), velocity (m/s), radius_m (m)."""
+
+    radius_m: float
+    def __init__(
+        self, position: ArrayLike = ..., velocity: ArrayLike = ..., radius_m: _Float = 0.3
+    ) -> None: ...
+    @property
+    def position(self) -> _FloatArray: ...
+    @position.setter
+    def position(self, value: ArrayLike) -> None: ...
+    @property
+    def velocity(self) -> _FloatArray: ...
+    @velocity.setter
+    def velocity(self, value: ArrayLike) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class PlannerRobot:
+    """What the planner knows of the robot it plans for."""
+
+    pose: Pose2
+    current: Twist
+    """The command being executed (for the dynamic window)."""
+    radius_m: float
+    def __init__(
+        self, pose: Pose2 = ..., current: Twist = ..., radius_m: _Float = 0.3
+    ) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class PlanStatus(_Enum):
+    free: ClassVar[PlanStatus]
+    avoiding: ClassVar[PlanStatus]
+    no_admissible: ClassVar[PlanStatus]
+    invalid_input: ClassVar[PlanStatus]
+
+class PlanResult:
+    """The output of VoPlanner.plan."""
+
+    command: Twist
+    status: PlanStatus
+    samples_evaluated: int
+    obstacles_considered: int
+    time_to_collision_s: float
+    def __init__(
+        self,
+        command: Twist = ...,
+        status: PlanStatus = ...,
+        samples_evaluated: _Int = 0,
+        obstacles_considered: _Int = 0,
+        time_to_collision_s: _Float = 0.0,
+    ) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+def in_truncated_cone(
+    rel_position: ArrayLike, rel_velocity: ArrayLike, radius_m: _Float, horizon_s: _Float
+) -> bool:
+    """eq (12): the relative motion comes within radius_m (m) within horizon_s (s)."""
+
+class VoCone:
+    """A truncated velocity obstacle in velocity space (m/s), for drawing."""
+
+    apex: NDArray[np.float64]
+    left: NDArray[np.float64]
+    right: NDArray[np.float64]
+    cap_center: NDArray[np.float64]
+    cap_radius: float
+    overlapping: bool
+    def __init__(self) -> None: ...
+
+def truncated_cone(
+    rel_position: ArrayLike, obstacle_velocity: ArrayLike, radius_m: _Float, horizon_s: _Float
+) -> VoCone:
+    """The truncated VO of a disc (apex at its velocity, cap of radius r / tau at v_B + p / tau)."""
+
+class VoPlanner:
+    """Sampling Velocity Obstacle planner in (v, w)."""
+
+    def __init__(self, params: VoParams = ..., drive: DiffDriveParams = ...) -> None: ...
+    def plan(
+        self,
+        robot: PlannerRobot,
+        preferred: Twist,
+        target: ArrayLike,
+        moving: Sequence[MovingDisc] = [],
+        statics: Sequence[StaticObstacle] = [],
+        dt_s: _Float = 0.1,
+    ) -> PlanResult:
+        """The safe command; ``target`` (m) is where the preferred command heads."""
+    @property
+    def params(self) -> VoParams: ...
+    @property
+    def drive(self) -> DiffDriveParams: ...
+
+# ---- simulation (human.hpp, collision_world.hpp, simulation.hpp) ----------------------------
+
+class HumanConfig:
+    """A walking human, a disc: constant velocity, or waypoints at speed_mps."""
+
+    name: str
+    radius_m: float
+    """m; > 0."""
+    speed_mps: float
+    """m/s; >= 0, used with waypoints."""
+    loop: bool
+    def __init__(
+        self,
+        name: str = "",
+        radius_m: _Float = 0.3,
+        start: ArrayLike = ...,
+        velocity: ArrayLike = ...,
+        waypoints: ArrayLike = (),
+        speed_mps: _Float = 0.0,
+        loop: bool = False,
+    ) -> None: ...
+    @property
+    def start(self) -> _FloatArray:
+        """m."""
+    @start.setter
+    def start(self, value: ArrayLike) -> None: ...
+    @property
+    def velocity(self) -> _FloatArray:
+        """m/s, used when waypoints is empty."""
+    @velocity.setter
+    def velocity(self, value: ArrayLike) -> None: ...
+    @property
+    def waypoints(self) -> _FloatArray:
+        """(N, 2) waypoints (m), a read-only copy."""
+    @waypoints.setter
+    def waypoints(self, value: ArrayLike) -> None: ...
+    def validate(self, prefix: str = "human") -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class Human:
+    """The state of a human as it walks."""
+
+    def __init__(self, config: HumanConfig) -> None: ...
+    def step(self, dt_s: _Float) -> None: ...
+    @property
+    def position(self) -> _FloatArray: ...
+    @property
+    def velocity(self) -> _FloatArray: ...
+    @property
+    def config(self) -> HumanConfig: ...
+    @property
+    def radius_m(self) -> float: ...
+
+class ContactClass(_Enum):
+    robot_robot: ClassVar[ContactClass]
+    robot_human: ClassVar[ContactClass]
+    robot_static: ClassVar[ContactClass]
+
+class CollisionCounts:
+    """Contact episodes by class."""
+
+    robot_robot: int
+    robot_human: int
+    robot_static: int
+    def __init__(
+        self, robot_robot: _Int = 0, robot_human: _Int = 0, robot_static: _Int = 0
+    ) -> None: ...
+    def total(self) -> int: ...
+    def to_dict(self) -> dict[str, int]: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class Contact:
+    """A pair in contact; ``other`` indexes robots, humans or statics by ``kind``."""
+
+    kind: ContactClass
+    robot: int
+    other: int
+    penetration_m: float
+    def __init__(
+        self,
+        kind: ContactClass = ...,
+        robot: _Int = 0,
+        other: _Int = 0,
+        penetration_m: _Float = 0.0,
+    ) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class CollisionStep:
+    """Result of one CollisionWorld.update."""
+
+    contacts: list[Contact]
+    new_episodes: int
+    def __init__(
+        self,
+        contacts: Sequence[Contact] = [],
+        new_episodes: _Int = 0,
+        robot_clearance_m: ArrayLike = (),
+    ) -> None: ...
+    @property
+    def robot_clearance_m(self) -> _FloatArray:
+        """Per robot: least clearance (m), negative when overlapping, inf out of range."""
+    @robot_clearance_m.setter
+    def robot_clearance_m(self, value: ArrayLike) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class CollisionWorld:
+    """Ground-truth contacts and clearances on FCL."""
+
+    def __init__(
+        self,
+        robot_radii_m: Sequence[_Float],
+        human_radii_m: Sequence[_Float],
+        statics: Sequence[StaticObstacle] = [],
+        clearance_range_m: _Float = 5.0,
+    ) -> None: ...
+    def update(self, robot_positions: ArrayLike, human_positions: ArrayLike) -> CollisionStep:
+        """Moves the discs to (N, 2) positions (m) and checks (not on Simulation.collisions)."""
+    @property
+    def last_step(self) -> CollisionStep: ...
+    @property
+    def episodes(self) -> CollisionCounts: ...
+    @property
+    def robot_episodes(self) -> list[CollisionCounts]: ...
+    @property
+    def steps_in_contact(self) -> int: ...
+    @property
+    def robot_steps_in_contact(self) -> list[int]: ...
+    @property
+    def min_clearance_m(self) -> float: ...
+    @property
+    def robot_count(self) -> int: ...
+    @property
+    def human_count(self) -> int: ...
+
+class RobotConfig:
+    """A robot that follows its own path or holds a slot of a named leader."""
+
+    name: str
+    radius_m: float
+    """Footprint radius (m); > 0."""
+    start: Pose2
+    drive: DiffDriveParams
+    leader: str
+    """Name of the leader: non-empty for a follower."""
+    slot: SlotOffset
+    pursuit: PurePursuitParams
+    tracker: SlotTrackerParams
+    vo: VoParams
+    detour: DetourParams
+    avoidance: bool
+    """False: the preferred command goes to the wheels unfiltered."""
+    def __init__(
+        self,
+        name: str = "",
+        radius_m: _Float = 0.3,
+        start: Pose2 = ...,
+        drive: DiffDriveParams = ...,
+        path: ArrayLike = (),
+        leader: str = "",
+        slot: SlotOffset = ...,
+        pursuit: PurePursuitParams = ...,
+        tracker: SlotTrackerParams = ...,
+        vo: VoParams = ...,
+        detour: DetourParams = ...,
+        avoidance: bool = True,
+    ) -> None: ...
+    @property
+    def path(self) -> _FloatArray:
+        """(N, 2) waypoints (m), a read-only copy; assign to change."""
+    @path.setter
+    def path(self, value: ArrayLike) -> None: ...
+    def is_follower(self) -> bool: ...
+    def validate(self, prefix: str = "robot") -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class RobotRole(_Enum):
+    leader: ClassVar[RobotRole]
+    follower: ClassVar[RobotRole]
+    independent: ClassVar[RobotRole]
+
+class WorldConfig:
+    """A world of robots, humans and static obstacles; its lists are copies."""
+
+    dt_s: float
+    """Control and integration period (s); > 0."""
+    time_limit_s: float
+    """The run stops here at the latest (s); > 0."""
+    linger_s: float
+    """Run on this long after every path follower arrived (s); >= 0."""
+    max_neighbours: int
+    """Moving discs given to each planner, nearest first; >= 1."""
+    check_collisions: bool
+    record: bool
+    clearance_range_m: float
+    """Clearance is measured up to this distance (m); > 0."""
+    robots: list[RobotConfig]
+    humans: list[HumanConfig]
+    statics: list[StaticObstacle]
+    def __init__(
+        self,
+        dt_s: _Float = 0.1,
+        time_limit_s: _Float = 120.0,
+        linger_s: _Float = 0.0,
+        max_neighbours: _Int = 10,
+        check_collisions: bool = True,
+        record: bool = True,
+        clearance_range_m: _Float = 5.0,
+        robots: Sequence[RobotConfig] = [],
+        humans: Sequence[HumanConfig] = [],
+        statics: Sequence[StaticObstacle] = [],
+    ) -> None: ...
+    def validate(self) -> None:
+        """Raises ConfigError naming the field, e.g. ``robots[1].leader``."""
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class RobotState:
+    """The state of one robot during a run."""
+
+    pose: Pose2
+    command: Twist
+    """Executed during the last step."""
+    preferred: Twist
+    status: PlanStatus
+    samples_evaluated: int
+    formation_error_m: float
+    """Distance to the slot (m) for followers, else NaN."""
+    reached: bool
+    time_to_target_s: float | None
+    """First time the goal was reached (s), -1 before."""
+    def __init__(
+        self,
+        pose: Pose2 = ...,
+        command: Twist = ...,
+        preferred: Twist = ...,
+        target: ArrayLike = ...,
+        steer_target: ArrayLike = ...,
+        status: PlanStatus = ...,
+        samples_evaluated: _Int = 0,
+        formation_error_m: _Float = 0.0,
+        reached: bool = False,
+        time_to_target_s: _Float | None = None,
+    ) -> None: ...
+    @property
+    def target(self) -> _FloatArray:
+        """Look-ahead point or slot (m)."""
+    @target.setter
+    def target(self, value: ArrayLike) -> None: ...
+    @property
+    def steer_target(self) -> _FloatArray:
+        """The target, or the detour point round a static obstacle (m)."""
+    @steer_target.setter
+    def steer_target(self, value: ArrayLike) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class RobotSeries:
+    """Time series of one robot, one entry per recorded instant (copies)."""
+
+    def __init__(
+        self,
+        x: ArrayLike = (),
+        y: ArrayLike = (),
+        theta: ArrayLike = (),
+        v: ArrayLike = (),
+        w: ArrayLike = (),
+        v_preferred: ArrayLike = (),
+        w_preferred: ArrayLike = (),
+        target_x: ArrayLike = (),
+        target_y: ArrayLike = (),
+        formation_error: ArrayLike = (),
+        status: ArrayLike = (),
+        samples_evaluated: ArrayLike = (),
+    ) -> None: ...
+    @property
+    def x(self) -> _FloatArray:
+        """m."""
+    @x.setter
+    def x(self, value: ArrayLike) -> None: ...
+    @property
+    def y(self) -> _FloatArray:
+        """m."""
+    @y.setter
+    def y(self, value: ArrayLike) -> None: ...
+    @property
+    def theta(self) -> _FloatArray:
+        """rad."""
+    @theta.setter
+    def theta(self, value: ArrayLike) -> None: ...
+    @property
+    def v(self) -> _FloatArray:
+        """Executed v (m/s)."""
+    @v.setter
+    def v(self, value: ArrayLike) -> None: ...
+    @property
+    def w(self) -> _FloatArray:
+        """Executed w (rad/s)."""
+    @w.setter
+    def w(self, value: ArrayLike) -> None: ...
+    @property
+    def v_preferred(self) -> _FloatArray: ...
+    @v_preferred.setter
+    def v_preferred(self, value: ArrayLike) -> None: ...
+    @property
+    def w_preferred(self) -> _FloatArray: ...
+    @w_preferred.setter
+    def w_preferred(self, value: ArrayLike) -> None: ...
+    @property
+    def target_x(self) -> _FloatArray:
+        """m; NaN at t = 0."""
+    @target_x.setter
+    def target_x(self, value: ArrayLike) -> None: ...
+    @property
+    def target_y(self) -> _FloatArray:
+        """m; NaN at t = 0."""
+    @target_y.setter
+    def target_y(self, value: ArrayLike) -> None: ...
+    @property
+    def formation_error(self) -> _FloatArray:
+        """m, NaN for robots without a slot."""
+    @formation_error.setter
+    def formation_error(self, value: ArrayLike) -> None: ...
+    @property
+    def status(self) -> _IntArray:
+        """PlanStatus as int32."""
+    @status.setter
+    def status(self, value: ArrayLike) -> None: ...
+    @property
+    def samples_evaluated(self) -> _IntArray: ...
+    @samples_evaluated.setter
+    def samples_evaluated(self, value: ArrayLike) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class HumanSeries:
+    """Positions of one human (m), one per recorded instant."""
+
+    def __init__(self, x: ArrayLike = (), y: ArrayLike = ()) -> None: ...
+    @property
+    def x(self) -> _FloatArray: ...
+    @x.setter
+    def x(self, value: ArrayLike) -> None: ...
+    @property
+    def y(self) -> _FloatArray: ...
+    @y.setter
+    def y(self, value: ArrayLike) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class Recording:
+    """The time series of a run (copies)."""
+
+    robots: list[RobotSeries]
+    humans: list[HumanSeries]
+    def __init__(
+        self,
+        t: ArrayLike = (),
+        robots: Sequence[RobotSeries] = [],
+        humans: Sequence[HumanSeries] = [],
+    ) -> None: ...
+    @property
+    def t(self) -> _FloatArray:
+        """Time of each recorded instant (s)."""
+    @t.setter
+    def t(self, value: ArrayLike) -> None: ...
+    def __getstate__(self, /) -> tuple[Any, ...]: ...
+    def __setstate__(self, state: tuple[Any, ...], /) -> None: ...
+
+class FormationErrorStats:
+    """Formation error (m) over a run."""
+
+    mean: float
+    rms: float
+    max: float
+    final: float
+    def __init__(
+        self, mean: _Float = 0.0, rms: _Float = 0.0, max: _Float = 0.0, final: _Float = 0.0
+    ) -> None: ...
+    def to_dict(self) -> dict[str, float]: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class RobotMetrics:
+    """What one robot did over a run."""
+
+    name: str
+    role: RobotRole
+    mean_v: float
+    """m/s."""
+    mean_w: float
+    """rad/s."""
+    mean_abs_w: float
+    """rad/s."""
+    distance_m: float
+    time_to_target_s: float | None
+    formation_error: FormationErrorStats | None
+    collisions: CollisionCounts
+    steps_in_contact: int
+    min_clearance_m: float
+    """m; negative = overlap, inf = nothing in range."""
+    avoiding_s: float
+    mean_samples_evaluated: float
+    def __init__(
+        self,
+        name: str = "",
+        role: RobotRole = ...,
+        mean_v: _Float = 0.0,
+        mean_w: _Float = 0.0,
+        mean_abs_w: _Float = 0.0,
+        distance_m: _Float = 0.0,
+        time_to_target_s: _Float | None = None,
+        formation_error: FormationErrorStats | None = None,
+        collisions: CollisionCounts = ...,
+        steps_in_contact: _Int = 0,
+        min_clearance_m: _Float = 0.0,
+        avoiding_s: _Float = 0.0,
+        mean_samples_evaluated: _Float = 0.0,
+    ) -> None: ...
+    def to_dict(self) -> dict[str, Any]:
+        """Plain types for JSON; role as 'leader' / 'follower' / 'independent'."""
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class RunMetrics:
+    """What a run did, per robot and in total."""
+
+    dt_s: float
+    duration_s: float
+    steps: int
+    completed: bool
+    robots: list[RobotMetrics]
+    collisions: CollisionCounts
+    steps_in_contact: int
+    min_clearance_m: float
+    mean_samples_evaluated: float
+    def __init__(
+        self,
+        dt_s: _Float = 0.0,
+        duration_s: _Float = 0.0,
+        steps: _Int = 0,
+        completed: bool = False,
+        robots: Sequence[RobotMetrics] = [],
+        collisions: CollisionCounts = ...,
+        steps_in_contact: _Int = 0,
+        min_clearance_m: _Float = 0.0,
+        mean_samples_evaluated: _Float = 0.0,
+    ) -> None: ...
+    def to_dict(self) -> dict[str, Any]:
+        """Plain types for JSON; robots as a list of RobotMetrics.to_dict()."""
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class RunState(_Enum):
+    running: ClassVar[RunState]
+    completed: ClassVar[RunState]
+    time_limit: ClassVar[RunState]
+
+class Simulation:
+    """Steps every robot synchronously; step() and run() release the GIL."""
+
+    def __init__(self, config: WorldConfig) -> None:
+        """Copies and validates the configuration (raises ConfigError)."""
+    def step(self, steps: _Int = 1) -> RunState:
+        """Advances ``steps`` steps (fewer if the run finishes)."""
+    def run(self) -> RunMetrics:
+        """Steps until the run is finished and returns the metrics."""
+    @property
+    def state(self) -> RunState: ...
+    @property
+    def time_s(self) -> float: ...
+    @property
+    def step_count(self) -> int: ...
+    @property
+    def config(self) -> WorldConfig: ...
+    @property
+    def robots(self) -> list[RobotState]: ...
+    @property
+    def humans(self) -> list[Human]: ...
+    @property
+    def roles(self) -> list[RobotRole]: ...
+    @property
+    def recording(self) -> Recording: ...
+    @property
+    def collisions(self) -> CollisionWorld | None:
+        """A live view of the simulation's collision world; None when not checked."""
+    def metrics(self) -> RunMetrics: ...
+    def robot_index(self, name: str) -> int:
+        """Index of the robot called ``name``, or -1."""
