@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB VOFLEET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/test_*.cpp)
+add_executable(vofleet_tests ${VOFLEET_TEST_SOURCES})
+target_link_libraries(vofleet_tests PRIVATE vofleet::vofleet GTest::gtest GTest::gtest_main)
+vofleet_warnings(vofleet_tests)
+gtest_discover_tests(vofleet_tests DISCOVERY_TIMEOUT 60)
+
+# The example is configured and built against the installed package, then run.
+add_test(NAME install_and_build_example
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+    -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/install_and_build_example.cmake)
