@@ -31,10 +31,12 @@ double tangent_angle(const Vec2& q, double r, double reference, int side, double
 void DetourParams::validate(const std::string& prefix) const {
   require_non_negative(join_field(prefix, "extra_clearance_m"), extra_clearance_m);
   require_positive(join_field(prefix, "min_distance_m"), min_distance_m);
+  require_non_negative(join_field(prefix, "standing_speed_mps"), standing_speed_mps);
 }
 
 Vec2 detour_target(const Vec2& position, const Vec2& target,
-                   const std::vector<StaticObstacle>& statics, double clearance_m,
+                   const std::vector<StaticObstacle>& statics,
+                   const std::vector<DetourDisc>& discs, double clearance_m,
                    const DetourParams& params, DetourState& state) {
   if (!params.enabled || !is_finite(position) || !is_finite(target)) return target;
   const Vec2 to_target = target - position;
@@ -42,27 +44,41 @@ Vec2 detour_target(const Vec2& position, const Vec2& target,
   if (target_dist < 1e-9) return target;
   // The nearest obstacle that blocks the straight line to near the target (the last stretch,
   // as long as the detour clearance, is left to the planner: a target beside an obstacle must
-  // not make the robot circle it) and does not hold the target itself.
+  // not make the robot circle it).
   const double r = clearance_m + params.extra_clearance_m;
   if (target_dist <= r) return target;
   const Vec2 stop_short = target - to_target * (r / target_dist);
   int blocking = -1;
+  bool blocking_disc = false;
   double nearest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < statics.size(); ++i) {
     const StaticObstacle& o = statics[i];
     if (segment_obstacle_distance(o, position, stop_short) >= clearance_m) continue;
-    if (point_obstacle_distance(o, target) <= 0.0) continue;
     const double d = point_obstacle_distance(o, position);
     if (d < nearest) {
       nearest = d;
       blocking = static_cast<int>(i);
     }
   }
-  if (blocking < 0) {
-    state = DetourState{};
+  const DetourDisc* disc = nullptr;
+  for (const DetourDisc& dd : discs) {
+    // A look-ahead point inside a standing robot does not excuse it: it is in the way.
+    if (point_segment_distance(dd.center, position, stop_short) - dd.radius_m >= clearance_m) continue;
+    const double d = (position - dd.center).norm() - dd.radius_m;
+    if (d < nearest) {
+      nearest = d;
+      disc = &dd;
+    }
+  }
+  if (disc != nullptr) {
+    blocking = disc->id;
+    blocking_disc = true;
+  }
+  if (blocking < 0 && disc == nullptr) {
+    // The side chosen for the last obstacle is kept (not reset), so that an obstacle that stops
+    // blocking for a step, then blocks again, is passed on the same side.
     return target;
   }
-  const StaticObstacle& o = statics[static_cast<std::size_t>(blocking)];
   const double reference = std::atan2(to_target.y(), to_target.x());
   // The widest tangent on each side over the obstacle's vertices (or its circle).
   double left = -std::numeric_limits<double>::infinity(), right = -left;
@@ -74,16 +90,25 @@ Vec2 detour_target(const Vec2& position, const Vec2& target,
     const double a_right = tangent_angle(centre - position, radius, reference, -1, len);
     if (a_right < right) { right = a_right; right_len = len; }
   };
-  if (o.kind == StaticObstacle::Kind::circle) {
-    consider(o.circle.center, o.circle.radius_m + r);
+  if (disc != nullptr) {
+    consider(disc->center, disc->radius_m + r);
   } else {
-    for (const Vec2& v : o.polygon.vertices) consider(v, r);
+    const StaticObstacle& o = statics[static_cast<std::size_t>(blocking)];
+    if (o.kind == StaticObstacle::Kind::circle) {
+      consider(o.circle.center, o.circle.radius_m + r);
+    } else {
+      for (const Vec2& v : o.polygon.vertices) consider(v, r);
+    }
   }
   left = std::min(left, 2.0 * half_pi);
   right = std::max(right, -2.0 * half_pi);
-  int side = std::abs(left) <= std::abs(right) ? +1 : -1;
-  if (state.obstacle == blocking && state.side != 0) side = state.side;
-  state = DetourState{blocking, side};
+  // The side that deviates less; within a few degrees, keep right (pass with the obstacle on
+  // the left), so that two robots facing each other in mirror image choose consistent sides
+  // rather than sides decided by rounding.
+  constexpr double tie_rad = 0.05;
+  int side = std::abs(left) + tie_rad < std::abs(right) ? +1 : -1;
+  if (state.obstacle == blocking && state.disc == blocking_disc && state.side != 0) side = state.side;
+  state = DetourState{blocking, blocking_disc, side};
   const double angle = reference + (side > 0 ? left : right);
   const double length = std::max(side > 0 ? left_len : right_len, params.min_distance_m);
   return position + length * Vec2(std::cos(angle), std::sin(angle));

@@ -125,6 +125,7 @@ struct Simulation::Impl {
   std::vector<std::optional<PurePursuit>> pursuits;
   std::vector<VoPlanner> planners;
   std::vector<DetourState> detours;
+  std::vector<DetourDisc> standing;  // scratch: standing robots and humans near one robot
   std::vector<Human> humans;
   std::optional<CollisionWorld> world;
   Recording recording;
@@ -229,6 +230,31 @@ struct Simulation::Impl {
     }
   }
 
+  bool inside_static(const Vec2& point) const {
+    for (const StaticObstacle& o : config.statics) {
+      if (point_obstacle_distance(o, point) <= 0.0) return true;
+    }
+    return false;
+  }
+
+  /// Robots and humans near robot i that stand (almost) still, for its detour. Ids: robots by
+  /// index, humans after them.
+  void gather_standing(std::size_t i) {
+    standing.clear();
+    const Vec2 p = robots[i].pose.position();
+    const double range = config.robots[i].vo.neighbour_range_m;
+    const double slow = config.robots[i].detour.standing_speed_mps;
+    for (std::size_t j = 0; j < robots.size(); ++j) {
+      if (j == i || std::abs(robots[j].command.v) > slow) continue;
+      if ((robots[j].pose.position() - p).norm() > range) continue;
+      standing.push_back({robots[j].pose.position(), config.robots[j].radius_m, static_cast<int>(j)});
+    }
+    for (std::size_t h = 0; h < humans.size(); ++h) {
+      if (humans[h].velocity().norm() > slow || (humans[h].position() - p).norm() > range) continue;
+      standing.push_back({humans[h].position(), humans[h].radius_m(), static_cast<int>(robots.size() + h)});
+    }
+  }
+
   /// The nearest moving discs (other robots, humans) within range of robot i, at most K.
   void gather_neighbours(std::size_t i) {
     const Vec2 p = robots[i].pose.position();
@@ -291,8 +317,11 @@ struct Simulation::Impl {
         }
       }
       r.steer_target = r.target;
-      if (rc.avoidance && rc.detour.enabled && target_distance > 0.0) {
-        r.steer_target = detour_target(r.pose.position(), r.target, config.statics,
+      // A slot inside a static obstacle can not be reached round it: wait beside it instead.
+      const bool reachable = leader[i] < 0 || !inside_static(r.target);
+      if (rc.avoidance && rc.detour.enabled && target_distance > 0.0 && reachable) {
+        gather_standing(i);
+        r.steer_target = detour_target(r.pose.position(), r.target, config.statics, standing,
                                        rc.radius_m + rc.vo.safety_margin_m, rc.detour, detours[i]);
         if (r.steer_target != r.target) {
           r.preferred = steer_towards(r.pose, r.steer_target, time_constant, rc.drive, target_distance);

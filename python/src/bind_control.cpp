@@ -97,48 +97,74 @@ void init_control(py::module_& m) {
                                   "Steering round a static obstacle that blocks the straight "
                                   "line to the target.");
   detour
-      .def(py::init([](bool enabled, double extra_clearance_m, double min_distance_m) {
+      .def(py::init([](bool enabled, double extra_clearance_m, double min_distance_m,
+                       double standing_speed_mps) {
              DetourParams p;
              p.enabled = enabled;
              p.extra_clearance_m = extra_clearance_m;
              p.min_distance_m = min_distance_m;
+             p.standing_speed_mps = standing_speed_mps;
              return p;
            }),
            py::arg("enabled") = dp0.enabled, py::arg("extra_clearance_m") = dp0.extra_clearance_m,
-           py::arg("min_distance_m") = dp0.min_distance_m)
+           py::arg("min_distance_m") = dp0.min_distance_m,
+           py::arg("standing_speed_mps") = dp0.standing_speed_mps)
       .def_readwrite("enabled", &DetourParams::enabled)
       .def_readwrite("extra_clearance_m", &DetourParams::extra_clearance_m,
                      "The line is blocked when it passes closer than radius + safety margin + "
                      "this to a static obstacle (m); >= 0")
       .def_readwrite("min_distance_m", &DetourParams::min_distance_m,
                      "The detour point is never closer than this to the robot (m); > 0")
+      .def_readwrite("standing_speed_mps", &DetourParams::standing_speed_mps,
+                     "Robots and humans slower than this (m/s) are gone round like static "
+                     "obstacles; >= 0")
       .def("validate", &DetourParams::validate, py::arg("prefix") = "detour",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
-  add_struct_protocols(detour, {"enabled", "extra_clearance_m", "min_distance_m"});
+  add_struct_protocols(detour, {"enabled", "extra_clearance_m", "min_distance_m",
+                                "standing_speed_mps"});
+
+  const DetourDisc dd0{};
+  py::class_<DetourDisc> detour_disc(m, "DetourDisc",
+                                     "A standing robot or human to go round, with an id that "
+                                     "stays the same from one call to the next.");
+  detour_disc
+      .def(py::init([](const Vec2& center, double radius_m, int id) {
+             return DetourDisc{center, radius_m, id};
+           }),
+           py::arg("center") = dd0.center, py::arg("radius_m") = dd0.radius_m,
+           py::arg("id") = dd0.id)
+      .def_readwrite("center", &DetourDisc::center, "m")
+      .def_readwrite("radius_m", &DetourDisc::radius_m)
+      .def_readwrite("id", &DetourDisc::id);
+  add_struct_protocols(detour_disc, {"center", "radius_m", "id"});
 
   const DetourState ds0{};
   py::class_<DetourState> detour_state(
       m, "DetourState",
       "Which side a robot passes the obstacle it is going round, kept between calls.");
   detour_state
-      .def(py::init([](int obstacle, int side) {
+      .def(py::init([](int obstacle, bool disc, int side) {
              DetourState s;
              s.obstacle = obstacle;
+             s.disc = disc;
              s.side = side;
              return s;
            }),
-           py::arg("obstacle") = ds0.obstacle, py::arg("side") = ds0.side)
+           py::arg("obstacle") = ds0.obstacle, py::arg("disc") = ds0.disc,
+           py::arg("side") = ds0.side)
       .def_readwrite("obstacle", &DetourState::obstacle,
-                     "Index into the statics, -1 when not detouring")
+                     "The static's index or the disc's id, -1 when not detouring")
+      .def_readwrite("disc", &DetourState::disc, "`obstacle` names a disc")
       .def_readwrite("side", &DetourState::side,
                      "+1 passes with the obstacle on its right (goes left), -1 the other way");
-  add_struct_protocols(detour_state, {"obstacle", "side"});
+  add_struct_protocols(detour_state, {"obstacle", "disc", "side"});
 
   m.def("detour_target", &detour_target, py::arg("position"), py::arg("target"),
-        py::arg("statics"), py::arg("clearance_m"), py::arg("params"), py::arg("state"),
-        "`target` when the segment from `position` keeps clearance_m (m) from every static "
-        "obstacle; else a point on the tangent round the nearest blocking one. Updates `state` "
-        "in place. Never raises.");
+        py::arg("statics"), py::arg("discs"),
+        py::arg("clearance_m"), py::arg("params"), py::arg("state"),
+        "`target` when the segment from `position` to near it keeps clearance_m (m) from every "
+        "static obstacle and standing disc; else a point on the tangent round the nearest "
+        "blocking one. Updates `state` in place. Never raises.");
 
   // ---- Formation ----
   const SlotOffset slot0{};

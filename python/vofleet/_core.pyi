@@ -412,11 +412,14 @@ class DetourParams:
     """Extra clearance (m) beyond radius + safety margin; >= 0."""
     min_distance_m: float
     """The detour point is never closer than this (m); > 0."""
+    standing_speed_mps: float
+    """Robots and humans slower than this (m/s) are gone round; >= 0."""
     def __init__(
         self,
         enabled: bool = True,
         extra_clearance_m: _Float = 0.2,
         min_distance_m: _Float = 0.5,
+        standing_speed_mps: _Float = 0.05,
     ) -> None: ...
     def validate(self, prefix: str = "detour") -> None: ...
     def __getstate__(self, /) -> dict[str, Any]: ...
@@ -426,10 +429,22 @@ class DetourState:
     """Which side a robot passes the obstacle it goes round (kept between calls)."""
 
     obstacle: int
-    """Index into the statics, -1 when not detouring."""
+    """The static's index or the disc's id, -1 when not detouring."""
+    disc: bool
+    """``obstacle`` names a disc."""
     side: int
     """+1 goes left of the obstacle, -1 right."""
-    def __init__(self, obstacle: _Int = -1, side: _Int = 0) -> None: ...
+    def __init__(self, obstacle: _Int = -1, disc: bool = False, side: _Int = 0) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class DetourDisc:
+    """A standing robot or human to go round."""
+
+    center: _FloatArray
+    radius_m: float
+    id: int
+    def __init__(self, center: ArrayLike = ..., radius_m: _Float = 0.3, id: _Int = 0) -> None: ...
     def __getstate__(self, /) -> dict[str, Any]: ...
     def __setstate__(self, state: dict[str, Any], /) -> None: ...
 
@@ -437,6 +452,7 @@ def detour_target(
     position: ArrayLike,
     target: ArrayLike,
     statics: Sequence[StaticObstacle],
+    discs: Sequence[DetourDisc],
     clearance_m: _Float,
     params: DetourParams,
     state: DetourState,

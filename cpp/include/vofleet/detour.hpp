@@ -22,25 +22,40 @@ struct DetourParams {
   double extra_clearance_m = 0.2;
   /// The detour point is never closer than this to the robot (m), so the turn stays smooth; > 0.
   double min_distance_m = 0.5;
+  /// Robots and humans slower than this (m/s) are gone round like static obstacles: two robots
+  /// that stopped nose to nose (every safe command worse than waiting) go round each other; >= 0.
+  double standing_speed_mps = 0.05;
 
   void validate(const std::string& prefix = "detour") const;
 };
 
 /// Which side a robot passes the obstacle it is going round; kept between calls so that it
 /// does not change its mind (and oscillate) while it passes.
+/// A standing robot or human to go round: a disc with an identity that stays the same from
+/// one call to the next.
+struct DetourDisc {
+  Vec2 center = Vec2::Zero();  ///< m
+  double radius_m = 0.3;       ///< m
+  int id = 0;
+};
+
 struct DetourState {
-  int obstacle = -1;  ///< index into the statics, -1 when not detouring
+  int obstacle = -1;  ///< the static's index or the disc's id, -1 when not detouring
+  bool disc = false;  ///< `obstacle` names a disc
   int side = 0;       ///< +1 passes with the obstacle on its right (goes left), -1 the other way
 };
 
 /// Returns `target` when the segment from `position` to near it (short of it by the detour
-/// clearance, clearance_m + extra_clearance_m) keeps `clearance_m` from every static obstacle,
-/// or when the target lies inside the blocking obstacle. Otherwise returns a point on the tangent from
-/// `position` to the nearest blocking obstacle inflated by `clearance_m + extra`, on the side
-/// that deviates less from the target direction (or the side chosen before for the same
-/// obstacle), at the tangent's length but no closer than min_distance_m. Never throws.
+/// clearance, clearance_m + extra_clearance_m) keeps `clearance_m` from every static obstacle
+/// and standing disc. Otherwise returns a point on the tangent from `position` to the nearest blocking obstacle inflated by `clearance_m + extra`, on the side
+/// that deviates less from the target direction (the right when the two are within 0.05 rad;
+/// the side chosen before when it is the same obstacle), at the tangent's length but no closer
+/// than min_distance_m. A look-ahead point inside an obstacle is gone round like any other
+/// target; a caller whose real goal lies inside one (a slot inside a box) should not call it.
+/// Never throws.
 Vec2 detour_target(const Vec2& position, const Vec2& target,
-                   const std::vector<StaticObstacle>& statics, double clearance_m,
+                   const std::vector<StaticObstacle>& statics,
+                   const std::vector<DetourDisc>& discs, double clearance_m,
                    const DetourParams& params, DetourState& state);
 
 }  // namespace vofleet
