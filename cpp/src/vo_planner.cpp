@@ -101,7 +101,7 @@ VoPlanner::VoPlanner(VoParams params, DiffDriveParams drive)
   params_.validate();
   drive_.validate();
   pieces_per_sample_ = static_cast<std::size_t>(params_.arc_segments);
-  const std::size_t n = static_cast<std::size_t>(params_.grid_samples()) + 2;
+  const std::size_t n = static_cast<std::size_t>(params_.grid_samples()) + 3;
   grid_.resize(n);
   pieces_.resize(n * pieces_per_sample_);
   static_pieces_.resize(n * pieces_per_sample_);
@@ -136,6 +136,9 @@ void VoPlanner::fill_sample(std::size_t index, const Twist& twist) {
   Sample& s = grid_[index];
   s.twist = twist;
   s.penalty = 0.0;
+  const WheelSpeeds wheels = inverse_kinematics(twist, drive_);
+  const double wheel_limit = drive_.wheel_speed_max_radps * (1.0 + 1e-12);
+  s.usable = std::abs(wheels.left) <= wheel_limit && std::abs(wheels.right) <= wheel_limit;
   // The direction it drives over the horizon: its chord, or its heading at mid-horizon when
   // it turns on the spot.
   const Vec2 chord = arc_displacement(twist, params_.horizon_s);
@@ -153,7 +156,8 @@ void VoPlanner::build_grid(const VelocityWindow& window) {
     const double v = window.v_lo + (window.v_hi - window.v_lo) * i / (nv - 1);
     for (int j = 0; j < nw; ++j) {
       const double w = window.w_lo + (window.w_hi - window.w_lo) * j / (nw - 1);
-      // Corners of the (v, w) box may exceed the wheel-speed limit: scale them back.
+      // Corners of the (v, w) box may exceed the wheel-speed limit: scale them back. If the
+      // window then still holds no such command along that ray, the sample is not usable.
       Twist t = clamp_to_limits({v, w}, drive_);
       t.v = std::clamp(t.v, window.v_lo, window.v_hi);
       t.w = std::clamp(t.w, window.w_lo, window.w_hi);
@@ -292,13 +296,23 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     build_grid(window);
   }
   const std::size_t n_grid = static_cast<std::size_t>(params_.grid_samples());
-  const std::size_t pref_index = n_grid, stop_index = n_grid + 1;
+  const std::size_t pref_index = n_grid, stop_index = n_grid + 1, align_index = n_grid + 2;
   Twist pref = apply_limits(preferred, robot.current, dt_s, drive_);
   pref.v = std::clamp(pref.v, window.v_lo, window.v_hi);
   pref.w = std::clamp(pref.w, window.w_lo, window.w_hi);
   fill_sample(pref_index, pref);
   fill_sample(stop_index, {std::clamp(0.0, window.v_lo, window.v_hi),
                            std::clamp(0.0, window.w_lo, window.w_hi)});
+  // Turning on the spot until the robot faces its target at mid-horizon: the grid's turn rates
+  // rarely hit that heading, and without it a robot whose way ahead is blocked weighs "stop"
+  // against turns that overshoot, stops, and waits for ever.
+  {
+    const Vec2 to = target - robot.pose.position();
+    const double bearing = to.squaredNorm() > 1e-18 ? std::atan2(to.y(), to.x()) : robot.pose.theta;
+    const double turn = wrap_angle(bearing - robot.pose.theta);
+    fill_sample(align_index, {std::clamp(0.0, window.v_lo, window.v_hi),
+                              std::clamp(2.0 * turn / params_.horizon_s, window.w_lo, window.w_hi)});
+  }
 
   // Obstacles in range that the robot could reach within the horizon, relative to it.
   robot_radius_ = robot.radius_m;
@@ -348,7 +362,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   // Best-first over the rest: the first admissible sample in penalty order is the optimum.
   order_.clear();
   for (std::size_t i = 0; i < grid_.size(); ++i) {
-    if (i != pref_index) order_.push_back(static_cast<int>(i));
+    if (i != pref_index && grid_[i].usable) order_.push_back(static_cast<int>(i));
   }
   std::sort(order_.begin(), order_.end(), [this](int a, int b) {
     const double pa = grid_[static_cast<std::size_t>(a)].penalty;

@@ -22,7 +22,8 @@ struct VoParams {
   double safety_margin_m = 0.1;
   /// Grid of samples: linear_samples values of v from v_min to v_max (or across the dynamic
   /// window) times angular_samples values of w from -w_max to w_max. Both >= 2. The
-  /// preferred command and the stop command are always evaluated too.
+  /// preferred command, the stop command and a turn on the spot towards the target are always
+  /// evaluated too.
   int linear_samples = 11;
   int angular_samples = 21;
   /// Penalty = weight_command * |u - u_pref| / v_max + weight_heading * (1 - cos e) / 2, where
@@ -134,6 +135,7 @@ class VoPlanner {
     Vec2 direction = Vec2::UnitX();  ///< unit direction it drives over the horizon (robot frame)
     Vec2 chord_velocity = Vec2::Zero();  ///< chord over the horizon / horizon (robot frame, m/s)
     double penalty = 0.0;
+    bool usable = true;  ///< within the window and the wheel limits
   };
   /// Obstacles in range for the current call, relative to the robot.
   struct NearDisc {
@@ -156,7 +158,7 @@ class VoPlanner {
   VoParams params_;
   DiffDriveParams drive_;
   std::size_t pieces_per_sample_ = 1;
-  std::vector<Sample> grid_;           // linear_samples * angular_samples, preferred, stop
+  std::vector<Sample> grid_;           // linear_samples * angular_samples, preferred, stop, align
   std::vector<Piece> pieces_;          // arc_segments per sample, over horizon_s
   std::vector<Piece> static_pieces_;   // arc_segments per sample, over static_horizon_s
   VelocityWindow grid_window_{};       // the window the grid was built for
