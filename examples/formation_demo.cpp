@@ -15,7 +15,7 @@ int main() {
   RobotConfig leader;
   leader.name = "leader";
   leader.start = {0.0, 0.0, 0.0};
-  leader.path = {{12.0, 0.0}};
+  leader.path = {{0.0, 0.0}, {12.0, 0.0}};
   world.robots.push_back(leader);
 
   const std::vector<SlotOffset> slots = v_formation(2, 1.5, 0.6);
