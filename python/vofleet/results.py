@@ -1,0 +1,221 @@
+"""Running a scenario and what comes out of it: metrics, time series, JSON, a Table II."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Callable, Optional, Union
+
+import numpy as np
+
+from . import _core
+
+if TYPE_CHECKING:
+    from .scenario import Scenario
+
+__all__ = ["RunResult", "run_scenario", "write_atomic", "new_file_mode", "format_table"]
+
+
+_FILE_MODE: Optional[int] = None
+
+
+def new_file_mode() -> int:
+    """The mode a new file gets here (0o666 less the umask); mkstemp's files are 0o600."""
+    global _FILE_MODE
+    if _FILE_MODE is None:
+        umask = None
+        try:  # Linux: read it without changing it (os.umask sets it for every thread)
+            with open("/proc/self/status", encoding="ascii") as status:
+                for line in status:
+                    if line.startswith("Umask:"):
+                        umask = int(line.split()[1], 8)
+        except (OSError, ValueError):
+            pass
+        if umask is None:
+            umask = os.umask(0o022)
+            os.umask(umask)
+        _FILE_MODE = 0o666 & ~umask
+    return _FILE_MODE
+
+
+def write_atomic(path: Union[str, Path], data: Union[str, bytes]) -> Path:
+    """Writes a file whole or not at all: a temporary file beside it, then a rename."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    mode = "wb" if isinstance(data, bytes) else "w"
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        # mkstemp makes the file private (0600); give it the usual permissions of a new file.
+        os.fchmod(fd, new_file_mode())
+        with os.fdopen(fd, mode) as handle:
+            handle.write(data)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+    return path
+
+
+def _finite_or_none(x: float) -> Optional[float]:
+    return float(x) if math.isfinite(x) else None
+
+
+def _collisions_dict(c: Any) -> dict:
+    return {"robot_robot": c.robot_robot, "robot_human": c.robot_human,
+            "robot_static": c.robot_static, "total": c.total()}
+
+
+@dataclass
+class RunResult:
+    """One run: the scenario, the core's metrics and recording, and the final state."""
+
+    scenario: "Scenario"
+    metrics: Any  # _core.RunMetrics
+    recording: Any  # _core.Recording
+    state: str
+    avoidance: bool = True
+
+    def robot(self, name: str) -> Any:
+        for r in self.metrics.robots:
+            if r.name == name:
+                return r
+        raise KeyError(name)
+
+    def series(self, name: str) -> Any:
+        """The time series (a RobotSeries of numpy arrays) of the robot called `name`."""
+        return self.recording.robots[self.scenario.robot_names.index(name)]
+
+    def to_dict(self) -> dict:
+        m = self.metrics
+        robots = []
+        for r in m.robots:
+            fe = r.formation_error
+            robots.append({
+                "name": r.name,
+                "role": str(r.role.name),
+                "mean_v": r.mean_v,
+                "mean_w": r.mean_w,
+                "mean_abs_w": r.mean_abs_w,
+                "distance": r.distance_m,
+                "time_to_target": r.time_to_target_s,
+                "formation_error": None if fe is None else
+                {"mean": fe.mean, "rms": fe.rms, "max": fe.max, "final": fe.final},
+                "collisions": _collisions_dict(r.collisions),
+                "steps_in_contact": r.steps_in_contact,
+                "min_clearance": _finite_or_none(r.min_clearance_m),
+                "avoiding_s": r.avoiding_s,
+                "mean_samples_evaluated": r.mean_samples_evaluated,
+            })
+        return {
+            "scenario": self.scenario.name,
+            "source": self.scenario.source,
+            "avoidance": self.avoidance,
+            "dt": m.dt_s,
+            "duration": m.duration_s,
+            "steps": int(m.steps),
+            "state": self.state,
+            "completed": bool(m.completed),
+            "robots": robots,
+            "collisions": _collisions_dict(m.collisions),
+            "steps_in_contact": m.steps_in_contact,
+            "min_clearance": _finite_or_none(m.min_clearance_m),
+            "mean_samples_evaluated": m.mean_samples_evaluated,
+            "version": _core.__version__,
+        }
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict(), indent=2, allow_nan=False) + "\n"
+
+    def write_json(self, path: Union[str, Path]) -> Path:
+        return write_atomic(path, self.to_json())
+
+    def table(self) -> str:
+        return format_table(self.to_dict())
+
+
+def run_scenario(scenario: "Scenario", record: bool = True,
+                 progress: Optional[Callable[[float, float], None]] = None,
+                 chunk_steps: int = 100) -> RunResult:
+    """Runs a scenario to its end in the C++ core.
+
+    With `progress`, the run advances `chunk_steps` steps per call into the core and reports
+    (simulated time, time limit) between chunks; without it, one call runs it all.
+    """
+    world = scenario.world
+    if world.record != record:
+        world = _copy_world(world, record=record)
+    sim = _core.Simulation(world)
+    if progress is None:
+        sim.run()
+    else:
+        while sim.step(chunk_steps) == _core.RunState.running:
+            progress(sim.time_s, world.time_limit_s)
+        progress(sim.time_s, world.time_limit_s)
+    return RunResult(scenario, sim.metrics(), sim.recording, sim.state.name,
+                     avoidance=all(r.avoidance for r in world.robots))
+
+
+def _copy_world(world: Any, record: bool) -> Any:
+    import copy
+
+    w = copy.deepcopy(world)
+    w.record = record
+    return w
+
+
+def _fmt(x: Optional[float], digits: int = 3) -> str:
+    if x is None:
+        return "-"
+    return f"{x:.{digits}f}"
+
+
+def format_table(run: dict) -> str:
+    """A table shaped like the paper's Table II: one column per robot."""
+    robots = run["robots"]
+    rows = [
+        ("Mean linear velocity (m/s)", [_fmt(r["mean_v"]) for r in robots]),
+        ("Mean angular velocity (rad/s)", [_fmt(r["mean_w"]) for r in robots]),
+        ("Distance (m)", [_fmt(r["distance"]) for r in robots]),
+        ("Time to target (s)", [_fmt(r["time_to_target"], 1) for r in robots]),
+        ("Formation error, mean (m)", [_fmt(r["formation_error"]["mean"]) if r["formation_error"] else "-"
+                                       for r in robots]),
+        ("Formation error, RMS / max (m)", [
+            f"{r['formation_error']['rms']:.3f} / {r['formation_error']['max']:.3f}" if r["formation_error"] else "-"
+            for r in robots]),
+        ("Collisions", [str(r["collisions"]["total"]) for r in robots]),
+        ("Min clearance (m)", [_fmt(r["min_clearance"]) for r in robots]),
+        ("Avoiding (s)", [_fmt(r["avoiding_s"], 1) for r in robots]),
+    ]
+    header = [""] + [f"{r['name']} ({r['role']})" for r in robots]
+    widths = [max(len(header[0]), *(len(label) for label, _ in rows))]
+    for j in range(len(robots)):
+        widths.append(max(len(header[j + 1]), *(len(vals[j]) for _, vals in rows)))
+    lines = ["  ".join(h.ljust(w) if i == 0 else h.rjust(w) for i, (h, w) in enumerate(zip(header, widths)))]
+    lines.append("  ".join("-" * w for w in widths))
+    for label, vals in rows:
+        lines.append("  ".join([label.ljust(widths[0])] + [v.rjust(w) for v, w in zip(vals, widths[1:])]))
+    c = run["collisions"]
+    lines.append("")
+    lines.append(f"{run['scenario']}: {run['state']} after {run['duration']:.1f} s; collisions: "
+                 f"{c['total']} (robot-robot {c['robot_robot']}, robot-human {c['robot_human']}, "
+                 f"robot-static {c['robot_static']}); min clearance {_fmt(run['min_clearance'])} m")
+    return "\n".join(lines)
+
+
+def series_arrays(result: RunResult) -> dict[str, np.ndarray]:
+    """All time series as a flat dict of arrays (for .npz files)."""
+    out: dict[str, np.ndarray] = {"t": np.asarray(result.recording.t)}
+    for name, s in zip(result.scenario.robot_names, result.recording.robots):
+        for key in ("x", "y", "theta", "v", "w", "v_preferred", "w_preferred", "target_x", "target_y",
+                    "formation_error", "status", "samples_evaluated"):
+            out[f"{name}.{key}"] = np.asarray(getattr(s, key))
+    return out

@@ -1,0 +1,595 @@
+"""Scenario files: load a YAML file or a plain dict, validate it, build the core's WorldConfig.
+
+Every problem is reported as one line ``FILE: FIELD.PATH: what is wrong``, all of them at
+once, in a :class:`ScenarioError` (a :class:`vofleet.ConfigError`, hence a ``ValueError``).
+The format and its defaults are described in :mod:`vofleet.schema`.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Mapping, Optional, Union
+
+import yaml
+
+from . import _core
+from .schema import DETOUR, DRIVE, HUMAN, PURSUIT, ROBOT, ROBOT_SECTIONS, TRACKER, VO, WORLD, Field, Section
+
+__all__ = ["Scenario", "ScenarioError", "load_scenario", "read_yaml"]
+
+#: Scenario files larger than this are refused before parsing (bytes).
+MAX_FILE_BYTES = 4 * 1024 * 1024
+
+
+class ScenarioError(_core.ConfigError):
+    """A scenario that can not be used: one line per problem, each naming the field."""
+
+    def __init__(self, source: str, problems: list[tuple[str, str]]):
+        self.source = source
+        # A problem in `defaults` is met once per robot; report it once.
+        self.problems = list(dict.fromkeys(problems))
+        super().__init__("\n".join(self.lines()))
+
+    def lines(self) -> list[str]:
+        return [f"{self.source}: {path}: {message}" if path else f"{self.source}: {message}"
+                for path, message in self.problems]
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """A safe loader that rejects a key given twice in one mapping (a silent typo otherwise)."""
+
+
+def _construct_mapping(loader: _UniqueKeyLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
+    mapping: dict = {}
+    loader.flatten_mapping(node)
+    for key_node, value_node in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        try:
+            hash(key)
+        except TypeError:
+            raise yaml.constructor.ConstructorError(None, None, "a mapping key must be a scalar",
+                                                    key_node.start_mark) from None
+        if key in mapping:
+            raise yaml.constructor.ConstructorError(None, None, f"key {key!r} given twice",
+                                                    key_node.start_mark)
+        mapping[key] = loader.construct_object(value_node, deep=deep)
+    return mapping
+
+
+_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def read_yaml(path: Union[str, Path]) -> Any:
+    """Parses a YAML file; raises ScenarioError for a missing, binary, empty or invalid file."""
+    source = str(path)
+    try:
+        size = os.path.getsize(path)
+        if size > MAX_FILE_BYTES:
+            raise ScenarioError(source, [("", f"file is {size} bytes, more than the {MAX_FILE_BYTES} allowed")])
+        with open(path, "rb") as handle:
+            raw = handle.read()
+    except OSError as error:
+        raise ScenarioError(source, [("", f"cannot read the file: {error.strerror or error}")]) from None
+    if b"\x00" in raw:
+        raise ScenarioError(source, [("", "not a YAML file (binary content)")])
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError:
+        raise ScenarioError(source, [("", "not a YAML file (not UTF-8 text)")]) from None
+    if not text.strip():
+        raise ScenarioError(source, [("", "the file is empty")])
+    try:
+        return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+    except yaml.MarkedYAMLError as error:
+        mark = error.problem_mark
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        raise ScenarioError(source, [("", f"not valid YAML{where}: {error.problem}")]) from None
+    except yaml.YAMLError as error:
+        raise ScenarioError(source, [("", f"not valid YAML: {error}")]) from None
+    except RecursionError:
+        raise ScenarioError(source, [("", "not usable YAML: nested too deeply")]) from None
+
+
+class _Reader:
+    """Collects problems while it converts the plain data of a scenario."""
+
+    def __init__(self) -> None:
+        self.problems: list[tuple[str, str]] = []
+
+    def error(self, path: str, message: str) -> None:
+        self.problems.append((path, message))
+
+    def mapping(self, value: Any, path: str) -> Optional[dict]:
+        if not isinstance(value, dict):
+            self.error(path, f"must be a mapping, got {_describe(value)}")
+            return None
+        return value
+
+    def sequence(self, value: Any, path: str) -> Optional[list]:
+        if not isinstance(value, list):
+            self.error(path, f"must be a list, got {_describe(value)}")
+            return None
+        return value
+
+    def known_keys(self, mapping: dict, path: str, allowed: Iterable[str]) -> None:
+        allowed = set(allowed)
+        for key in mapping:
+            if key not in allowed:
+                close = sorted(a for a in allowed if _similar(str(key), a))
+                hint = f" (did you mean {close[0]!r}?)" if close else ""
+                self.error(_join(path, str(key)), f"unknown key{hint}")
+
+    def number(self, value: Any, path: str, check: str = "", integer: bool = False) -> Optional[float]:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            self.error(path, f"must be a number, got {_describe(value)}")
+            return None
+        if integer and (not isinstance(value, int)):
+            self.error(path, f"must be a whole number, got {value!r}")
+            return None
+        x = float(value)
+        if math.isnan(x) or (math.isinf(x) and check != "positive_or_inf"):
+            self.error(path, f"must be a finite number, got {value!r}")
+            return None
+        failed = {
+            "positive": (not x > 0, "must be > 0"),
+            "positive_or_inf": (not x > 0, "must be > 0 (.inf for no limit)"),
+            "non_negative": (not x >= 0, "must be >= 0"),
+            "non_positive": (not x <= 0, "must be <= 0"),
+            "at_least_1": (not x >= 1, "must be >= 1"),
+            "at_least_2": (not x >= 2, "must be >= 2"),
+        }.get(check)
+        if failed and failed[0]:
+            self.error(path, f"{failed[1]}, got {value!r}")
+            return None
+        if integer and abs(x) > 1_000_000_000:
+            self.error(path, f"must be at most 1000000000 in size, got {value!r}")
+            return None
+        return int(value) if integer else x
+
+    def boolean(self, value: Any, path: str) -> Optional[bool]:
+        if not isinstance(value, bool):
+            self.error(path, f"must be true or false, got {_describe(value)}")
+            return None
+        return value
+
+    def string(self, value: Any, path: str, allow_empty: bool = False) -> Optional[str]:
+        if not isinstance(value, str) or (not allow_empty and not value.strip()):
+            self.error(path, f"must be a non-empty string, got {_describe(value)}")
+            return None
+        return value
+
+    def point(self, value: Any, path: str) -> Optional[tuple[float, float]]:
+        if not isinstance(value, list) or len(value) != 2:
+            self.error(path, f"must be a point [x, y], got {_describe(value)}")
+            return None
+        x = self.number(value[0], f"{path}[0]")
+        y = self.number(value[1], f"{path}[1]")
+        return None if x is None or y is None else (x, y)
+
+    def points(self, value: Any, path: str, minimum: int = 1) -> Optional[list[tuple[float, float]]]:
+        items = self.sequence(value, path)
+        if items is None:
+            return None
+        if len(items) < minimum:
+            self.error(path, f"needs at least {minimum} point{'s' if minimum > 1 else ''}, got {len(items)}")
+            return None
+        out = [self.point(item, f"{path}[{i}]") for i, item in enumerate(items)]
+        return None if any(p is None for p in out) else out  # type: ignore[return-value]
+
+    def field_value(self, f: Field, value: Any, path: str) -> Any:
+        if f.kind == "float":
+            return self.number(value, path, f.check)
+        if f.kind == "int":
+            return self.number(value, path, f.check, integer=True)
+        if f.kind == "bool":
+            return self.boolean(value, path)
+        if f.kind == "str":
+            return self.string(value, path, allow_empty=f.default == "")
+        if f.kind == "angle":
+            degrees = self.number(value, path, f.check)
+            return None if degrees is None else math.radians(degrees)
+        raise AssertionError(f"unknown field kind {f.kind}")
+
+    def apply(self, obj: Any, section: Section, mapping: dict, path: str, extra_keys: Iterable[str] = ()) -> None:
+        """Sets the attributes of a core struct from a mapping of the section."""
+        self.known_keys(mapping, path, [f.key for f in section.fields] + list(extra_keys))
+        for f in section.fields:
+            if f.key in mapping:
+                value = self.field_value(f, mapping[f.key], _join(path, f.key))
+                if value is not None:
+                    setattr(obj, f.target, value)
+
+
+def _join(path: str, key: str) -> str:
+    return f"{path}.{key}" if path else key
+
+
+def _describe(value: Any) -> str:
+    if value is None:
+        return "nothing (null)"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (dict, list)):
+        return "a mapping" if isinstance(value, dict) else f"a list of {len(value)}"
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _similar(a: str, b: str) -> bool:
+    """Typos worth a hint: one edit apart, or the same once case and separators are ignored."""
+    norm = lambda s: s.lower().replace("_", "").replace("-", "")  # noqa: E731
+    if norm(a) == norm(b):
+        return True
+    if abs(len(a) - len(b)) > 1:
+        return False
+    # One substitution, insertion or deletion.
+    i = 0
+    while i < min(len(a), len(b)) and a[i] == b[i]:
+        i += 1
+    return a[i + 1:] == b[i + 1:] or a[i:] == b[i + 1:] or a[i + 1:] == b[i:]
+
+
+_SECTION_CLASSES = {DRIVE.name: "drive", PURSUIT.name: "pursuit", TRACKER.name: "tracker", VO.name: "vo",
+                    DETOUR.name: "detour"}
+_ROBOT_STRUCTURED = ("start", "path", "leader", "slot")
+_HUMAN_STRUCTURED = ("start", "velocity", "heading_deg", "waypoints")
+_TOP_STRUCTURED = ("name", "description", "defaults", "robots", "humans", "obstacles")
+
+
+@dataclass
+class Scenario:
+    """A validated scene: the core's WorldConfig plus where it came from."""
+
+    name: str
+    description: str
+    source: str
+    world: _core.WorldConfig
+    data: dict = field(repr=False, default_factory=dict)
+
+    @property
+    def robot_names(self) -> list[str]:
+        return [r.name for r in self.world.robots]
+
+    def without_avoidance(self) -> "Scenario":
+        """The same scene with every robot's preferred command sent to the wheels unfiltered."""
+        world = copy.deepcopy(self.world)
+        robots = list(world.robots)
+        for robot in robots:
+            robot.avoidance = False
+        world.robots = robots
+        return Scenario(self.name, self.description, self.source, world, self.data)
+
+    def simulation(self) -> _core.Simulation:
+        return _core.Simulation(self.world)
+
+    def run(self, record: bool = True) -> "RunResult":  # noqa: F821 - resolved at run time
+        from .results import run_scenario
+
+        return run_scenario(self, record=record)
+
+
+def load_scenario(source: Union[str, Path, Mapping[str, Any]], name: Optional[str] = None) -> Scenario:
+    """Loads and validates a scenario from a YAML file path or a plain dict.
+
+    Raises :class:`ScenarioError` naming every problem (file, field path, value, expectation).
+    """
+    if isinstance(source, Mapping):
+        label = name or "<dict>"
+        data: Any = copy.deepcopy(dict(source))
+        default_name = name or "scenario"
+    else:
+        label = str(source)
+        data = read_yaml(source)
+        default_name = Path(source).stem
+    reader = _Reader()
+    world = _build_world(reader, data)
+    top = data if isinstance(data, dict) else {}
+    scenario_name = top.get("name", default_name)
+    if not isinstance(scenario_name, str) or not scenario_name:
+        reader.error("name", f"must be a non-empty string, got {_describe(scenario_name)}")
+    description = top.get("description", "")
+    if not isinstance(description, str):
+        reader.error("description", f"must be a string, got {_describe(description)}")
+    if not reader.problems and world is not None:
+        try:
+            world.validate()
+        except _core.ConfigError as error:
+            reader.error("", str(error))
+    if reader.problems:
+        raise ScenarioError(label, reader.problems)
+    assert world is not None
+    return Scenario(str(scenario_name), str(description), label, world, top)
+
+
+def _build_world(reader: _Reader, data: Any) -> Optional[_core.WorldConfig]:
+    if data is None:
+        reader.error("", "the scenario is empty")
+        return None
+    top = reader.mapping(data, "(top level)")
+    if top is None:
+        return None
+    world = _core.WorldConfig()
+    reader.apply(world, WORLD, top, "", extra_keys=_TOP_STRUCTURED)
+
+    defaults: dict = {}
+    if "defaults" in top:
+        d = reader.mapping(top["defaults"], "defaults")
+        if d is not None:
+            defaults = d
+            allowed = [f.key for f in ROBOT.fields if f.key != "name"] + [s.name for s in ROBOT_SECTIONS]
+            reader.known_keys(defaults, "defaults", allowed)
+            for section in ROBOT_SECTIONS:
+                if section.name in defaults:
+                    reader.mapping(defaults[section.name], f"defaults.{section.name}")
+
+    robots_data = reader.sequence(top.get("robots"), "robots") if "robots" in top else None
+    if "robots" not in top:
+        reader.error("robots", "is required: a list of at least one robot")
+    robots: list[_core.RobotConfig] = []
+    raw_robots: list[dict] = []
+    for i, item in enumerate(robots_data or []):
+        rd = reader.mapping(item, f"robots[{i}]")
+        if rd is None:
+            continue
+        robot = _build_robot(reader, rd, defaults, f"robots[{i}]")
+        robots.append(robot)
+        raw_robots.append(rd)
+    if robots_data is not None and not robots_data:
+        reader.error("robots", "needs at least one robot")
+    _check_names(reader, robots)
+    _place_followers(reader, robots, raw_robots)
+    world.robots = robots
+
+    humans = []
+    if "humans" in top:
+        for i, item in enumerate(reader.sequence(top["humans"], "humans") or []):
+            hd = reader.mapping(item, f"humans[{i}]")
+            if hd is not None:
+                humans.append(_build_human(reader, hd, f"humans[{i}]"))
+    world.humans = humans
+
+    statics = []
+    if "obstacles" in top:
+        for i, item in enumerate(reader.sequence(top["obstacles"], "obstacles") or []):
+            od = reader.mapping(item, f"obstacles[{i}]")
+            if od is not None:
+                obstacle = _build_obstacle(reader, od, f"obstacles[{i}]")
+                if obstacle is not None:
+                    statics.append(obstacle)
+    world.statics = statics
+    return world
+
+
+def _build_robot(reader: _Reader, rd: dict, defaults: dict, path: str) -> _core.RobotConfig:
+    robot = _core.RobotConfig()
+    reader.known_keys(rd, path, [f.key for f in ROBOT.fields] + [s.name for s in ROBOT_SECTIONS]
+                      + list(_ROBOT_STRUCTURED))
+    if "name" not in rd:
+        reader.error(_join(path, "name"), "is required")
+    for f in ROBOT.fields:
+        if f.key in rd:
+            value = reader.field_value(f, rd[f.key], _join(path, f.key))
+        elif f.key != "name" and f.key in defaults:
+            value = reader.field_value(f, defaults[f.key], _join("defaults", f.key))
+        else:
+            continue
+        if value is not None:
+            setattr(robot, f.target, value)
+    for section in ROBOT_SECTIONS:
+        struct = getattr(robot, _SECTION_CLASSES[section.name])
+        base = defaults.get(section.name)
+        if isinstance(base, dict):
+            reader.apply(struct, section, base, f"defaults.{section.name}")
+        own = rd.get(section.name)
+        if own is not None or section.name in rd:
+            m = reader.mapping(own, _join(path, section.name))
+            if m is not None:
+                reader.apply(struct, section, m, _join(path, section.name))
+        setattr(robot, _SECTION_CLASSES[section.name], struct)
+
+    if "path" in rd:
+        pts = reader.points(rd["path"], _join(path, "path"))
+        if pts is not None:
+            robot.path = pts
+    if "leader" in rd:
+        leader = reader.string(rd["leader"], _join(path, "leader"))
+        if leader is not None:
+            robot.leader = leader
+    if "slot" in rd:
+        slot = _build_slot(reader, rd["slot"], _join(path, "slot"))
+        if slot is not None:
+            robot.slot = slot
+        if "leader" not in rd:
+            reader.error(_join(path, "slot"), "is only for a follower: give `leader` too")
+    elif "leader" in rd:
+        reader.error(_join(path, "slot"), "is required for a follower")
+    if "path" in rd and "leader" in rd:
+        reader.error(path, "needs either `path` or `leader`, not both")
+    elif "path" not in rd and "leader" not in rd:
+        reader.error(path, "needs a `path` (to follow) or a `leader` (to hold a slot of)")
+
+    start = rd.get("start")
+    if start is None:
+        if "start" in rd:
+            reader.error(_join(path, "start"), "must be [x, y], {x, y, theta_deg} or slot")
+        else:
+            reader.error(_join(path, "start"), "is required: [x, y], {x, y, theta_deg} or slot")
+    elif start != "slot":
+        pose = _build_pose(reader, start, _join(path, "start"))
+        if pose is not None:
+            robot.start = pose
+    elif "leader" not in rd:
+        reader.error(_join(path, "start"), "can be `slot` only for a follower")
+    return robot
+
+
+def _build_pose(reader: _Reader, value: Any, path: str) -> Optional[_core.Pose2]:
+    if isinstance(value, list):
+        p = reader.point(value, path)
+        return None if p is None else _core.Pose2(x=p[0], y=p[1], theta=0.0)
+    m = reader.mapping(value, path)
+    if m is None:
+        return None
+    reader.known_keys(m, path, ["x", "y", "theta_deg"])
+    for key in ("x", "y"):
+        if key not in m:
+            reader.error(_join(path, key), "is required")
+    x = reader.number(m.get("x", 0.0), _join(path, "x"))
+    y = reader.number(m.get("y", 0.0), _join(path, "y"))
+    theta = reader.number(m.get("theta_deg", 0.0), _join(path, "theta_deg"))
+    if x is None or y is None or theta is None:
+        return None
+    return _core.Pose2(x=x, y=y, theta=math.radians(theta))
+
+
+def _build_slot(reader: _Reader, value: Any, path: str) -> Optional[_core.SlotOffset]:
+    m = reader.mapping(value, path)
+    if m is None:
+        return None
+    if "distance_m" in m or "angle_deg" in m or "side" in m:
+        reader.known_keys(m, path, ["distance_m", "angle_deg", "side"])
+        for key in ("distance_m", "angle_deg", "side"):
+            if key not in m:
+                reader.error(_join(path, key), "is required with distance_m, angle_deg and side (eq 5, 6)")
+        d = reader.number(m.get("distance_m", 1.0), _join(path, "distance_m"), "positive")
+        a = reader.number(m.get("angle_deg", 0.0), _join(path, "angle_deg"))
+        side = m.get("side", "left")
+        if side not in ("left", "right"):
+            reader.error(_join(path, "side"), f"must be left or right, got {_describe(side)}")
+            return None
+        if d is None or a is None:
+            return None
+        s = _core.FormationSide.left if side == "left" else _core.FormationSide.right
+        return _core.v_slot(distance_m=d, angle_rad=math.radians(a), side=s)
+    reader.known_keys(m, path, ["forward_m", "left_m"])
+    if "forward_m" not in m or "left_m" not in m:
+        reader.error(path, "needs {distance_m, angle_deg, side} or {forward_m, left_m}")
+        return None
+    fwd = reader.number(m["forward_m"], _join(path, "forward_m"))
+    left = reader.number(m["left_m"], _join(path, "left_m"))
+    if fwd is None or left is None:
+        return None
+    return _core.SlotOffset(forward_m=fwd, left_m=left)
+
+
+def _check_names(reader: _Reader, robots: list[_core.RobotConfig]) -> None:
+    """Unique names and known leaders (the core checks them too, but one at a time)."""
+    seen: set[str] = set()
+    for i, robot in enumerate(robots):
+        if robot.name and robot.name in seen:
+            reader.error(f"robots[{i}].name", f"must be unique, got {robot.name!r} again")
+        seen.add(robot.name)
+    for i, robot in enumerate(robots):
+        if robot.leader and robot.leader not in seen:
+            reader.error(f"robots[{i}].leader", f"must name a robot of this scenario, got {robot.leader!r}")
+
+
+def _place_followers(reader: _Reader, robots: list[_core.RobotConfig], raw: list[dict]) -> None:
+    """Followers with ``start: slot`` start at their slot, facing like their leader."""
+    by_name = {r.name: i for i, r in enumerate(robots) if r.name}
+    resolved = [rd.get("start") != "slot" for rd in raw]
+    for _ in range(len(robots)):
+        for i, rd in enumerate(raw):
+            if resolved[i] or rd.get("start") != "slot" or not robots[i].leader:
+                continue
+            j = by_name.get(robots[i].leader)
+            if j is None or j == i or not resolved[j]:
+                continue
+            leader_pose = robots[j].start
+            p = _core.slot_position(leader=leader_pose, offset=robots[i].slot)
+            robots[i].start = _core.Pose2(x=float(p[0]), y=float(p[1]), theta=leader_pose.theta)
+            resolved[i] = True
+
+
+def _build_human(reader: _Reader, hd: dict, path: str) -> _core.HumanConfig:
+    human = _core.HumanConfig()
+    reader.apply(human, HUMAN, hd, path, extra_keys=_HUMAN_STRUCTURED)
+    if "start" not in hd:
+        reader.error(_join(path, "start"), "is required: [x, y]")
+    else:
+        p = reader.point(hd["start"], _join(path, "start"))
+        if p is not None:
+            human.start = p
+    given = [k for k in ("velocity", "heading_deg", "waypoints") if k in hd]
+    if len(given) > 1:
+        reader.error(path, f"give one of velocity, heading_deg (with speed_mps) or waypoints, not {' and '.join(given)}")
+    if "velocity" in hd:
+        v = reader.point(hd["velocity"], _join(path, "velocity"))
+        if v is not None:
+            human.velocity = v
+        if "speed_mps" in hd:
+            reader.error(_join(path, "speed_mps"), "is for heading_deg or waypoints; velocity sets the speed")
+    if "heading_deg" in hd:
+        heading = reader.number(hd["heading_deg"], _join(path, "heading_deg"))
+        if "speed_mps" not in hd:
+            reader.error(_join(path, "speed_mps"), "is required with heading_deg")
+        if heading is not None:
+            a = math.radians(heading)
+            speed = human.speed_mps
+            human.velocity = (speed * math.cos(a), speed * math.sin(a))
+    if "waypoints" in hd:
+        pts = reader.points(hd["waypoints"], _join(path, "waypoints"))
+        if pts is not None:
+            human.waypoints = pts
+        if "speed_mps" not in hd:
+            reader.error(_join(path, "speed_mps"), "is required with waypoints")
+    return human
+
+
+def _build_obstacle(reader: _Reader, od: dict, path: str) -> Optional[_core.StaticObstacle]:
+    reader.known_keys(od, path, ["name", "circle", "box", "polygon"])
+    name = ""
+    if "name" in od:
+        name = reader.string(od["name"], _join(path, "name")) or ""
+    kinds = [k for k in ("circle", "box", "polygon") if k in od]
+    if len(kinds) != 1:
+        reader.error(path, "needs exactly one of circle, box, polygon" + (f", got {' and '.join(kinds)}" if kinds else ""))
+        return None
+    kind = kinds[0]
+    where = _join(path, kind)
+    m = reader.mapping(od[kind], where)
+    if m is None:
+        return None
+    if kind == "circle":
+        reader.known_keys(m, where, ["center", "radius_m"])
+        c = reader.point(m.get("center"), _join(where, "center")) if "center" in m else None
+        if "center" not in m:
+            reader.error(_join(where, "center"), "is required: [x, y]")
+        if "radius_m" not in m:
+            reader.error(_join(where, "radius_m"), "is required")
+            return None
+        r = reader.number(m["radius_m"], _join(where, "radius_m"), "positive")
+        if c is None or r is None:
+            return None
+        return _core.StaticObstacle.circle(center=c, radius_m=r, name=name)
+    if kind == "box":
+        reader.known_keys(m, where, ["center", "length_m", "width_m", "yaw_deg"])
+        missing = [k for k in ("center", "length_m", "width_m") if k not in m]
+        for k in missing:
+            reader.error(_join(where, k), "is required")
+        if missing:
+            return None
+        c = reader.point(m["center"], _join(where, "center"))
+        length = reader.number(m["length_m"], _join(where, "length_m"), "positive")
+        width = reader.number(m["width_m"], _join(where, "width_m"), "positive")
+        yaw = reader.number(m.get("yaw_deg", 0.0), _join(where, "yaw_deg"))
+        if c is None or length is None or width is None or yaw is None:
+            return None
+        return _core.StaticObstacle.box(center=c, length_m=length, width_m=width, yaw_rad=math.radians(yaw), name=name)
+    reader.known_keys(m, where, ["vertices"])
+    if "vertices" not in m:
+        reader.error(_join(where, "vertices"), "is required: [[x, y], ...]")
+        return None
+    pts = reader.points(m["vertices"], _join(where, "vertices"), minimum=3)
+    if pts is None:
+        return None
+    try:
+        return _core.StaticObstacle.polygon(vertices=pts, name=name)
+    except _core.ConfigError as error:
+        message = str(error).split(": ", 1)[-1]
+        reader.error(_join(where, "vertices"), message)
+        return None

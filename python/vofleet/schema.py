@@ -1,0 +1,243 @@
+"""The scenario file format: every field, its unit, its default and its constraint, in one place.
+
+The defaults are not written here: they are read from the C++ structs (``DiffDriveParams()``,
+``VoParams()``, ...), so that the core, the scenario files and the documentation cannot drift
+apart. ``vofleet schema`` prints this table as Markdown (docs/scenarios.md is generated from it).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable, Optional
+
+from . import _core
+
+
+@dataclass(frozen=True)
+class Field:
+    """One key of a scenario file section."""
+
+    key: str
+    kind: str  # float, int, bool, str, angle (degrees in the file, radians in the core)
+    unit: str
+    doc: str
+    check: str = ""  # positive, non_negative, positive_or_inf, non_positive, at_least_1, at_least_2
+    attr: Optional[str] = None  # attribute of the C++ struct, when it differs from key
+    default: Any = None  # for keys without a C++ default
+
+    @property
+    def target(self) -> str:
+        return self.attr or self.key
+
+
+@dataclass(frozen=True)
+class Section:
+    """A struct of the core as a mapping in the file."""
+
+    name: str
+    doc: str
+    factory: Optional[Callable[[], Any]]
+    fields: tuple[Field, ...] = field(default_factory=tuple)
+
+    def default(self, f: Field) -> Any:
+        if self.factory is None:
+            return f.default
+        value = getattr(self.factory(), f.target)
+        if f.kind == "angle":
+            value = math.degrees(value)
+        return value
+
+
+DRIVE = Section(
+    "drive",
+    "Geometry and limits of the differential drive (eq 1, 2; Table I).",
+    _core.DiffDriveParams,
+    (
+        Field("wheel_radius_m", "float", "m", "wheel radius R of eq (1), (2)", "positive"),
+        Field("track_width_m", "float", "m", "track width L of eq (1), (2), the paper's 'wheelbase'", "positive"),
+        Field("v_max_mps", "float", "m/s", "largest forward speed", "positive"),
+        Field("v_min_mps", "float", "m/s", "most negative speed (reverse); 0 = never reverses", "non_positive"),
+        Field("w_max_radps", "float", "rad/s", "largest |w|", "positive"),
+        Field("wheel_speed_max_radps", "float", "rad/s", "largest |wheel speed|; .inf = no limit", "positive_or_inf"),
+        Field("accel_max_mps2", "float", "m/s^2", "largest |dv/dt|; .inf = none", "positive_or_inf"),
+        Field("angular_accel_max_radps2", "float", "rad/s^2", "largest |dw/dt|; .inf = none", "positive_or_inf"),
+    ),
+)
+
+PURSUIT = Section(
+    "pursuit",
+    "Pure Pursuit of the path followers (eq 3, 4).",
+    _core.PurePursuitParams,
+    (
+        Field("lookahead_m", "float", "m", "look-ahead distance Ld of eq (4)", "positive"),
+        Field("time_constant_s", "float", "s", "t in v = min(d / t, v_max), eq (4)", "positive"),
+        Field("goal_tolerance_m", "float", "m", "the last waypoint counts as reached within this", "positive"),
+    ),
+)
+
+TRACKER = Section(
+    "tracker",
+    "The followers' slot tracker (eq 7-11).",
+    _core.SlotTrackerParams,
+    (
+        Field("time_constant_s", "float", "s", "t in v = min(l / t, v_max)", "positive"),
+        Field("arrival_tolerance_m", "float", "m", "within this distance of its slot a follower stops", "non_negative"),
+    ),
+)
+
+VO = Section(
+    "vo",
+    "The sampling Velocity Obstacle planner (eq 12).",
+    _core.VoParams,
+    (
+        Field("horizon_s", "float", "s", "truncation time tau of the cones of moving discs", "positive"),
+        Field("static_horizon_s", "float", "s", "truncation time of the cones of static obstacles", "positive"),
+        Field("safety_margin_m", "float", "m", "added to the sum of radii of robot and obstacle", "non_negative"),
+        Field("linear_samples", "int", "-", "number of v values sampled across the window", "at_least_2"),
+        Field("angular_samples", "int", "-", "number of w values sampled across the window", "at_least_2"),
+        Field("weight_command", "float", "-", "penalty weight of the distance to the preferred (v, w)", "non_negative"),
+        Field("weight_heading", "float", "-", "penalty weight of the deviation from the target direction", "non_negative"),
+        Field("arc_segments", "int", "-", "straight pieces a sample's arc is checked as (1 = classic VO)", "at_least_1"),
+        Field("arc_inflation", "bool", "-", "inflate each piece's cone by its arc-to-chord deviation"),
+        Field("neighbour_range_m", "float", "m", "obstacles farther than this are ignored", "positive"),
+    ),
+)
+
+DETOUR = Section(
+    "detour",
+    "Steering round a static obstacle that blocks the straight line to the target.",
+    _core.DetourParams,
+    (
+        Field("enabled", "bool", "-", "detour round blocking static obstacles"),
+        Field("extra_clearance_m", "float", "m", "clearance beyond radius + safety margin for the detour", "non_negative"),
+        Field("min_distance_m", "float", "m", "the detour point is at least this far ahead", "positive"),
+        Field("standing_speed_mps", "float", "m/s", "robots and humans slower than this are gone round too",
+              "non_negative"),
+    ),
+)
+
+ROBOT_SECTIONS = (DRIVE, PURSUIT, TRACKER, VO, DETOUR)
+
+ROBOT = Section(
+    "robots[]",
+    "A robot: a path follower (`path`) or a follower of a leader (`leader` and `slot`).",
+    None,
+    (
+        Field("name", "str", "-", "unique name (ROS namespace, legend)"),
+        Field("radius_m", "float", "m", "footprint radius", "positive", default=_core.RobotConfig().radius_m),
+        Field("avoidance", "bool", "-", "false: preferred commands go straight to the wheels", default=True),
+    ),
+)
+
+HUMAN = Section(
+    "humans[]",
+    "A walking human (a disc): constant velocity, or along waypoints at a speed.",
+    None,
+    (
+        Field("name", "str", "-", "name (legend)", default=""),
+        Field("radius_m", "float", "m", "disc radius", "positive", default=_core.HumanConfig().radius_m),
+        Field("speed_mps", "float", "m/s", "walking speed (with heading_deg or waypoints)", "non_negative", default=0.0),
+        Field("loop", "bool", "-", "start over at the first waypoint after the last", default=False),
+    ),
+)
+
+WORLD = Section(
+    "(top level)",
+    "The scene and the run.",
+    _core.WorldConfig,
+    (
+        Field("dt_s", "float", "s", "control and integration period", "positive"),
+        Field("time_limit_s", "float", "s", "the run stops here at the latest", "positive"),
+        Field("linger_s", "float", "s", "the run goes on this long after every path follower arrived", "non_negative"),
+        Field("max_neighbours", "int", "-", "moving discs given to each planner, nearest first", "at_least_1"),
+        Field("clearance_range_m", "float", "m", "clearance is measured up to this distance", "positive"),
+    ),
+)
+
+# Keys whose value is structured; documented in docs/scenarios.md by hand-written prose
+# generated below from these descriptions.
+STRUCTURED = {
+    "top": {
+        "name": "scenario name (defaults to the file name)",
+        "description": "free text",
+        "defaults": "mapping with radius_m, avoidance and the robot sections below, applied to every robot",
+        "robots": "list of robots (at least one)",
+        "humans": "list of humans",
+        "obstacles": "list of static obstacles",
+    },
+    "robot": {
+        "start": "[x, y] or {x, y, theta_deg} (m, m, deg); for a follower also `slot` (start at its slot)",
+        "path": "list of waypoints [[x, y], ...] (m): the robot follows them with Pure Pursuit",
+        "leader": "name of the robot whose slot this one holds",
+        "slot": "{distance_m, angle_deg, side: left|right} (eq 5, 6) or {forward_m, left_m} in the leader's frame",
+    },
+    "human": {
+        "start": "[x, y] (m)",
+        "velocity": "[vx, vy] (m/s), constant",
+        "heading_deg": "walking direction (deg, counter-clockwise from +x), with speed_mps: a constant velocity",
+        "waypoints": "[[x, y], ...] (m) walked at speed_mps from start",
+    },
+    "obstacle": {
+        "name": "name (legend)",
+        "circle": "{center: [x, y], radius_m}",
+        "box": "{center: [x, y], length_m, width_m, yaw_deg} (length along yaw)",
+        "polygon": "{vertices: [[x, y], ...]}: convex, in either orientation",
+    },
+}
+
+
+def _default_text(section: Section, f: Field) -> str:
+    value = section.default(f)
+    if value is None:
+        return "-"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        if math.isinf(value):
+            return ".inf"
+        return f"{value:g}"
+    return str(value)
+
+
+def markdown() -> str:
+    """The reference of the scenario format, as Markdown."""
+    lines = [
+        "# Scenario files",
+        "",
+        "Generated by `vofleet schema` from `python/vofleet/schema.py`; the defaults are read from",
+        "the C++ structs. Unknown keys are errors. Angles are in degrees in the files.",
+        "",
+    ]
+
+    def table(section: Section) -> None:
+        lines.extend([f"## `{section.name}`", "", section.doc, "", "| key | unit | default | meaning |",
+                      "| --- | --- | --- | --- |"])
+        for f in section.fields:
+            constraint = {
+                "positive": "; > 0",
+                "non_negative": "; >= 0",
+                "positive_or_inf": "; > 0",
+                "non_positive": "; <= 0",
+                "at_least_1": "; >= 1",
+                "at_least_2": "; >= 2",
+            }.get(f.check, "")
+            lines.append(f"| `{f.key}` | {f.unit} | {_default_text(section, f)} | {f.doc}{constraint} |")
+        lines.append("")
+
+    def prose(title: str, entries: dict[str, str]) -> None:
+        lines.extend([f"### {title}: structured keys", ""])
+        lines.extend(f"- `{k}`: {v}" for k, v in entries.items())
+        lines.append("")
+
+    table(WORLD)
+    prose("Top level", STRUCTURED["top"])
+    table(ROBOT)
+    prose("Robots", STRUCTURED["robot"])
+    for s in ROBOT_SECTIONS:
+        table(s)
+    table(HUMAN)
+    prose("Humans", STRUCTURED["human"])
+    lines.extend(["## `obstacles[]`", "", "A static obstacle: exactly one of `circle`, `box`, `polygon`.", ""])
+    prose("Obstacles", STRUCTURED["obstacle"])
+    return "\n".join(lines)
