@@ -7,6 +7,6 @@ reports, plots and sweeps.
 """
 
 from ._core import *  # noqa: F401,F403
-from ._core import ConfigError, __version__
+from ._core import ConfigError, __version__  # noqa: F401 - re-exported by name
 
 __all__ = [name for name in dir() if not name.startswith("_")] + ["__version__"]

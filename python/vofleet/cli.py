@@ -1,0 +1,207 @@
+"""The `vofleet` command line: run a scenario, reproduce the paper, validate files."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+from typing import Optional, Sequence
+
+from . import _core
+
+EXIT_BAD_INPUT = 2
+
+
+def _scenarios_dir() -> Path:
+    """The scenarios/ folder of a source checkout, or the current directory's."""
+    here = Path(__file__).resolve()
+    for parent in [Path.cwd(), *here.parents]:
+        candidate = parent / "scenarios"
+        if (candidate / "paper_0deg.yaml").is_file():
+            return candidate
+    return Path.cwd() / "scenarios"
+
+
+def _eprint(*args: object) -> None:
+    print(*args, file=sys.stderr, flush=True)
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from .scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    if args.no_avoidance:
+        scenario = scenario.without_avoidance()
+    if args.cones is not None and args.cones not in scenario.robot_names:
+        raise _BadInput(f"--cones: no robot called {args.cones!r} in {args.scenario} "
+                        f"(robots: {', '.join(scenario.robot_names)})")
+    started = time.perf_counter()
+    result = scenario.run()
+    elapsed = time.perf_counter() - started
+    print(result.table())
+    print(f"(simulated {result.metrics.duration_s:.1f} s in {elapsed:.3f} s of computing)")
+    if args.json:
+        result.write_json(args.json)
+        print(f"wrote {args.json}")
+    out = Path(args.out) if args.out else None
+    if out is not None:
+        suffix = "_no_avoidance" if args.no_avoidance else ""
+        path = result.write_json(out / f"{scenario.name}{suffix}.json")
+        print(f"wrote {path}")
+        if not args.no_figures:
+            from .plots import write_figures
+
+            _eprint(f"{scenario.name}: drawing figures{'' if args.no_animation else ' and the animation'} ...")
+            for p in write_figures(result, out, animation=not args.no_animation, cones=args.cones):
+                print(f"wrote {p}")
+    return 0
+
+
+def _cmd_paper(args: argparse.Namespace) -> int:
+    from .plots import write_figures
+    from .report import paper_scenarios, render_report
+    from .scenario import load_scenario
+
+    directory = Path(args.scenarios) if args.scenarios else _scenarios_dir()
+    files = paper_scenarios(directory)
+    missing = [str(f) for f in files if not f.is_file()]
+    if missing:
+        raise _BadInput(f"paper scenario files not found: {', '.join(missing)} (use --scenarios DIR)")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    results, controls, figures = [], [], {}
+    for k, path in enumerate(files, 1):
+        scenario = load_scenario(path)
+        _eprint(f"[{k}/{len(files)}] {scenario.name}: running ...")
+        result = scenario.run()
+        result.write_json(out / f"{scenario.name}.json")
+        control = scenario.without_avoidance().run(record=False)
+        control.write_json(out / f"{scenario.name}_no_avoidance.json")
+        results.append(result)
+        controls.append(control)
+        if not args.no_figures:
+            _eprint(f"[{k}/{len(files)}] {scenario.name}: drawing figures"
+                    f"{'' if args.no_animation else ' and the animation'} ...")
+            figures[scenario.name] = write_figures(result, out, animation=not args.no_animation,
+                                                   cones=args.cones)
+    command = "vofleet paper " + " ".join(sys.argv[2:]) if len(sys.argv) > 1 else "vofleet paper"
+    report = render_report(results, controls, figures, out, command.strip(), _core.__version__)
+    from .results import write_atomic
+
+    report_path = write_atomic(out / "REPORT.md", report)
+    print(report)
+    _eprint(f"wrote {report_path} and the figures in {out}/")
+    return 0
+
+
+def _cmd_validate(args: argparse.Namespace) -> int:
+    from .scenario import ScenarioError, load_scenario
+
+    failed = 0
+    for path in args.scenarios:
+        try:
+            scenario = load_scenario(path)
+        except ScenarioError as error:
+            failed += 1
+            for line in error.lines():
+                _eprint(line)
+            continue
+        w = scenario.world
+        print(f"{path}: ok ({len(w.robots)} robots, {len(w.humans)} humans, {len(w.statics)} obstacles)")
+    return EXIT_BAD_INPUT if failed else 0
+
+
+def _cmd_schema(args: argparse.Namespace) -> int:
+    from .schema import markdown
+
+    text = markdown()
+    if args.out:
+        from .results import write_atomic
+
+        write_atomic(args.out, text + "\n")
+        print(f"wrote {args.out}")
+    else:
+        print(text)
+    return 0
+
+
+class _BadInput(Exception):
+    """A wrong command-line value: one line, exit code 2."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="vofleet",
+        description="Leader-follower formations of differential-drive robots with Velocity Obstacle "
+                    "avoidance. Units are SI (m, s, rad) unless a name says otherwise (_deg).",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"vofleet {_core.__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+
+    run = sub.add_parser("run", help="run one scenario file and print its Table II",
+                         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+                         description="Runs one scenario to its end (every path follower at its goal plus "
+                                     "linger_s, or time_limit_s) and prints the paper's Table II for it: mean "
+                                     "v (m/s), mean w (rad/s), distance (m), time to target (s), formation "
+                                     "error (m), collisions (FCL contact episodes).")
+    run.add_argument("scenario", help="scenario YAML file (see docs/scenarios.md)")
+    run.add_argument("--out", metavar="DIR", help="write <name>.json and the figures into DIR")
+    run.add_argument("--json", metavar="FILE", help="write the metrics JSON to FILE")
+    run.add_argument("--no-figures", action="store_true", help="with --out: write the JSON only")
+    run.add_argument("--no-animation", action="store_true", help="with --out: skip the GIF")
+    run.add_argument("--no-avoidance", action="store_true",
+                     help="send the preferred commands to the wheels unfiltered (no VO, no detours)")
+    run.add_argument("--cones", metavar="ROBOT", help="draw this robot's VO cones in the animation")
+    run.set_defaults(func=_cmd_run)
+
+    paper = sub.add_parser("paper", help="reproduce the paper's three scenarios and write REPORT.md",
+                           formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+                           description="Runs scenarios/paper_0deg.yaml, paper_m45deg.yaml and paper_m90deg.yaml, "
+                                       "each also without avoidance (to show the obstacles matter), writes "
+                                       "their JSON, figures and animations, and REPORT.md with Tables II-IV "
+                                       "beside ours.")
+    paper.add_argument("--out", metavar="DIR", default="out/paper", help="output directory")
+    paper.add_argument("--scenarios", metavar="DIR", help="folder with the paper_*.yaml files "
+                       "(default: the checkout's scenarios/)")
+    paper.add_argument("--no-figures", action="store_true", help="write the report and JSON only")
+    paper.add_argument("--no-animation", action="store_true", help="skip the GIFs")
+    paper.add_argument("--cones", metavar="ROBOT", default=None, help="draw this robot's VO cones in the animations")
+    paper.set_defaults(func=_cmd_paper)
+
+    validate = sub.add_parser("validate", help="check scenario files without running them",
+                              formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+                              description="Checks each file; prints one line per problem (file: field: what is "
+                                          "wrong) and exits with 2 if any file is wrong.")
+    validate.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="scenario YAML files")
+    validate.set_defaults(func=_cmd_validate)
+
+    schema = sub.add_parser("schema", help="print the scenario format (Markdown) with units and defaults",
+                            formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    schema.add_argument("--out", metavar="FILE", help="write it to FILE instead")
+    schema.set_defaults(func=_cmd_schema)
+    return parser
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    from .scenario import ScenarioError
+
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except ScenarioError as error:
+        for line in error.lines():
+            _eprint(line)
+        return EXIT_BAD_INPUT
+    except (_BadInput, _core.ConfigError) as error:
+        _eprint(f"vofleet {args.command}: {error}")
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        _eprint("interrupted")
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
