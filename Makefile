@@ -13,7 +13,7 @@ VPY := $(VENV)/bin/python
 .PHONY: demo test deps venv install cpp-build cpp-test py-test clean
 
 demo: install
-	$(VENV)/bin/vofleet demo
+	$(VENV)/bin/vofleet paper --out $(OUT)/paper
 
 test: cpp-test py-test
 
