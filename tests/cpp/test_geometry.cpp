@@ -1,0 +1,321 @@
+// Tests of the static obstacle shapes and the 2-D distance queries.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "test_support.hpp"
+#include "vofleet/error.hpp"
+#include "vofleet/geometry.hpp"
+
+namespace {
+
+using vofleet::ConvexPolygon;
+using vofleet::StaticObstacle;
+using vofleet::Vec2;
+using vofleet_test::kPi;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double signed_area(const std::vector<Vec2>& v) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2& p = v[i];
+    const Vec2& q = v[(i + 1) % v.size()];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return a / 2.0;
+}
+
+bool same_vertex_set(std::vector<Vec2> a, std::vector<Vec2> b, double eps = 1e-12) {
+  if (a.size() != b.size()) return false;
+  for (const Vec2& p : a) {
+    const auto it = std::find_if(b.begin(), b.end(), [&](const Vec2& q) { return (p - q).norm() <= eps; });
+    if (it == b.end()) return false;
+    b.erase(it);
+  }
+  return true;
+}
+
+// Every consecutive triple turns left: counter-clockwise and convex.
+bool strictly_ccw(const std::vector<Vec2>& v) {
+  const std::size_t n = v.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e0 = v[(i + 1) % n] - v[i];
+    const Vec2 e1 = v[(i + 2) % n] - v[(i + 1) % n];
+    if (e0.x() * e1.y() - e0.y() * e1.x() <= 0.0) return false;
+  }
+  return true;
+}
+
+void expect_rejected(const std::vector<Vec2>& vertices, const std::string& what) {
+  try {
+    (void)vofleet::make_convex_polygon(vertices, "statics[3].vertices");
+    ADD_FAILURE() << what << ": accepted";
+  } catch (const vofleet::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("statics[3].vertices"), std::string::npos)
+        << what << ": message '" << e.what() << "' does not name the field";
+  }
+}
+
+// ---------------------------------------------------------------- make_convex_polygon
+
+TEST(ConvexPolygon, CounterClockwiseInputIsKept) {
+  const std::vector<Vec2> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const ConvexPolygon p = vofleet::make_convex_polygon(square);
+  EXPECT_TRUE(same_vertex_set(p.vertices, square));
+  EXPECT_TRUE(strictly_ccw(p.vertices));
+  EXPECT_NEAR(signed_area(p.vertices), 1.0, 1e-12);
+}
+
+TEST(ConvexPolygon, ClockwiseInputIsNormalisedToCounterClockwise) {
+  const std::vector<Vec2> cw_square{{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+  ASSERT_LT(signed_area(cw_square), 0.0);
+  const ConvexPolygon p = vofleet::make_convex_polygon(cw_square);
+  EXPECT_TRUE(same_vertex_set(p.vertices, cw_square));
+  EXPECT_TRUE(strictly_ccw(p.vertices));
+  EXPECT_NEAR(signed_area(p.vertices), 1.0, 1e-12);
+
+  const std::vector<Vec2> cw_triangle{{0, 0}, {-1, 2}, {3, 1}};
+  ASSERT_LT(signed_area(cw_triangle), 0.0);
+  const ConvexPolygon t = vofleet::make_convex_polygon(cw_triangle);
+  EXPECT_TRUE(same_vertex_set(t.vertices, cw_triangle));
+  EXPECT_TRUE(strictly_ccw(t.vertices));
+  EXPECT_NEAR(signed_area(t.vertices), -signed_area(cw_triangle), 1e-12);
+}
+
+TEST(ConvexPolygon, RandomConvexPolygonsInBothOrientations) {
+  std::mt19937 rng(4242u);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 500; ++i) {
+    SCOPED_TRACE("case " + std::to_string(i));
+    // A regular n-gon, stretched, rotated and shifted: an affine image stays strictly convex.
+    const int n = 3 + i % 6;
+    const double sx = 0.2 + 2.0 * unit(rng);
+    const double sy = 0.2 + 2.0 * unit(rng);
+    const double yaw = 2.0 * kPi * unit(rng);
+    const Vec2 shift{10.0 * unit(rng) - 5.0, 10.0 * unit(rng) - 5.0};
+    std::vector<Vec2> v;
+    for (int k = 0; k < n; ++k) {
+      const double a = 2.0 * kPi * k / n;
+      const double x = sx * std::cos(a);
+      const double y = sy * std::sin(a);
+      v.emplace_back(shift.x() + std::cos(yaw) * x - std::sin(yaw) * y,
+                     shift.y() + std::sin(yaw) * x + std::cos(yaw) * y);
+    }
+    if (i % 2 == 1) std::reverse(v.begin(), v.end());
+    const ConvexPolygon p = vofleet::make_convex_polygon(v);
+    ASSERT_TRUE(same_vertex_set(p.vertices, v));
+    ASSERT_TRUE(strictly_ccw(p.vertices));
+  }
+}
+
+TEST(ConvexPolygon, RejectsNonConvex) {
+  // An arrow head: the vertex (1, 0.5) points inwards.
+  expect_rejected({{0, 0}, {2, 0}, {2, 2}, {1, 0.5}, {0, 2}}, "dart");
+  expect_rejected({{0, 0}, {2, 2}, {0, 2}, {1, 1.2}}, "concave quad");  // reflex at (1, 1.2)
+}
+
+TEST(ConvexPolygon, RejectsSelfIntersecting) {
+  // The bow-tie: edges (0,0)-(1,1) and (1,0)-(0,1) cross.
+  expect_rejected({{0, 0}, {1, 1}, {1, 0}, {0, 1}}, "bow-tie");
+  // A pentagram turns the same way at every vertex but winds twice round its centre.
+  std::vector<Vec2> star;
+  for (int k = 0; k < 5; ++k) {
+    const double a = 2.0 * kPi * (2 * k) / 5.0;
+    star.emplace_back(std::cos(a), std::sin(a));
+  }
+  expect_rejected(star, "pentagram");
+}
+
+TEST(ConvexPolygon, RejectsDegenerate) {
+  expect_rejected({{0, 0}, {1, 0}, {2, 0}}, "three collinear points");
+  expect_rejected({{0, 0}, {1, 1}, {2, 2}, {3, 3}}, "four collinear points");
+  // Strictly convex: a vertex in the middle of an edge is degenerate.
+  expect_rejected({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}, "vertex on an edge");
+  expect_rejected({{0, 0}, {1, 0}, {1, 0}, {0, 1}}, "repeated point");
+  expect_rejected({{0, 0}, {1, 0}, {1, 1}, {0, 0}}, "closing point repeated");
+  expect_rejected({}, "no vertex");
+  expect_rejected({{0, 0}}, "one vertex");
+  expect_rejected({{0, 0}, {1, 0}}, "two vertices");
+}
+
+TEST(ConvexPolygon, RejectsNonFinite) {
+  expect_rejected({{0, 0}, {1, 0}, {kNaN, 1}}, "NaN x");
+  expect_rejected({{0, 0}, {1, kInf}, {0, 1}}, "infinite y");
+}
+
+TEST(ConvexPolygon, BoxPolygonCorners) {
+  // Centre (1, 2), 4 m along a yaw of pi/2 (so along +y), 2 m across.
+  const ConvexPolygon b = vofleet::box_polygon(Vec2{1, 2}, 4.0, 2.0, kPi / 2.0);
+  EXPECT_TRUE(same_vertex_set(b.vertices, {{0, 0}, {2, 0}, {2, 4}, {0, 4}}, 1e-12));
+  EXPECT_TRUE(strictly_ccw(b.vertices));
+  const ConvexPolygon a = vofleet::box_polygon(Vec2{0, 0}, 2.0, 1.0, 0.0);
+  EXPECT_TRUE(same_vertex_set(a.vertices, {{-1, -0.5}, {1, -0.5}, {1, 0.5}, {-1, 0.5}}, 1e-12));
+  EXPECT_TRUE(strictly_ccw(a.vertices));
+}
+
+// ---------------------------------------------------------------- distances
+
+TEST(GeometryDistance, PointSegment) {
+  EXPECT_NEAR(vofleet::point_segment_distance({0, 1}, {-1, 0}, {1, 0}), 1.0, 1e-12);  // above
+  EXPECT_NEAR(vofleet::point_segment_distance({3, 4}, {0, 0}, {1, 0}), std::sqrt(20.0), 1e-12);  // past b
+  EXPECT_NEAR(vofleet::point_segment_distance({-3, -4}, {0, 0}, {1, 0}), 5.0, 1e-12);  // before a
+  EXPECT_NEAR(vofleet::point_segment_distance({0.5, 0}, {0, 0}, {1, 0}), 0.0, 1e-12);  // on it
+  EXPECT_NEAR(vofleet::point_segment_distance({1, 1}, {0, 0}, {2, 2}), 0.0, 1e-12);    // on a diagonal
+  EXPECT_NEAR(vofleet::point_segment_distance({0, 2}, {0, 0}, {2, 2}), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(vofleet::point_segment_distance({4, 5}, {1, 1}, {1, 1}), 5.0, 1e-12);  // degenerate
+}
+
+TEST(GeometryDistance, SegmentSegment) {
+  // Crossing.
+  EXPECT_NEAR(vofleet::segment_segment_distance({0, 0}, {2, 2}, {0, 2}, {2, 0}), 0.0, 1e-12);
+  // Parallel, 1 m apart.
+  EXPECT_NEAR(vofleet::segment_segment_distance({0, 0}, {1, 0}, {0, 1}, {1, 1}), 1.0, 1e-12);
+  // Skew, closest between the end points (1, 0) and (2, 1).
+  EXPECT_NEAR(vofleet::segment_segment_distance({0, 0}, {1, 0}, {2, 1}, {3, 5}), std::sqrt(2.0), 1e-12);
+  // T: the end (1, 0.5) is 0.5 above the middle of the other.
+  EXPECT_NEAR(vofleet::segment_segment_distance({0, 0}, {2, 0}, {1, 0.5}, {1, 3}), 0.5, 1e-12);
+  // Collinear and disjoint: a gap of 2.
+  EXPECT_NEAR(vofleet::segment_segment_distance({0, 0}, {1, 0}, {3, 0}, {4, 0}), 2.0, 1e-12);
+  // Collinear and overlapping.
+  EXPECT_NEAR(vofleet::segment_segment_distance({0, 0}, {2, 0}, {1, 0}, {4, 0}), 0.0, 1e-12);
+  // Touching at an end.
+  EXPECT_NEAR(vofleet::segment_segment_distance({0, 0}, {1, 0}, {1, 0}, {1, 5}), 0.0, 1e-12);
+  // Symmetric in its arguments.
+  EXPECT_NEAR(vofleet::segment_segment_distance({2, 1}, {3, 5}, {0, 0}, {1, 0}), std::sqrt(2.0), 1e-12);
+  // Both degenerate.
+  EXPECT_NEAR(vofleet::segment_segment_distance({0, 0}, {0, 0}, {3, 4}, {3, 4}), 5.0, 1e-12);
+}
+
+TEST(GeometryDistance, SegmentSegmentAgainstBruteForce) {
+  std::mt19937 rng(77u);
+  std::uniform_real_distribution<double> c(-3.0, 3.0);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec2 a0{c(rng), c(rng)}, a1{c(rng), c(rng)}, b0{c(rng), c(rng)}, b1{c(rng), c(rng)};
+    // Brute force: the least over a fine sampling of one segment against the other, or 0
+    // when they cross (a sign change of the orientation tests).
+    auto orient = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+      return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+    };
+    const bool cross = orient(a0, a1, b0) * orient(a0, a1, b1) < 0.0 &&
+                       orient(b0, b1, a0) * orient(b0, b1, a1) < 0.0;
+    double brute = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 2000; ++k) {
+      const double u = k / 2000.0;
+      brute = std::min(brute, vofleet_test::seg_distance(a0 + u * (a1 - a0), b0, b1));
+      brute = std::min(brute, vofleet_test::seg_distance(b0 + u * (b1 - b0), a0, a1));
+    }
+    if (cross) brute = 0.0;
+    const double got = vofleet::segment_segment_distance(a0, a1, b0, b1);
+    ASSERT_LE(got, brute + 1e-9) << "case " << i;
+    ASSERT_GE(got, brute - 1e-2) << "case " << i;  // the sampling overestimates by < 1e-2
+    ASSERT_GE(got, 0.0) << "case " << i;
+  }
+}
+
+TEST(GeometryDistance, PolygonQueries) {
+  const ConvexPolygon sq = vofleet::make_convex_polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  EXPECT_TRUE(vofleet::polygon_contains(sq, {0.5, 0.5}));
+  EXPECT_TRUE(vofleet::polygon_contains(sq, {1.0, 0.5}));  // on the boundary
+  EXPECT_TRUE(vofleet::polygon_contains(sq, {0.0, 0.0}));  // a corner
+  EXPECT_FALSE(vofleet::polygon_contains(sq, {1.01, 0.5}));
+  EXPECT_FALSE(vofleet::polygon_contains(sq, {-0.5, -0.5}));
+
+  EXPECT_NEAR(vofleet::point_polygon_distance(sq, {0.5, 0.5}), 0.0, 1e-12);
+  EXPECT_NEAR(vofleet::point_polygon_distance(sq, {0.5, -1.0}), 1.0, 1e-12);
+  EXPECT_NEAR(vofleet::point_polygon_distance(sq, {2.0, 2.0}), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(vofleet::point_polygon_distance(sq, {-3.0, 0.5}), 3.0, 1e-12);
+
+  // Segment beside the square: 1 m from the edge x = 1.
+  EXPECT_NEAR(vofleet::segment_polygon_distance(sq, {2, 0.5}, {3, 0.5}), 1.0, 1e-12);
+  // Segment through it.
+  EXPECT_NEAR(vofleet::segment_polygon_distance(sq, {-1, 0.5}, {2, 0.5}), 0.0, 1e-12);
+  // Segment entirely inside it.
+  EXPECT_NEAR(vofleet::segment_polygon_distance(sq, {0.2, 0.2}, {0.8, 0.7}), 0.0, 1e-12);
+  // Segment with one end inside.
+  EXPECT_NEAR(vofleet::segment_polygon_distance(sq, {0.5, 0.5}, {5, 5}), 0.0, 1e-12);
+  // Segment on the line x + y = 3 passes the corner (1, 1) at 1 / sqrt(2).
+  EXPECT_NEAR(vofleet::segment_polygon_distance(sq, {3, 0}, {0, 3}), 1.0 / std::sqrt(2.0), 1e-12);
+  // Segment whose end is nearest: (1, 3)-(1, 5) is 2 above the top edge.
+  EXPECT_NEAR(vofleet::segment_polygon_distance(sq, {0.5, 3}, {0.5, 5}), 2.0, 1e-12);
+  // Segment over the top, parallel to it at 0.25.
+  EXPECT_NEAR(vofleet::segment_polygon_distance(sq, {-2, 1.25}, {3, 1.25}), 0.25, 1e-12);
+
+  // A triangle, hand-computed: (0,0), (4,0), (0,3); the point (4, 3) is 12/5 from the
+  // hypotenuse 3x + 4y = 12.
+  const ConvexPolygon tri = vofleet::make_convex_polygon({{0, 0}, {4, 0}, {0, 3}});
+  EXPECT_NEAR(vofleet::point_polygon_distance(tri, {4, 3}), 12.0 / 5.0, 1e-12);
+  EXPECT_FALSE(vofleet::polygon_contains(tri, {2.5, 1.5}));
+  EXPECT_TRUE(vofleet::polygon_contains(tri, {1.0, 1.0}));
+}
+
+TEST(GeometryDistance, PointObstacle) {
+  const StaticObstacle circle = StaticObstacle::make_circle(Vec2{0, 0}, 1.0, "c");
+  EXPECT_EQ(circle.kind, StaticObstacle::Kind::circle);
+  EXPECT_EQ(circle.name, "c");
+  EXPECT_NEAR(vofleet::point_obstacle_distance(circle, {3, 4}), 4.0, 1e-12);
+  EXPECT_NEAR(vofleet::point_obstacle_distance(circle, {0.2, 0.1}), 0.0, 1e-12);
+
+  const StaticObstacle box = StaticObstacle::make_box(Vec2{1, 2}, 4.0, 2.0, kPi / 2.0, "b");
+  EXPECT_EQ(box.kind, StaticObstacle::Kind::box);
+  EXPECT_TRUE(same_vertex_set(box.polygon.vertices, {{0, 0}, {2, 0}, {2, 4}, {0, 4}}, 1e-12));
+  EXPECT_NEAR(vofleet::point_obstacle_distance(box, {1, 2}), 0.0, 1e-12);
+  EXPECT_NEAR(vofleet::point_obstacle_distance(box, {1, 6}), 2.0, 1e-12);
+  EXPECT_NEAR(vofleet::point_obstacle_distance(box, {5, 2}), 3.0, 1e-12);
+  EXPECT_NEAR(vofleet::point_obstacle_distance(box, {5, 8}), 5.0, 1e-12);  // corner (2, 4)
+
+  const StaticObstacle poly = StaticObstacle::make_polygon({{0, 0}, {0, 3}, {4, 0}}, "p");  // clockwise
+  EXPECT_EQ(poly.kind, StaticObstacle::Kind::polygon);
+  EXPECT_TRUE(strictly_ccw(poly.polygon.vertices));
+  EXPECT_NEAR(vofleet::point_obstacle_distance(poly, {4, 3}), 12.0 / 5.0, 1e-12);
+  EXPECT_NEAR(vofleet::point_obstacle_distance(poly, {-1, -1}), std::sqrt(2.0), 1e-12);
+}
+
+TEST(GeometryDistance, ObstacleDistanceAgainstIndependentCheck) {
+  std::mt19937 rng(3u);
+  std::uniform_real_distribution<double> c(-4.0, 4.0);
+  std::uniform_real_distribution<double> size(0.2, 3.0);
+  std::uniform_real_distribution<double> ang(-kPi, kPi);
+  for (int i = 0; i < 500; ++i) {
+    const StaticObstacle box =
+        StaticObstacle::make_box(Vec2{c(rng), c(rng)}, size(rng), size(rng), ang(rng));
+    for (int k = 0; k < 10; ++k) {
+      const Vec2 p{c(rng), c(rng)};
+      ASSERT_NEAR(vofleet::point_obstacle_distance(box, p), vofleet_test::obstacle_distance(box, p), 1e-9)
+          << "case " << i << "." << k;
+      ASSERT_NEAR(vofleet::point_polygon_distance(box.polygon, p), vofleet_test::obstacle_distance(box, p),
+                  1e-9)
+          << "case " << i << "." << k;
+    }
+  }
+}
+
+TEST(StaticObstacleValidate, RejectsBadShapes) {
+  StaticObstacle c = StaticObstacle::make_circle(Vec2{0, 0}, 1.0);
+  EXPECT_NO_THROW(c.validate());
+  c.circle.radius_m = -1.0;
+  EXPECT_THROW(c.validate("statics[0]"), vofleet::ConfigError);
+  try {
+    c.validate("statics[0]");
+  } catch (const vofleet::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("statics[0]"), std::string::npos) << e.what();
+  }
+  c.circle.radius_m = 1.0;
+  c.circle.center = Vec2{kNaN, 0.0};
+  EXPECT_THROW(c.validate(), vofleet::ConfigError);
+
+  StaticObstacle b = StaticObstacle::make_box(Vec2{0, 0}, 1.0, 1.0);
+  EXPECT_NO_THROW(b.validate());
+  b.box_length_m = 0.0;
+  EXPECT_THROW(b.validate(), vofleet::ConfigError);
+
+  EXPECT_THROW((void)StaticObstacle::make_polygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}), vofleet::ConfigError);
+}
+
+}  // namespace
