@@ -352,13 +352,12 @@ struct Simulation::Impl {
     for (std::size_t i = 0; i < n; ++i) {
       RobotState& r = robots[i];
       Accumulator& a = acc[i];
-      const Pose2 before = r.pose;
       r.command = next[i];
       r.pose = integrate(r.pose, r.command, dt);
       a.sum_v += r.command.v;
       a.sum_w += r.command.w;
       a.sum_abs_w += std::abs(r.command.w);
-      a.distance += (r.pose.position() - before.position()).norm();
+      a.distance += std::abs(r.command.v) * dt;  // the arc length driven, exactly
       a.samples += r.samples_evaluated;
       if (std::abs(r.command.v - r.preferred.v) > 1e-9 || std::abs(r.command.w - r.preferred.w) > 1e-9) {
         ++a.avoiding_steps;
