@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import shutil
 import sys
 import time
 from pathlib import Path
-from typing import Optional, Sequence
+from typing import Callable, Optional, Sequence
 
 from . import _core
 
@@ -27,9 +28,28 @@ def _eprint(*args: object) -> None:
     print(*args, file=sys.stderr, flush=True)
 
 
+def _frame_progress(label: str) -> Optional[Callable[[int, int], None]]:
+    """A one-line progress counter for animation frames, on a terminal only."""
+    if not sys.stderr.isatty():
+        return None
+
+    def report(done: int, total: int) -> None:
+        end = "\n" if done == total else ""
+        print(f"\r{label}: frame {done}/{total}", end=end, file=sys.stderr, flush=True)
+
+    return report
+
+
+def _check_animation_format(args: argparse.Namespace) -> None:
+    if args.animation_format == "mp4" and not (args.no_figures or args.no_animation) and not shutil.which("ffmpeg"):
+        raise _BadInput("--animation-format mp4 needs ffmpeg on the PATH (apt-get install ffmpeg); "
+                        "gif needs nothing more")
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
     from .scenario import load_scenario
 
+    _check_animation_format(args)
     scenario = load_scenario(args.scenario)
     if args.no_avoidance:
         scenario = scenario.without_avoidance()
@@ -53,7 +73,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
             from .plots import write_figures
 
             _eprint(f"{scenario.name}: drawing figures{'' if args.no_animation else ' and the animation'} ...")
-            for p in write_figures(result, out, animation=not args.no_animation, cones=args.cones):
+            for p in write_figures(result, out, animation=not args.no_animation, cones=args.cones,
+                                   animation_format=args.animation_format,
+                                   progress=_frame_progress(f"{scenario.name} animation")):
                 print(f"wrote {p}")
     return 0
 
@@ -63,6 +85,7 @@ def _cmd_paper(args: argparse.Namespace) -> int:
     from .report import paper_scenarios, render_report
     from .scenario import load_scenario
 
+    _check_animation_format(args)
     directory = Path(args.scenarios) if args.scenarios else _scenarios_dir()
     files = paper_scenarios(directory)
     missing = [str(f) for f in files if not f.is_file()]
@@ -84,7 +107,8 @@ def _cmd_paper(args: argparse.Namespace) -> int:
             _eprint(f"[{k}/{len(files)}] {scenario.name}: drawing figures"
                     f"{'' if args.no_animation else ' and the animation'} ...")
             figures[scenario.name] = write_figures(result, out, animation=not args.no_animation,
-                                                   cones=args.cones)
+                                                   cones=args.cones, animation_format=args.animation_format,
+                                                   progress=_frame_progress(f"{scenario.name} animation"))
     command = "vofleet paper " + " ".join(sys.argv[2:]) if len(sys.argv) > 1 else "vofleet paper"
     report = render_report(results, controls, figures, out, command.strip(), _core.__version__)
     from .results import write_atomic
@@ -154,6 +178,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--no-avoidance", action="store_true",
                      help="send the preferred commands to the wheels unfiltered (no VO, no detours)")
     run.add_argument("--cones", metavar="ROBOT", help="draw this robot's VO cones in the animation")
+    run.add_argument("--animation-format", choices=("gif", "mp4"), default="gif",
+                     help="mp4 needs ffmpeg on the PATH")
     run.set_defaults(func=_cmd_run)
 
     paper = sub.add_parser("paper", help="reproduce the paper's three scenarios and write REPORT.md",
@@ -168,6 +194,8 @@ def build_parser() -> argparse.ArgumentParser:
     paper.add_argument("--no-figures", action="store_true", help="write the report and JSON only")
     paper.add_argument("--no-animation", action="store_true", help="skip the GIFs")
     paper.add_argument("--cones", metavar="ROBOT", default=None, help="draw this robot's VO cones in the animations")
+    paper.add_argument("--animation-format", choices=("gif", "mp4"), default="gif",
+                       help="mp4 needs ffmpeg on the PATH")
     paper.set_defaults(func=_cmd_paper)
 
     validate = sub.add_parser("validate", help="check scenario files without running them",

@@ -65,7 +65,7 @@ def test_paper_files_load_and_share_everything_but_the_humans() -> None:
         assert len({h.radius_m for h in humans}) == 1
 
 
-@pytest.mark.parametrize("angle, path", zip((0.0, -45.0, -90.0), PAPER))
+@pytest.mark.parametrize("angle, path", list(zip((0.0, -45.0, -90.0), PAPER)))
 def test_paper_humans_approach_from_their_direction(angle: float, path: Path) -> None:
     for human in load_scenario(path).world.humans:
         heading = math.degrees(math.atan2(human.velocity[1], human.velocity[0]))
