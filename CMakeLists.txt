@@ -14,6 +14,7 @@ option(VOFLEET_BUILD_TESTS "Build the GoogleTest suite" ${VOFLEET_TOP_LEVEL})
 option(VOFLEET_BUILD_EXAMPLES "Build the C++ examples" OFF)
 option(VOFLEET_BUILD_PYTHON "Build the pybind11 module vofleet._core" OFF)
 option(VOFLEET_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(VOFLEET_BUILD_BENCHMARKS "Build the C++ benchmarks in benchmarks/" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -27,31 +28,37 @@ find_package(fcl 0.6 REQUIRED)
 
 configure_file(cpp/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/vofleet/version.hpp @ONLY)
 
-add_library(vofleet
-  cpp/src/collision_world.cpp
-  cpp/src/detour.cpp
-  cpp/src/diff_drive.cpp
-  cpp/src/error.cpp
-  cpp/src/formation.cpp
-  cpp/src/geometry.cpp
-  cpp/src/human.cpp
-  cpp/src/pure_pursuit.cpp
-  cpp/src/simulation.cpp
-  cpp/src/types.cpp
-  cpp/src/vo_planner.cpp
-)
+# vofleet::control: what a robot's own computer runs (kinematics, Pure Pursuit, formations,
+# detours, the VO planner). Eigen and the standard library only: it builds for an ARM board
+# without FCL.
+# Every source of cpp/src but the two of the simulation part below.
+set(VOFLEET_SIMULATION_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/collision_world.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/simulation.cpp)
+file(GLOB VOFLEET_CONTROL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
+list(REMOVE_ITEM VOFLEET_CONTROL_SOURCES ${VOFLEET_SIMULATION_SOURCES})
+add_library(vofleet_control ${VOFLEET_CONTROL_SOURCES})
+add_library(vofleet::control ALIAS vofleet_control)
+target_compile_features(vofleet_control PUBLIC cxx_std_17)
+set_target_properties(vofleet_control PROPERTIES
+  CXX_EXTENSIONS OFF
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME control)
+target_include_directories(vofleet_control PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(vofleet_control PUBLIC Eigen3::Eigen)
+
+# vofleet::vofleet: the controllers plus the simulation and the FCL collision world. The
+# public headers need Eigen only; FCL is private to the collision world.
+add_library(vofleet ${VOFLEET_SIMULATION_SOURCES})
 add_library(vofleet::vofleet ALIAS vofleet)
-target_compile_features(vofleet PUBLIC cxx_std_17)
 set_target_properties(vofleet PROPERTIES
   CXX_EXTENSIONS OFF
   POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME vofleet)
-target_include_directories(vofleet PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# The public headers need Eigen only; FCL is private to the collision world.
-target_link_libraries(vofleet PUBLIC Eigen3::Eigen PRIVATE fcl)
+target_link_libraries(vofleet PUBLIC vofleet_control PRIVATE fcl)
 
 # Warnings on our own targets only, never pushed on the directory.
 function(vofleet_warnings target)
@@ -63,6 +70,7 @@ function(vofleet_warnings target)
     endif()
   endif()
 endfunction()
+vofleet_warnings(vofleet_control)
 vofleet_warnings(vofleet)
 
 if(VOFLEET_BUILD_TESTS)
@@ -72,6 +80,10 @@ endif()
 
 if(VOFLEET_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+if(VOFLEET_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()
 
 if(VOFLEET_BUILD_PYTHON)
@@ -87,7 +99,7 @@ endif()
 
 # The C++ package for firmware: find_package(vofleet) + vofleet::vofleet.
 if(NOT SKBUILD)
-  install(TARGETS vofleet EXPORT vofleetTargets
+  install(TARGETS vofleet_control vofleet EXPORT vofleetTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,6 +6,7 @@ SHELL := /bin/bash
 PYTHON ?= /usr/bin/python3
 VENV ?= .venv
 BUILD ?= build/cpp
+PY_BUILD ?= build/py
 OUT ?= out
 JOBS ?= $(shell nproc)
 VPY := $(VENV)/bin/python
@@ -29,7 +30,7 @@ venv: $(VPY)
 # Builds the extension in build/py-* (kept between runs, so a rebuild is incremental).
 install: venv
 	$(VPY) -m pip install --quiet "scikit-build-core>=0.10" "pybind11>=2.11"
-	$(VPY) -m pip install --quiet --no-build-isolation ".[test]"
+	$(VPY) -m pip install --quiet --no-build-isolation --config-settings=build-dir=$(PY_BUILD) ".[test]"
 
 cpp-build: deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOFLEET_WARNINGS_AS_ERRORS=ON
