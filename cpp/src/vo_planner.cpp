@@ -22,6 +22,15 @@ double closest_squared(const Vec2& P, const Vec2& U, double T) {
   return (P - U * s).squaredNorm();
 }
 
+/// A pointer and a count as a range for `for`.
+template <class T>
+struct Range {
+  const T* first;
+  std::size_t count;
+  const T* begin() const { return first; }
+  const T* end() const { return first + count; }
+};
+
 Vec2 rotate(const Vec2& v, double c, double s) { return {c * v.x() - s * v.y(), s * v.x() + c * v.y()}; }
 
 /// First time (s) in [0, horizon] at which |p - u t| = r, or +inf when it never is.
@@ -270,6 +279,18 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose) const 
 PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, const Vec2& target,
                            const std::vector<MovingDisc>& moving,
                            const std::vector<StaticObstacle>& statics, double dt_s) {
+  return plan(robot, preferred, target, moving.data(), moving.size(), statics.data(), statics.size(),
+              dt_s);
+}
+
+void VoPlanner::reserve(std::size_t moving, std::size_t statics) {
+  near_moving_.reserve(moving);
+  near_statics_.reserve(statics);
+}
+
+PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, const Vec2& target,
+                           const MovingDisc* moving, std::size_t moving_count,
+                           const StaticObstacle* statics, std::size_t static_count, double dt_s) {
   PlanResult out;
   const bool robot_ok = is_finite(robot.pose) && is_finite(robot.current) &&
                         std::isfinite(robot.radius_m) && robot.radius_m > 0.0 &&
@@ -279,7 +300,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     out.status = PlanStatus::invalid_input;
     return out;
   }
-  for (const MovingDisc& d : moving) {
+  for (const MovingDisc& d : Range<MovingDisc>{moving, moving_count}) {
     if (!is_finite(d.position) || !is_finite(d.velocity) || !std::isfinite(d.radius_m) ||
         !(d.radius_m > 0.0)) {
       out.status = PlanStatus::invalid_input;
@@ -319,7 +340,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   const Vec2 p = robot.pose.position();
   const double reach = std::max(std::abs(window.v_lo), std::abs(window.v_hi));
   near_moving_.clear();
-  for (const MovingDisc& d : moving) {
+  for (const MovingDisc& d : Range<MovingDisc>{moving, moving_count}) {
     const Vec2 rel = d.position - p;
     const double dist = rel.norm();
     const double combined = robot.radius_m + d.radius_m + params_.safety_margin_m;
@@ -331,7 +352,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   near_statics_.clear();
   const double static_reach = 2.0 * reach * params_.static_horizon_s + robot.radius_m +
                               params_.safety_margin_m;
-  for (const StaticObstacle& o : statics) {
+  for (const StaticObstacle& o : Range<StaticObstacle>{statics, static_count}) {
     const double dist = point_obstacle_distance(o, p);
     if (dist > params_.neighbour_range_m || dist > static_reach) continue;
     near_statics_.push_back({&o, dist});

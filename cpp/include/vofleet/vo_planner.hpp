@@ -117,6 +117,13 @@ class VoPlanner {
   PlanResult plan(const PlannerRobot& robot, const Twist& preferred, const Vec2& target,
                   const std::vector<MovingDisc>& moving, const std::vector<StaticObstacle>& statics,
                   double dt_s);
+  /// The same on arrays (pointer and count), for callers that keep fixed buffers.
+  PlanResult plan(const PlannerRobot& robot, const Twist& preferred, const Vec2& target,
+                  const MovingDisc* moving, std::size_t moving_count, const StaticObstacle* statics,
+                  std::size_t static_count, double dt_s);
+  /// Sizes the buffers for up to `moving` discs and `statics` obstacles in range, so that no
+  /// later call allocates (the firmware controller calls it at construction).
+  void reserve(std::size_t moving, std::size_t statics);
 
   const VoParams& params() const { return params_; }
   const DiffDriveParams& drive() const { return drive_; }
