@@ -38,6 +38,13 @@ Vec2 detour_target(const Vec2& position, const Vec2& target,
                    const std::vector<StaticObstacle>& statics,
                    const std::vector<DetourDisc>& discs, double clearance_m,
                    const DetourParams& params, DetourState& state) {
+  return detour_target(position, target, statics.data(), statics.size(), discs.data(), discs.size(),
+                       clearance_m, params, state);
+}
+
+Vec2 detour_target(const Vec2& position, const Vec2& target, const StaticObstacle* statics,
+                   std::size_t static_count, const DetourDisc* discs, std::size_t disc_count,
+                   double clearance_m, const DetourParams& params, DetourState& state) {
   if (!params.enabled || !is_finite(position) || !is_finite(target)) return target;
   const Vec2 to_target = target - position;
   const double target_dist = to_target.norm();
@@ -51,7 +58,7 @@ Vec2 detour_target(const Vec2& position, const Vec2& target,
   int blocking = -1;
   bool blocking_disc = false;
   double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < statics.size(); ++i) {
+  for (std::size_t i = 0; i < static_count; ++i) {
     const StaticObstacle& o = statics[i];
     if (segment_obstacle_distance(o, position, stop_short) >= clearance_m) continue;
     const double d = point_obstacle_distance(o, position);
@@ -61,7 +68,8 @@ Vec2 detour_target(const Vec2& position, const Vec2& target,
     }
   }
   const DetourDisc* disc = nullptr;
-  for (const DetourDisc& dd : discs) {
+  for (std::size_t k = 0; k < disc_count; ++k) {
+    const DetourDisc& dd = discs[k];
     // A look-ahead point inside a standing robot does not excuse it: it is in the way.
     if (point_segment_distance(dd.center, position, stop_short) - dd.radius_m >= clearance_m) continue;
     const double d = (position - dd.center).norm() - dd.radius_m;

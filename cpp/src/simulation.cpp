@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "vofleet/controller.hpp"
 #include "vofleet/error.hpp"
 
 namespace vofleet {
@@ -122,10 +123,7 @@ struct Simulation::Impl {
   std::vector<RobotState> robots;
   std::vector<RobotRole> roles;
   std::vector<int> leader;                 // index of the leader, -1 for path followers
-  std::vector<std::optional<PurePursuit>> pursuits;
-  std::vector<VoPlanner> planners;
-  std::vector<DetourState> detours;
-  std::vector<DetourDisc> standing;  // scratch: standing robots and humans near one robot
+  std::vector<Controller> controllers;     // one per robot: the same code firmware runs
   std::vector<Human> humans;
   std::optional<CollisionWorld> world;
   Recording recording;
@@ -147,19 +145,18 @@ struct Simulation::Impl {
     roles.assign(n, RobotRole::independent);
     leader.assign(n, -1);
     acc.resize(n);
-    detours.resize(n);
     for (std::size_t i = 0; i < n; ++i) names[config.robots[i].name] = static_cast<int>(i);
     for (std::size_t i = 0; i < n; ++i) {
       const RobotConfig& rc = config.robots[i];
       robots[i].pose = rc.start;
+      const ControllerConfig cc = controller_config(rc);
       if (rc.is_follower()) {
         leader[i] = names.at(rc.leader);
         roles[i] = RobotRole::follower;
-        pursuits.emplace_back(std::nullopt);
+        controllers.push_back(Controller::follower(cc, rc.slot));
       } else {
-        pursuits.emplace_back(PurePursuit(rc.path, rc.pursuit));
+        controllers.push_back(Controller::path_follower(cc, rc.path));
       }
-      planners.emplace_back(rc.vo, rc.drive);
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (leader[i] >= 0 && roles[static_cast<std::size_t>(leader[i])] == RobotRole::independent) {
@@ -230,29 +227,23 @@ struct Simulation::Impl {
     }
   }
 
-  bool inside_static(const Vec2& point) const {
-    for (const StaticObstacle& o : config.statics) {
-      if (point_obstacle_distance(o, point) <= 0.0) return true;
-    }
-    return false;
-  }
-
-  /// Robots and humans near robot i that stand (almost) still, for its detour. Ids: robots by
-  /// index, humans after them.
-  void gather_standing(std::size_t i) {
-    standing.clear();
-    const Vec2 p = robots[i].pose.position();
-    const double range = config.robots[i].vo.neighbour_range_m;
-    const double slow = config.robots[i].detour.standing_speed_mps;
-    for (std::size_t j = 0; j < robots.size(); ++j) {
-      if (j == i || std::abs(robots[j].command.v) > slow) continue;
-      if ((robots[j].pose.position() - p).norm() > range) continue;
-      standing.push_back({robots[j].pose.position(), config.robots[j].radius_m, static_cast<int>(j)});
-    }
-    for (std::size_t h = 0; h < humans.size(); ++h) {
-      if (humans[h].velocity().norm() > slow || (humans[h].position() - p).norm() > range) continue;
-      standing.push_back({humans[h].position(), humans[h].radius_m(), static_cast<int>(robots.size() + h)});
-    }
+  /// The controller of one robot: its config, with capacities that never truncate what the
+  /// simulation gives it (all statics; the K nearest discs, chosen here).
+  ControllerConfig controller_config(const RobotConfig& rc) const {
+    ControllerConfig cc;
+    cc.radius_m = rc.radius_m;
+    cc.drive = rc.drive;
+    cc.pursuit = rc.pursuit;
+    cc.tracker = rc.tracker;
+    cc.vo = rc.vo;
+    cc.detour = rc.detour;
+    cc.avoidance = rc.avoidance;
+    cc.max_neighbours = static_cast<std::size_t>(config.max_neighbours);
+    cc.max_statics = std::max<std::size_t>(1, config.statics.size());
+    std::size_t vertices = 3;
+    for (const StaticObstacle& o : config.statics) vertices = std::max(vertices, o.polygon.vertices.size());
+    cc.max_polygon_vertices = vertices;
+    return cc;
   }
 
   /// The nearest moving discs (other robots, humans) within range of robot i, at most K.
@@ -281,10 +272,11 @@ struct Simulation::Impl {
         const std::size_t j = static_cast<std::size_t>(c.second);
         neighbours.push_back({robots[j].pose.position(),
                               velocity_vector(robots[j].pose, robots[j].command),
-                              config.robots[j].radius_m});
+                              config.robots[j].radius_m, c.second});
       } else {
-        const Human& h = humans[static_cast<std::size_t>(-1 - c.second)];
-        neighbours.push_back({h.position(), h.velocity(), h.radius_m()});
+        const std::size_t h = static_cast<std::size_t>(-1 - c.second);
+        neighbours.push_back({humans[h].position(), humans[h].velocity(), humans[h].radius_m(),
+                              static_cast<int>(robots.size() + h)});
       }
     }
   }
@@ -293,60 +285,36 @@ struct Simulation::Impl {
     if (state != RunState::running) return state;
     const double dt = config.dt_s;
     const std::size_t n = robots.size();
-    // 1. Preferred commands from the state at time t.
-    for (std::size_t i = 0; i < n; ++i) {
-      RobotState& r = robots[i];
-      const RobotConfig& rc = config.robots[i];
-      double time_constant = 0.0, target_distance = 0.0;
-      if (leader[i] >= 0) {
-        const Vec2 slot = slot_position(robots[static_cast<std::size_t>(leader[i])].pose, rc.slot);
-        const SlotCommand sc = track_slot(r.pose, slot, rc.tracker, rc.drive);
-        r.preferred = sc.command;
-        r.target = slot;
-        time_constant = rc.tracker.time_constant_s;
-        target_distance = sc.command.v == 0.0 && sc.command.w == 0.0 ? 0.0 : sc.distance_m;
-      } else {
-        const PursuitCommand pc = pursuits[i]->update(r.pose, rc.drive);
-        r.preferred = pc.command;
-        r.target = pc.target;
-        time_constant = rc.pursuit.time_constant_s;
-        target_distance = pc.reached ? 0.0 : (pc.target - r.pose.position()).norm();
-        if (pc.reached && !r.reached) {
-          r.reached = true;
-          r.time_to_target_s = time;
-        }
-      }
-      r.steer_target = r.target;
-      // A slot inside a static obstacle can not be reached round it: wait beside it instead.
-      const bool reachable = leader[i] < 0 || !inside_static(r.target);
-      if (rc.avoidance && rc.detour.enabled && target_distance > 0.0 && reachable) {
-        gather_standing(i);
-        r.steer_target = detour_target(r.pose.position(), r.target, config.statics, standing,
-                                       rc.radius_m + rc.vo.safety_margin_m, rc.detour, detours[i]);
-        if (r.steer_target != r.target) {
-          r.preferred = steer_towards(r.pose, r.steer_target, time_constant, rc.drive, target_distance);
-        }
-      }
-    }
-    // 2. Safe commands, all from the same state.
+    // 1. Every robot's controller, from the state at time t: the preferred command, the
+    //    detour, the VO planner and the drive's limits.
     std::vector<Twist>& next = next_commands;
     next.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       RobotState& r = robots[i];
-      const RobotConfig& rc = config.robots[i];
-      Twist cmd = r.preferred;
-      if (rc.avoidance) {
-        gather_neighbours(i);
-        const PlanResult plan = planners[i].plan({r.pose, r.command, rc.radius_m}, r.preferred,
-                                                 r.steer_target, neighbours, config.statics, dt);
-        cmd = plan.command;
-        r.status = plan.status;
-        r.samples_evaluated = plan.samples_evaluated;
-      } else {
-        r.status = PlanStatus::free;
-        r.samples_evaluated = 0;
+      Perception in;
+      in.pose = r.pose;
+      in.velocity = r.command;
+      in.dt_s = dt;
+      if (leader[i] >= 0) {
+        in.has_leader = true;
+        in.leader_pose = robots[static_cast<std::size_t>(leader[i])].pose;
       }
-      next[i] = apply_limits(cmd, r.command, dt, rc.drive);
+      gather_neighbours(i);
+      in.neighbours = neighbours.data();
+      in.neighbour_count = neighbours.size();
+      in.statics = config.statics.data();
+      in.static_count = config.statics.size();
+      const ControlOutput out = controllers[i].update(in);
+      r.preferred = out.preferred;
+      r.target = out.target;
+      r.steer_target = out.steer_target;
+      r.status = out.plan;
+      r.samples_evaluated = out.samples_evaluated;
+      if (out.has(ControlFlag::reached) && !r.reached) {
+        r.reached = true;
+        r.time_to_target_s = time;
+      }
+      next[i] = out.command;
     }
     // 3. Move everything by dt.
     for (std::size_t i = 0; i < n; ++i) {

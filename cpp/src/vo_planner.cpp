@@ -110,53 +110,92 @@ VoPlanner::VoPlanner(VoParams params, DiffDriveParams drive)
   params_.validate();
   drive_.validate();
   pieces_per_sample_ = static_cast<std::size_t>(params_.arc_segments);
+  piece_s_ = params_.horizon_s / static_cast<double>(pieces_per_sample_);
+  static_piece_s_ = params_.static_horizon_s / static_cast<double>(pieces_per_sample_);
   const std::size_t n = static_cast<std::size_t>(params_.grid_samples()) + 3;
-  grid_.resize(n);
+  sample_count_ = n;
+  const auto size = static_cast<Eigen::Index>(n);
+  twist_.resize(n);
+  usable_.assign(n, 1);
+  static_pieces_valid_.assign(n, 0);
+  dir_x_ = Eigen::ArrayXd::Zero(size);
+  dir_y_ = Eigen::ArrayXd::Zero(size);
+  chord_vx_ = Eigen::ArrayXd::Zero(size);
+  chord_vy_ = Eigen::ArrayXd::Zero(size);
+  penalty_ = Eigen::ArrayXd::Zero(size);
+  inflation_.assign(n, 0.0);
+  static_inflation_.assign(n, 0.0);
   pieces_.resize(n * pieces_per_sample_);
   static_pieces_.resize(n * pieces_per_sample_);
   order_.reserve(n);
+  bucket_items_.resize(n);
+  // About four samples a bucket: a bucket is sorted only when the search reaches it.
+  bucket_start_.resize(std::clamp<std::size_t>(n / 4, 1, 1024) + 1);
   build_grid(dynamic_window({}, 0.0, drive_));
 }
 
-void VoPlanner::fill_pieces(Piece* pieces, const Twist& twist, double horizon_s) const {
+// The pieces of one arc: piece k runs from arc(k h) to arc((k + 1) h), h = horizon / m. Its
+// inflation is the largest distance between the sub-arc and the chord point moving with it,
+// sampled at 16 points and enlarged by 2%; every piece of a circle is the same sub-arc turned,
+// so piece 0's serves all. The sub-arc's points come from a rotation recurrence on
+// (sin, 1 - cos) of the turn, so that this costs one sin/cos pair instead of 15 pairs.
+void VoPlanner::fill_pieces(Piece* pieces, double& inflation_m, const Twist& twist,
+                            double horizon_s) const {
   const std::size_t m = pieces_per_sample_;
   const double piece_s = horizon_s / static_cast<double>(m);
+  Vec2 start = Vec2::Zero();
   for (std::size_t k = 0; k < m; ++k) {
-    Piece& pc = pieces[k];
-    pc.t0_s = piece_s * static_cast<double>(k);
-    pc.t1_s = pc.t0_s + piece_s;
-    pc.start = arc_displacement(twist, pc.t0_s);
-    const Vec2 end = arc_displacement(twist, pc.t1_s);
-    pc.velocity = (end - pc.start) / piece_s;
-    pc.inflation_m = 0.0;
-    if (!params_.arc_inflation || twist.v == 0.0 || std::abs(twist.w * piece_s) < 1e-9) continue;
-    double worst = 0.0;
-    for (int j = 1; j < deviation_points; ++j) {
-      const double s = piece_s * j / deviation_points;
-      worst = std::max(worst, (arc_displacement(twist, pc.t0_s + s) - pc.start - pc.velocity * s).norm());
-    }
-    // The sampled maximum of this smooth function falls short of the true one by O(h^2):
-    // 2% more covers it for any turn up to a full circle within one piece.
-    pc.inflation_m = worst * 1.02;
+    const Vec2 end = arc_displacement(twist, piece_s * static_cast<double>(k + 1));
+    const Vec2 velocity = (end - start) / piece_s;
+    pieces[k] = Piece{start.x(), start.y(), velocity.x(), velocity.y()};
+    start = end;
   }
+  inflation_m = 0.0;
+  const double turn = twist.w * piece_s;
+  if (!params_.arc_inflation || twist.v == 0.0 || std::abs(turn) < 1e-9) return;
+  // arc(j h / 16) = (v / w) (sin(j d), 1 - cos(j d)), d = w h / 16.
+  const double step = turn / deviation_points;
+  const double c1 = std::cos(step), s1 = std::sin(step);
+  const double half = std::sin(0.5 * step);
+  const double vers1 = 2.0 * half * half;  // 1 - cos(d) without cancellation
+  const double radius = twist.v / twist.w;
+  const double vx = pieces[0].vel_x, vy = pieces[0].vel_y;
+  double sin_j = 0.0, vers_j = 0.0, worst = 0.0;
+  for (int j = 1; j < deviation_points; ++j) {
+    const double sin_next = sin_j * c1 + s1 * (1.0 - vers_j);
+    vers_j = vers1 + c1 * vers_j + s1 * sin_j;
+    sin_j = sin_next;
+    const double s = piece_s * j / deviation_points;
+    const double dx = radius * sin_j - vx * s, dy = radius * vers_j - vy * s;
+    worst = std::max(worst, std::sqrt(dx * dx + dy * dy));
+  }
+  // The sampled maximum of this smooth function falls short of the true one by O(h^2):
+  // 2% more covers it for any turn up to a full circle within one piece.
+  inflation_m = worst * 1.02;
 }
 
-void VoPlanner::fill_sample(std::size_t index, const Twist& twist) {
-  Sample& s = grid_[index];
-  s.twist = twist;
-  s.penalty = 0.0;
+void VoPlanner::fill_sample(std::size_t index, const Twist& twist, bool with_static_pieces) {
+  twist_[index] = twist;
   const WheelSpeeds wheels = inverse_kinematics(twist, drive_);
   const double wheel_limit = drive_.wheel_speed_max_radps * (1.0 + 1e-12);
-  s.usable = std::abs(wheels.left) <= wheel_limit && std::abs(wheels.right) <= wheel_limit;
+  usable_[index] = std::abs(wheels.left) <= wheel_limit && std::abs(wheels.right) <= wheel_limit;
   // The direction it drives over the horizon: its chord, or its heading at mid-horizon when
   // it turns on the spot.
   const Vec2 chord = arc_displacement(twist, params_.horizon_s);
   const double len = chord.norm();
   const double mid = 0.5 * twist.w * params_.horizon_s;
-  s.direction = len > 1e-12 ? Vec2(chord / len) : Vec2(std::cos(mid), std::sin(mid));
-  s.chord_velocity = chord / params_.horizon_s;
-  fill_pieces(&pieces_[index * pieces_per_sample_], twist, params_.horizon_s);
-  fill_pieces(&static_pieces_[index * pieces_per_sample_], twist, params_.static_horizon_s);
+  const Vec2 direction = len > 1e-12 ? Vec2(chord / len) : Vec2(std::cos(mid), std::sin(mid));
+  const auto i = static_cast<Eigen::Index>(index);
+  dir_x_[i] = direction.x();
+  dir_y_[i] = direction.y();
+  chord_vx_[i] = chord.x() / params_.horizon_s;
+  chord_vy_[i] = chord.y() / params_.horizon_s;
+  fill_pieces(&pieces_[index * pieces_per_sample_], inflation_[index], twist, params_.horizon_s);
+  static_pieces_valid_[index] = with_static_pieces ? 1 : 0;
+  if (with_static_pieces) {
+    fill_pieces(&static_pieces_[index * pieces_per_sample_], static_inflation_[index], twist,
+                params_.static_horizon_s);
+  }
 }
 
 void VoPlanner::build_grid(const VelocityWindow& window) {
@@ -170,9 +209,13 @@ void VoPlanner::build_grid(const VelocityWindow& window) {
       Twist t = clamp_to_limits({v, w}, drive_);
       t.v = std::clamp(t.v, window.v_lo, window.v_hi);
       t.w = std::clamp(t.w, window.w_lo, window.w_hi);
-      fill_sample(static_cast<std::size_t>(i * nw + j), t);
+      fill_sample(static_cast<std::size_t>(i * nw + j), t, true);
     }
   }
+  // The stop command depends on the window only.
+  const std::size_t stop_index = static_cast<std::size_t>(params_.grid_samples()) + 1;
+  fill_sample(stop_index, {std::clamp(0.0, window.v_lo, window.v_hi), std::clamp(0.0, window.w_lo, window.w_hi)},
+              true);
   grid_window_ = window;
   grid_valid_ = true;
 }
@@ -180,46 +223,64 @@ void VoPlanner::build_grid(const VelocityWindow& window) {
 // A sample is admissible when no piece of its motion enters any obstacle's cone. For an
 // obstacle already closer than the sum of radii plus the margin, the test becomes "gets no
 // closer than now", so that a robot inside the margin can always move out of it.
-bool VoPlanner::admissible(std::size_t index, const Pose2& pose) const {
-  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
-  const Piece* pieces = &pieces_[index * pieces_per_sample_];
+//
+// Everything is in the robot's frame (the discs were turned into it once per call), so a
+// piece test is a few multiplications: the obstacle relative to the robot over piece k is
+// P - U s, s in [0, h], with P = (disc at t_k) - (piece start) and U = (piece velocity) - (disc
+// velocity). The disc that rejected the previous sample is tested first: neighbouring samples
+// in penalty order are mostly rejected by the same disc. The answer does not depend on the order.
+bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
   const std::size_t m = pieces_per_sample_;
-  for (const NearDisc& d : near_moving_) {
-    const bool inside_margin = d.distance_m < d.radius_m;
+  const Piece* pieces = &pieces_[index * m];
+  const double inflation = inflation_[index];
+  const std::size_t count = near_moving_.size();
+  for (std::size_t q = 0; q < count; ++q) {
+    std::size_t j = last_blocker_ + q;
+    if (j >= count) j -= count;
+    const NearDisc& d = near_moving_[j];
+    const double r = d.radius_m + inflation;
+    const double limit = d.inside_margin ? d.distance_sq - 1e-12 : r * r;
+    const double* px = &near_piece_x_[j * m];
+    const double* py = &near_piece_y_[j * m];
     for (std::size_t k = 0; k < m; ++k) {
       const Piece& pc = pieces[k];
-      // Obstacle relative to the robot over the piece: P - U s, s in [0, t1 - t0].
-      const Vec2 P = d.position + d.velocity * pc.t0_s - rotate(pc.start, c, sn);
-      const Vec2 U = rotate(pc.velocity, c, sn) - d.velocity;
-      const double closest = closest_squared(P, U, pc.t1_s - pc.t0_s);
-      if (inside_margin) {
-        if (closest < d.distance_m * d.distance_m - 1e-12) return false;
-      } else {
-        const double r = d.radius_m + pc.inflation_m;
-        if (closest < r * r) return false;
+      const Vec2 P(px[k] - pc.start_x, py[k] - pc.start_y);
+      const Vec2 U(pc.vel_x - d.vel_x, pc.vel_y - d.vel_y);
+      if (closest_squared(P, U, piece_s_) < limit) {
+        last_blocker_ = j;
+        return false;
       }
     }
   }
-  if (near_statics_.empty()) return true;
-  const Piece* spieces = &static_pieces_[index * pieces_per_sample_];
+  return near_statics_.empty() || statics_admissible(index, pose);
+}
+
+bool VoPlanner::statics_admissible(std::size_t index, const Pose2& pose) const {
+  const std::size_t m = pieces_per_sample_;
+  const Piece* pieces = &static_pieces_[index * m];
+  const double inflation = static_inflation_[index];
+  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
   const Vec2 p = pose.position();
+  // The pieces in the world frame, once for all obstacles.
+  Vec2 from[16], to[16];
+  for (std::size_t k = 0; k < m; ++k) {
+    from[k] = p + rotate(Vec2(pieces[k].start_x, pieces[k].start_y), c, sn);
+    to[k] = from[k] + rotate(Vec2(pieces[k].vel_x, pieces[k].vel_y), c, sn) * static_piece_s_;
+  }
   const double clearance = robot_radius_ + params_.safety_margin_m;
   for (const NearStatic& ns : near_statics_) {
     const StaticObstacle& o = *ns.obstacle;
     const bool inside_margin = ns.distance_m < clearance;
     for (std::size_t k = 0; k < m; ++k) {
-      const Piece& pc = spieces[k];
-      const Vec2 a = p + rotate(pc.start, c, sn);
-      const Vec2 b = a + rotate(pc.velocity, c, sn) * (pc.t1_s - pc.t0_s);
       double dist;
       if (o.kind == StaticObstacle::Kind::circle) {
-        dist = std::max(0.0, point_segment_distance(o.circle.center, a, b) - o.circle.radius_m);
+        dist = std::max(0.0, point_segment_distance(o.circle.center, from[k], to[k]) - o.circle.radius_m);
       } else {
-        dist = segment_polygon_distance(o.polygon, a, b);
+        dist = segment_polygon_distance(o.polygon, from[k], to[k]);
       }
       if (inside_margin) {
         if (dist < ns.distance_m - 1e-9) return false;
-      } else if (dist < clearance + pc.inflation_m) {
+      } else if (dist < clearance + inflation) {
         return false;
       }
     }
@@ -227,53 +288,83 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) const {
   return true;
 }
 
-double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose) const {
-  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
+double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double cutoff_s) const {
   const std::size_t m = pieces_per_sample_;
   double first = params_.horizon_s;
   const Piece* pieces = &pieces_[index * m];
-  for (const NearDisc& d : near_moving_) {
-    for (std::size_t k = 0; k < m && pieces[k].t0_s < first; ++k) {
+  const double inflation = inflation_[index];
+  for (std::size_t j = 0; j < near_moving_.size(); ++j) {
+    const NearDisc& d = near_moving_[j];
+    const double r = std::min(d.radius_m, d.distance_m) + inflation;
+    for (std::size_t k = 0; k < m && piece_s_ * static_cast<double>(k) < first; ++k) {
       const Piece& pc = pieces[k];
-      const Vec2 P = d.position + d.velocity * pc.t0_s - rotate(pc.start, c, sn);
-      const Vec2 U = rotate(pc.velocity, c, sn) - d.velocity;
-      const double r = std::min(d.radius_m, d.distance_m) + pc.inflation_m;
-      const double t = disc_contact_time(P, U, r, pc.t1_s - pc.t0_s);
+      const Vec2 P(near_piece_x_[j * m + k] - pc.start_x, near_piece_y_[j * m + k] - pc.start_y);
+      const Vec2 U(pc.vel_x - d.vel_x, pc.vel_y - d.vel_y);
+      const double t = disc_contact_time(P, U, r, piece_s_);
       if (std::isfinite(t)) {
-        first = std::min(first, pc.t0_s + t);
+        first = std::min(first, piece_s_ * static_cast<double>(k) + t);
         break;
       }
     }
+    if (first <= cutoff_s) return std::max(0.0, first);
   }
+  if (near_statics_.empty()) return std::max(0.0, first);
   const Piece* spieces = &static_pieces_[index * m];
+  const double static_inflation = static_inflation_[index];
+  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
   const Vec2 p = pose.position();
   const double clearance = robot_radius_ + params_.safety_margin_m;
   for (const NearStatic& ns : near_statics_) {
     const StaticObstacle& o = *ns.obstacle;
-    const double limit = std::min(clearance, ns.distance_m - 1e-9);
-    auto distance_along = [&](const Piece& pc, double s) {
-      const Vec2 a = p + rotate(pc.start, c, sn);
-      const Vec2 b = a + rotate(pc.velocity, c, sn) * s;
-      if (o.kind == StaticObstacle::Kind::circle) {
-        return std::max(0.0, point_segment_distance(o.circle.center, a, b) - o.circle.radius_m);
-      }
-      return segment_polygon_distance(o.polygon, a, b);
-    };
-    for (std::size_t k = 0; k < m && spieces[k].t0_s < first; ++k) {
+    const double limit = std::min(clearance, ns.distance_m - 1e-9) + static_inflation;
+    for (std::size_t k = 0; k < m && static_piece_s_ * static_cast<double>(k) < first; ++k) {
       const Piece& pc = spieces[k];
-      const double span = pc.t1_s - pc.t0_s;
-      if (distance_along(pc, span) >= limit + pc.inflation_m) continue;
+      const Vec2 a = p + rotate(Vec2(pc.start_x, pc.start_y), c, sn);
+      const Vec2 velocity = rotate(Vec2(pc.vel_x, pc.vel_y), c, sn);
+      auto distance_along = [&](double s) {
+        const Vec2 b = a + velocity * s;
+        if (o.kind == StaticObstacle::Kind::circle) {
+          return std::max(0.0, point_segment_distance(o.circle.center, a, b) - o.circle.radius_m);
+        }
+        return segment_polygon_distance(o.polygon, a, b);
+      };
+      if (distance_along(static_piece_s_) >= limit) continue;
       // Bisection on the first time the swept piece comes too close.
-      double lo = 0.0, hi = span;
+      double lo = 0.0, hi = static_piece_s_;
       for (int it = 0; it < 20; ++it) {
         const double mid = 0.5 * (lo + hi);
-        if (distance_along(pc, mid) < limit + pc.inflation_m) hi = mid; else lo = mid;
+        if (distance_along(mid) < limit) hi = mid; else lo = mid;
       }
-      first = std::min(first, pc.t0_s + lo);
+      first = std::min(first, static_piece_s_ * static_cast<double>(k) + lo);
       break;
     }
+    if (first <= cutoff_s) break;
   }
   return std::max(0.0, first);
+}
+
+bool VoPlanner::next_bucket() {
+  const std::size_t buckets = bucket_start_.size() - 1;
+  while (next_bucket_ < buckets) {
+    const std::size_t b = next_bucket_++;
+    const int lo = bucket_start_[b], hi = bucket_start_[b + 1];
+    if (lo == hi) continue;
+    // Insertion sort by penalty: the bucket holds its samples in index order and the sort is
+    // stable, so ties keep the lower index first, as a full sort by (penalty, index) would.
+    for (int i = lo + 1; i < hi; ++i) {
+      const int item = bucket_items_[static_cast<std::size_t>(i)];
+      const double key = penalty_[item];
+      int k = i - 1;
+      while (k >= lo && penalty_[bucket_items_[static_cast<std::size_t>(k)]] > key) {
+        bucket_items_[static_cast<std::size_t>(k + 1)] = bucket_items_[static_cast<std::size_t>(k)];
+        --k;
+      }
+      bucket_items_[static_cast<std::size_t>(k + 1)] = item;
+    }
+    order_.insert(order_.end(), bucket_items_.begin() + lo, bucket_items_.begin() + hi);
+    return true;
+  }
+  return false;
 }
 
 PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, const Vec2& target,
@@ -285,6 +376,8 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
 
 void VoPlanner::reserve(std::size_t moving, std::size_t statics) {
   near_moving_.reserve(moving);
+  near_piece_x_.reserve(moving * pieces_per_sample_);
+  near_piece_y_.reserve(moving * pieces_per_sample_);
   near_statics_.reserve(statics);
 }
 
@@ -317,13 +410,12 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     build_grid(window);
   }
   const std::size_t n_grid = static_cast<std::size_t>(params_.grid_samples());
-  const std::size_t pref_index = n_grid, stop_index = n_grid + 1, align_index = n_grid + 2;
+  const std::size_t pref_index = n_grid, align_index = n_grid + 2;
   Twist pref = apply_limits(preferred, robot.current, dt_s, drive_);
   pref.v = std::clamp(pref.v, window.v_lo, window.v_hi);
   pref.w = std::clamp(pref.w, window.w_lo, window.w_hi);
-  fill_sample(pref_index, pref);
-  fill_sample(stop_index, {std::clamp(0.0, window.v_lo, window.v_hi),
-                           std::clamp(0.0, window.w_lo, window.w_hi)});
+  // Static pieces of the preferred and align samples are made below if a static is in range.
+  fill_sample(pref_index, pref, false);
   // Turning on the spot until the robot faces its target at mid-horizon: the grid's turn rates
   // rarely hit that heading, and without it a robot whose way ahead is blocked weighs "stop"
   // against turns that overshoot, stops, and waits for ever.
@@ -332,14 +424,20 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     const double bearing = to.squaredNorm() > 1e-18 ? std::atan2(to.y(), to.x()) : robot.pose.theta;
     const double turn = wrap_angle(bearing - robot.pose.theta);
     fill_sample(align_index, {std::clamp(0.0, window.v_lo, window.v_hi),
-                              std::clamp(2.0 * turn / params_.horizon_s, window.w_lo, window.w_hi)});
+                              std::clamp(2.0 * turn / params_.horizon_s, window.w_lo, window.w_hi)},
+                false);
   }
 
-  // Obstacles in range that the robot could reach within the horizon, relative to it.
+  // Obstacles in range that the robot could reach within the horizon, turned into its frame.
   robot_radius_ = robot.radius_m;
   const Vec2 p = robot.pose.position();
+  const double c = std::cos(robot.pose.theta), sn = std::sin(robot.pose.theta);
   const double reach = std::max(std::abs(window.v_lo), std::abs(window.v_hi));
+  const std::size_t m = pieces_per_sample_;
   near_moving_.clear();
+  near_piece_x_.clear();
+  near_piece_y_.clear();
+  last_blocker_ = 0;
   for (const MovingDisc& d : Range<MovingDisc>{moving, moving_count}) {
     const Vec2 rel = d.position - p;
     const double dist = rel.norm();
@@ -347,7 +445,14 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     if (dist > params_.neighbour_range_m + d.radius_m) continue;
     // Piece inflation never exceeds the arc length, so 2 * reach * horizon bounds the reach.
     if (dist - combined > (2.0 * reach + d.velocity.norm()) * params_.horizon_s) continue;
-    near_moving_.push_back({rel, d.velocity, combined, dist});
+    const Vec2 rel_local = rotate(rel, c, -sn);
+    const Vec2 vel_local = rotate(d.velocity, c, -sn);
+    near_moving_.push_back({vel_local.x(), vel_local.y(), combined, dist, dist * dist, dist < combined});
+    for (std::size_t k = 0; k < m; ++k) {
+      const double t0 = piece_s_ * static_cast<double>(k);
+      near_piece_x_.push_back(rel_local.x() + vel_local.x() * t0);
+      near_piece_y_.push_back(rel_local.y() + vel_local.y() * t0);
+    }
   }
   near_statics_.clear();
   const double static_reach = 2.0 * reach * params_.static_horizon_s + robot.radius_m +
@@ -357,55 +462,85 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     if (dist > params_.neighbour_range_m || dist > static_reach) continue;
     near_statics_.push_back({&o, dist});
   }
+  if (!near_statics_.empty()) {
+    for (std::size_t index : {pref_index, align_index}) {
+      fill_pieces(&static_pieces_[index * m], static_inflation_[index], twist_[index],
+                  params_.static_horizon_s);
+      static_pieces_valid_[index] = 1;
+    }
+  }
   out.obstacles_considered = static_cast<int>(near_moving_.size() + near_statics_.size());
 
-  // Penalties: distance to the preferred velocity and consistency with the target direction.
-  const Vec2 to_target = target - p;
-  const double target_dist = to_target.norm();
-  const double c = std::cos(robot.pose.theta), sn = std::sin(robot.pose.theta);
-  Vec2 target_dir_local = Vec2::Zero();  // target direction in the robot's frame
-  if (target_dist > 1e-9) target_dir_local = rotate(to_target / target_dist, c, -sn);
-  const Vec2 pref_velocity = grid_[pref_index].chord_velocity;
-  const double speed_scale = 1.0 / std::max(drive_.v_max_mps, -drive_.v_min_mps);
-  for (Sample& s : grid_) {
-    const double heading_term = target_dist > 1e-9 ? 0.5 * (1.0 - s.direction.dot(target_dir_local)) : 0.0;
-    s.penalty = params_.weight_command * (s.chord_velocity - pref_velocity).norm() * speed_scale +
-                params_.weight_heading * heading_term;
-  }
-
-  // The preferred command unchanged when it is admissible.
+  // The preferred command unchanged when it is admissible (no penalty is needed for that).
   out.samples_evaluated = 1;
   if (admissible(pref_index, robot.pose)) {
     out.command = pref;
     out.status = PlanStatus::free;
     return out;
   }
-  // Best-first over the rest: the first admissible sample in penalty order is the optimum.
-  order_.clear();
-  for (std::size_t i = 0; i < grid_.size(); ++i) {
-    if (i != pref_index && grid_[i].usable) order_.push_back(static_cast<int>(i));
+
+  // Penalties: distance to the preferred velocity and consistency with the target direction,
+  // for every sample at once.
+  const Vec2 to_target = target - p;
+  const double target_dist = to_target.norm();
+  const double speed_scale = 1.0 / std::max(drive_.v_max_mps, -drive_.v_min_mps);
+  const double pvx = chord_vx_[static_cast<Eigen::Index>(pref_index)];
+  const double pvy = chord_vy_[static_cast<Eigen::Index>(pref_index)];
+  penalty_ = (params_.weight_command * ((chord_vx_ - pvx).square() + (chord_vy_ - pvy).square()).sqrt()) *
+             speed_scale;
+  if (target_dist > 1e-9) {
+    const Vec2 local = rotate(to_target / target_dist, c, -sn);  // target direction, robot frame
+    penalty_ += params_.weight_heading * (0.5 * (1.0 - (dir_x_ * local.x() + dir_y_ * local.y())));
   }
-  std::sort(order_.begin(), order_.end(), [this](int a, int b) {
-    const double pa = grid_[static_cast<std::size_t>(a)].penalty;
-    const double pb = grid_[static_cast<std::size_t>(b)].penalty;
-    return pa < pb || (pa == pb && a < b);
-  });
-  for (int index : order_) {
+
+  // Best-first over the rest: the first admissible sample in penalty order is the optimum.
+  // The order is built lazily: a counting sort into buckets by penalty (monotone, so bucket
+  // order never contradicts penalty order), then each bucket is sorted only when reached.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t i = 0; i < sample_count_; ++i) {
+    if (i == pref_index || !usable_[i]) continue;
+    const double pen = penalty_[static_cast<Eigen::Index>(i)];
+    lo = std::min(lo, pen);
+    hi = std::max(hi, pen);
+  }
+  const std::size_t buckets = bucket_start_.size() - 1;
+  const double scale = hi > lo ? static_cast<double>(buckets) / (hi - lo) : 0.0;
+  auto bucket_of = [&](std::size_t i) {
+    const double pos = (penalty_[static_cast<Eigen::Index>(i)] - lo) * scale;
+    return std::min(buckets - 1, static_cast<std::size_t>(pos));
+  };
+  std::fill(bucket_start_.begin(), bucket_start_.end(), 0);
+  for (std::size_t i = 0; i < sample_count_; ++i) {
+    if (i != pref_index && usable_[i]) ++bucket_start_[bucket_of(i) + 1];
+  }
+  for (std::size_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
+  order_.assign(bucket_start_.begin(), bucket_start_.end() - 1);  // fill positions (scratch)
+  for (std::size_t i = 0; i < sample_count_; ++i) {
+    if (i != pref_index && usable_[i]) {
+      bucket_items_[static_cast<std::size_t>(order_[bucket_of(i)]++)] = static_cast<int>(i);
+    }
+  }
+  order_.clear();
+  next_bucket_ = 0;
+  for (std::size_t next = 0;; ++next) {
+    if (next == order_.size() && !next_bucket()) break;
+    const std::size_t index = static_cast<std::size_t>(order_[next]);
     ++out.samples_evaluated;
-    if (admissible(static_cast<std::size_t>(index), robot.pose)) {
-      out.command = grid_[static_cast<std::size_t>(index)].twist;
+    if (admissible(index, robot.pose)) {
+      out.command = twist_[index];
       out.status = PlanStatus::avoiding;
       return out;
     }
   }
   // Nothing is admissible: take the sample that stays clear longest (least penalty on ties).
-  double best_ttc = time_to_collision(pref_index, robot.pose);
+  // A sample is dropped as soon as it is known to come no later than the best so far.
+  double best_ttc = time_to_collision(pref_index, robot.pose, -inf);
   Twist best = pref;
   for (int index : order_) {
-    const double ttc = time_to_collision(static_cast<std::size_t>(index), robot.pose);
+    const double ttc = time_to_collision(static_cast<std::size_t>(index), robot.pose, best_ttc + 1e-9);
     if (ttc > best_ttc + 1e-9) {
       best_ttc = ttc;
-      best = grid_[static_cast<std::size_t>(index)].twist;
+      best = twist_[static_cast<std::size_t>(index)];
     }
   }
   out.command = best;

@@ -159,7 +159,11 @@ void init_control(py::module_& m) {
                      "+1 passes with the obstacle on its right (goes left), -1 the other way");
   add_struct_protocols(detour_state, {"obstacle", "disc", "side"});
 
-  m.def("detour_target", &detour_target, py::arg("position"), py::arg("target"),
+  m.def("detour_target",
+        py::overload_cast<const Vec2&, const Vec2&, const std::vector<StaticObstacle>&,
+                          const std::vector<DetourDisc>&, double, const DetourParams&, DetourState&>(
+            &detour_target),
+        py::arg("position"), py::arg("target"),
         py::arg("statics"), py::arg("discs"),
         py::arg("clearance_m"), py::arg("params"), py::arg("state"),
         "`target` when the segment from `position` to near it keeps clearance_m (m) from every "

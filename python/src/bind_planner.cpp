@@ -71,19 +71,21 @@ void init_planner(py::module_& m) {
   py::class_<MovingDisc> disc(m, "MovingDisc",
                               "A disc moving at constant velocity over the horizon: another robot "
                               "or a human.");
-  disc.def(py::init([](const Vec2& position, const Vec2& velocity, double radius_m) {
+  disc.def(py::init([](const Vec2& position, const Vec2& velocity, double radius_m, int id) {
              MovingDisc d;
              d.position = position;
              d.velocity = velocity;
              d.radius_m = radius_m;
+             d.id = id;
              return d;
            }),
            py::arg("position") = disc0.position, py::arg("velocity") = disc0.velocity,
-           py::arg("radius_m") = disc0.radius_m)
+           py::arg("radius_m") = disc0.radius_m, py::arg("id") = disc0.id)
       .def_readwrite("position", &MovingDisc::position, "m")
       .def_readwrite("velocity", &MovingDisc::velocity, "m/s")
-      .def_readwrite("radius_m", &MovingDisc::radius_m, "m; > 0");
-  add_struct_protocols(disc, {"position", "velocity", "radius_m"});
+      .def_readwrite("radius_m", &MovingDisc::radius_m, "m; > 0")
+      .def_readwrite("id", &MovingDisc::id, "The caller's identity for it, stable across calls (-1: unknown)");
+  add_struct_protocols(disc, {"position", "velocity", "radius_m", "id"});
 
   const PlannerRobot robot0{};
   py::class_<PlannerRobot> robot(m, "PlannerRobot", "What the planner knows of the robot it plans for.");
@@ -172,7 +174,10 @@ void init_planner(py::module_& m) {
            py::arg_v("params", VoParams{}, "VoParams()"),
            py::arg_v("drive", DiffDriveParams{}, "DiffDriveParams()"),
            "Raises ConfigError when a parameter is out of range.")
-      .def("plan", &VoPlanner::plan, py::arg("robot"), py::arg("preferred"), py::arg("target"),
+      .def("plan",
+           py::overload_cast<const PlannerRobot&, const Twist&, const Vec2&, const std::vector<MovingDisc>&,
+                             const std::vector<StaticObstacle>&, double>(&VoPlanner::plan),
+           py::arg("robot"), py::arg("preferred"), py::arg("target"),
            py::arg_v("moving", std::vector<MovingDisc>{}, "[]"),
            py::arg_v("statics", std::vector<StaticObstacle>{}, "[]"), py::arg("dt_s") = 0.1,
            "The safe command for `robot` given its preferred command, the point it heads for "

@@ -57,5 +57,9 @@ Vec2 detour_target(const Vec2& position, const Vec2& target,
                    const std::vector<StaticObstacle>& statics,
                    const std::vector<DetourDisc>& discs, double clearance_m,
                    const DetourParams& params, DetourState& state);
+/// The same on arrays (pointer and count).
+Vec2 detour_target(const Vec2& position, const Vec2& target, const StaticObstacle* statics,
+                   std::size_t static_count, const DetourDisc* discs, std::size_t disc_count,
+                   double clearance_m, const DetourParams& params, DetourState& state);
 
 }  // namespace vofleet

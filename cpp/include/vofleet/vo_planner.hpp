@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "vofleet/diff_drive.hpp"
 #include "vofleet/geometry.hpp"
 #include "vofleet/types.hpp"
@@ -51,6 +53,7 @@ struct MovingDisc {
   Vec2 position = Vec2::Zero();  ///< m
   Vec2 velocity = Vec2::Zero();  ///< m/s
   double radius_m = 0.3;         ///< > 0
+  int id = -1;  ///< the caller's identity for it, stable across calls (-1: unknown)
 };
 
 /// What the planner knows of the robot it plans for.
@@ -129,49 +132,65 @@ class VoPlanner {
   const DiffDriveParams& drive() const { return drive_; }
 
  private:
-  /// One straight piece of a sample's motion, in the robot's frame: from `start` (m, reached
-  /// at time t0_s) at velocity `velocity` (m/s) until t1_s.
+  // Everything below is sized at construction (or by reserve()); plan() only refills it.
+  //
+  // All samples share the piece times: piece k of the horizon spans [k, k + 1] * piece_s_, so
+  // a piece is its start (robot frame, m) and its velocity (m/s). All pieces of one arc are
+  // congruent (the same sub-arc turned), so one inflation a sample serves all its pieces.
   struct Piece {
-    Vec2 start = Vec2::Zero();
-    Vec2 velocity = Vec2::Zero();
-    double t0_s = 0.0, t1_s = 0.0;
-    double inflation_m = 0.0;
+    double start_x, start_y;  ///< m, robot frame, at the piece's start time
+    double vel_x, vel_y;      ///< m/s, robot frame
   };
-  struct Sample {
-    Twist twist;
-    Vec2 direction = Vec2::UnitX();  ///< unit direction it drives over the horizon (robot frame)
-    Vec2 chord_velocity = Vec2::Zero();  ///< chord over the horizon / horizon (robot frame, m/s)
-    double penalty = 0.0;
-    bool usable = true;  ///< within the window and the wheel limits
-  };
-  /// Obstacles in range for the current call, relative to the robot.
+  /// Obstacles in range for the current call, in the robot's frame.
   struct NearDisc {
-    Vec2 position;      ///< relative to the robot (m)
-    Vec2 velocity;      ///< m/s
-    double radius_m;    ///< sum of radii plus the margin
-    double distance_m;  ///< |position| now
+    double vel_x, vel_y;  ///< m/s, robot frame
+    double radius_m;      ///< sum of radii plus the margin
+    double distance_m;    ///< |position| now
+    double distance_sq;   ///< distance_m^2
+    bool inside_margin;   ///< already closer than radius_m: "gets no closer than now"
   };
   struct NearStatic {
     const StaticObstacle* obstacle;
     double distance_m;  ///< from the robot's centre to the obstacle now
   };
-  void fill_sample(std::size_t index, const Twist& twist);
-  void fill_pieces(Piece* pieces, const Twist& twist, double horizon_s) const;
+  void fill_sample(std::size_t index, const Twist& twist, bool with_static_pieces);
+  void fill_pieces(Piece* pieces, double& inflation_m, const Twist& twist, double horizon_s) const;
   void build_grid(const VelocityWindow& window);
-  bool admissible(std::size_t index, const Pose2& pose) const;
-  /// Time (s) to the first contact of the sample with any obstacle in range, capped.
-  double time_to_collision(std::size_t index, const Pose2& pose) const;
+  bool admissible(std::size_t index, const Pose2& pose);
+  bool statics_admissible(std::size_t index, const Pose2& pose) const;
+  /// Time (s) to the first contact of the sample with any obstacle in range, capped at the
+  /// horizon; stops early (returning a value <= cutoff_s) once it is at or below cutoff_s.
+  double time_to_collision(std::size_t index, const Pose2& pose, double cutoff_s) const;
+  /// Orders the usable samples but `skip` best-first into order_, one bucket at a time
+  /// (see plan()); returns false when every bucket is used up.
+  bool next_bucket();
 
   VoParams params_;
   DiffDriveParams drive_;
   std::size_t pieces_per_sample_ = 1;
-  std::vector<Sample> grid_;           // linear_samples * angular_samples, preferred, stop, align
+  std::size_t sample_count_ = 0;       // linear_samples * angular_samples, preferred, stop, align
+  double piece_s_ = 0.0, static_piece_s_ = 0.0;
+  // Per sample (structure of arrays, for the penalty pass).
+  std::vector<Twist> twist_;
+  std::vector<char> usable_;           // within the window and the wheel limits
+  std::vector<char> static_pieces_valid_;
+  Eigen::ArrayXd dir_x_, dir_y_;       // unit direction it drives over the horizon (robot frame)
+  Eigen::ArrayXd chord_vx_, chord_vy_; // chord over the horizon / horizon (robot frame, m/s)
+  Eigen::ArrayXd penalty_;
+  std::vector<double> inflation_, static_inflation_;  // m, per sample
   std::vector<Piece> pieces_;          // arc_segments per sample, over horizon_s
   std::vector<Piece> static_pieces_;   // arc_segments per sample, over static_horizon_s
   VelocityWindow grid_window_{};       // the window the grid was built for
   bool grid_valid_ = false;
-  std::vector<int> order_;             // sample indices, best-first
+  // Best-first order, built lazily: samples scattered into penalty buckets (monotone in the
+  // penalty), each bucket sorted by (penalty, index) only when the search reaches it.
+  std::vector<int> order_;             // sorted samples so far, best first
+  std::vector<int> bucket_items_;      // samples grouped by bucket
+  std::vector<int> bucket_start_;      // bucket b holds bucket_items_[start[b], start[b + 1])
+  std::size_t next_bucket_ = 0;
   std::vector<NearDisc> near_moving_;
+  std::vector<double> near_piece_x_, near_piece_y_;  // disc j at piece k's start: [j * m + k]
+  std::size_t last_blocker_ = 0;       // disc that rejected the last sample: tested first
   std::vector<NearStatic> near_statics_;
   double robot_radius_ = 0.0;
 };

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "vofleet/collision_world.hpp"
+#include "vofleet/controller.hpp"
 #include "vofleet/detour.hpp"
 #include "vofleet/diff_drive.hpp"
 #include "vofleet/error.hpp"

@@ -1,0 +1,137 @@
+// The per-robot controller: what a robot's own computer calls once per control cycle.
+//
+// It runs, for one robot, exactly what the simulation runs for each of its robots: the
+// preferred command (Pure Pursuit on a path, or the slot tracker behind a leader), the detour
+// round a blocking static obstacle or standing disc, the VO planner, and the drive's limits.
+// The simulation calls it for every robot, so a scene gives the same commands in both.
+//
+// Real-time contract: after construction `update` performs no heap allocation and throws no
+// exception. Its buffers are sized by the capacities in ControllerConfig; input beyond them is
+// handled as documented on each field and reported in the output's flags. Worst-case cost per
+// call: (linear_samples * angular_samples + 3) samples, each tested against at most
+// max_neighbours discs and max_statics obstacles in `arc_segments` pieces (polygons cost one
+// segment distance per edge), plus a sort of the samples.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <utility>
+#include <string>
+#include <vector>
+
+#include "vofleet/detour.hpp"
+#include "vofleet/diff_drive.hpp"
+#include "vofleet/formation.hpp"
+#include "vofleet/geometry.hpp"
+#include "vofleet/pure_pursuit.hpp"
+#include "vofleet/types.hpp"
+#include "vofleet/vo_planner.hpp"
+
+namespace vofleet {
+
+/// Everything one robot's controller needs, with its capacities.
+struct ControllerConfig {
+  double radius_m = 0.3;  ///< footprint radius (m); > 0
+  DiffDriveParams drive;
+  PurePursuitParams pursuit;
+  SlotTrackerParams tracker;
+  VoParams vo;
+  DetourParams detour;
+  /// false: the preferred command goes to the wheels unfiltered (no VO, no detour).
+  bool avoidance = true;
+  /// Moving discs used per call (m); beyond it the nearest ones (by distance between the
+  /// discs' edges) are kept and `neighbours_truncated` is set; >= 1.
+  std::size_t max_neighbours = 10;
+  /// Static obstacles used per call; beyond it the nearest ones are kept and
+  /// `statics_truncated` is set; >= 1.
+  std::size_t max_statics = 16;
+  /// When statics are truncated they are copied into buffers: a polygon with more vertices
+  /// than this is replaced by its enclosing circle (conservative) and `polygon_simplified` is
+  /// set; >= 3.
+  std::size_t max_polygon_vertices = 16;
+
+  void validate(const std::string& prefix = "controller") const;
+};
+
+/// What the robot perceives at one cycle: world (odometry) frame, SI units, REP 103.
+struct Perception {
+  Pose2 pose;      ///< own pose
+  Twist velocity;  ///< own current (v, w): odometry, or the command being executed
+  /// Followers: the leader's pose, when a fresh one is known. Without it a follower brakes.
+  bool has_leader = false;
+  Pose2 leader_pose;
+  /// Other robots and humans: positions (m), velocities (m/s), radii (m).
+  const MovingDisc* neighbours = nullptr;
+  std::size_t neighbour_count = 0;
+  /// Static obstacles; the array must outlive the call.
+  const StaticObstacle* statics = nullptr;
+  std::size_t static_count = 0;
+  double dt_s = 0.1;  ///< control period (s); > 0
+};
+
+/// Bit flags of ControlOutput::flags.
+enum class ControlFlag : std::uint32_t {
+  neighbours_truncated = 1u << 0,  ///< more moving discs than max_neighbours: nearest kept
+  statics_truncated = 1u << 1,     ///< more statics than max_statics: nearest kept
+  polygon_simplified = 1u << 2,    ///< a polygon was replaced by its enclosing circle
+  invalid_input = 1u << 3,         ///< non-finite or negative input: the command is a stop
+  no_leader = 1u << 4,             ///< a follower without a leader pose: braking
+  reached = 1u << 5,               ///< a path follower at its goal: stopped
+};
+
+struct ControlOutput {
+  Twist command;                 ///< send this to the drive (within its limits)
+  Twist preferred;               ///< Pure Pursuit or slot tracker output
+  Vec2 target = Vec2::Zero();    ///< look-ahead point or slot (m)
+  Vec2 steer_target = Vec2::Zero();  ///< the target, or the detour point (m)
+  PlanStatus plan = PlanStatus::free;  ///< the planner's status (free when not planned)
+  std::uint32_t flags = 0;       ///< ControlFlag bits
+  int samples_evaluated = 0;
+  /// Followers: distance to the slot (m); NaN for path followers and without a leader.
+  double formation_error_m = std::numeric_limits<double>::quiet_NaN();
+
+  bool has(ControlFlag f) const { return (flags & static_cast<std::uint32_t>(f)) != 0; }
+  void raise(ControlFlag f) { flags |= static_cast<std::uint32_t>(f); }
+};
+
+/// One robot's controller. Build it once (this allocates), then call `update` every cycle.
+class Controller {
+ public:
+  /// A robot that follows `path` (at least one finite waypoint) with Pure Pursuit.
+  static Controller path_follower(const ControllerConfig& config, std::vector<Vec2> path);
+  /// A robot that holds `slot` in its leader's frame.
+  static Controller follower(const ControllerConfig& config, const SlotOffset& slot);
+
+  /// One control cycle; allocation-free and noexcept. Invalid input gives a stop with the
+  /// `invalid_input` flag.
+  ControlOutput update(const Perception& in) noexcept;
+
+  /// Forgets the progress along the path and the detour side.
+  void reset();
+
+  bool is_follower() const { return follower_; }
+  bool reached() const;
+  const ControllerConfig& config() const { return config_; }
+
+ private:
+  Controller(const ControllerConfig& config, std::vector<Vec2> path, bool follower,
+             const SlotOffset& slot);
+  void select_neighbours(const Perception& in, ControlOutput& out);
+  const StaticObstacle* select_statics(const Perception& in, std::size_t& count, ControlOutput& out);
+
+  ControllerConfig config_;
+  bool follower_ = false;
+  SlotOffset slot_;
+  std::optional<PurePursuit> pursuit_;  // path followers
+  VoPlanner planner_;
+  DetourState detour_state_;
+  // Buffers sized at construction.
+  std::vector<MovingDisc> neighbours_;
+  std::vector<std::pair<double, std::size_t>> heap_;  // nearest-k selection
+  std::vector<DetourDisc> standing_;
+  std::vector<StaticObstacle> statics_;
+};
+
+}  // namespace vofleet

@@ -1,0 +1,227 @@
+#include "vofleet/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "vofleet/error.hpp"
+
+namespace vofleet {
+
+namespace {
+
+bool finite_disc(const MovingDisc& d) {
+  return is_finite(d.position) && is_finite(d.velocity) && std::isfinite(d.radius_m) && d.radius_m > 0.0;
+}
+
+bool inside_any(const StaticObstacle* statics, std::size_t count, const Vec2& p) {
+  for (std::size_t i = 0; i < count; ++i) {
+    if (point_obstacle_distance(statics[i], p) <= 0.0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void ControllerConfig::validate(const std::string& prefix) const {
+  require_positive(join_field(prefix, "radius_m"), radius_m);
+  drive.validate(join_field(prefix, "drive"));
+  pursuit.validate(join_field(prefix, "pursuit"));
+  tracker.validate(join_field(prefix, "tracker"));
+  vo.validate(join_field(prefix, "vo"));
+  detour.validate(join_field(prefix, "detour"));
+  require_at_least(join_field(prefix, "max_neighbours"), static_cast<long long>(max_neighbours), 1);
+  require_at_least(join_field(prefix, "max_statics"), static_cast<long long>(max_statics), 1);
+  require_at_least(join_field(prefix, "max_polygon_vertices"), static_cast<long long>(max_polygon_vertices), 3);
+}
+
+Controller::Controller(const ControllerConfig& config, std::vector<Vec2> path, bool follower,
+                       const SlotOffset& slot)
+    : config_(config), follower_(follower), slot_(slot), planner_(config.vo, config.drive) {
+  config_.validate();
+  if (!follower_) pursuit_.emplace(std::move(path), config_.pursuit);
+  if (!std::isfinite(slot_.forward_m) || !std::isfinite(slot_.left_m)) {
+    throw ConfigError("slot", "must be finite", "a non-finite offset");
+  }
+  // Every buffer at its capacity now, so that update() never allocates.
+  planner_.reserve(config_.max_neighbours, config_.max_statics);
+  neighbours_.reserve(config_.max_neighbours);
+  heap_.reserve(config_.max_neighbours);
+  standing_.reserve(config_.max_neighbours);
+  statics_.resize(config_.max_statics);
+  for (StaticObstacle& o : statics_) o.polygon.vertices.reserve(config_.max_polygon_vertices);
+  heap_.reserve(std::max(config_.max_neighbours, config_.max_statics));
+}
+
+Controller Controller::path_follower(const ControllerConfig& config, std::vector<Vec2> path) {
+  return Controller(config, std::move(path), false, SlotOffset{});
+}
+
+Controller Controller::follower(const ControllerConfig& config, const SlotOffset& slot) {
+  return Controller(config, {}, true, slot);
+}
+
+void Controller::reset() {
+  if (pursuit_) pursuit_->reset();
+  detour_state_ = DetourState{};
+}
+
+bool Controller::reached() const { return pursuit_ && pursuit_->reached(); }
+
+// The nearest max_neighbours discs within range (edge to edge), with a bounded max-heap on
+// (distance, index): O(n log k) and no allocation.
+void Controller::select_neighbours(const Perception& in, ControlOutput& out) {
+  const Vec2 p = in.pose.position();
+  const std::size_t k = config_.max_neighbours;
+  const double range = config_.vo.neighbour_range_m;
+  heap_.clear();
+  for (std::size_t i = 0; i < in.neighbour_count; ++i) {
+    const MovingDisc& d = in.neighbours[i];
+    const double gap = (d.position - p).norm() - d.radius_m;
+    if (gap > range) continue;
+    if (heap_.size() < k) {
+      heap_.emplace_back(gap, i);
+      std::push_heap(heap_.begin(), heap_.end());
+    } else {
+      out.raise(ControlFlag::neighbours_truncated);
+      if (gap < heap_.front().first) {
+        std::pop_heap(heap_.begin(), heap_.end());
+        heap_.back() = {gap, i};
+        std::push_heap(heap_.begin(), heap_.end());
+      }
+    }
+  }
+  // In input order, so that the result does not depend on the heap's layout.
+  std::sort(heap_.begin(), heap_.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  neighbours_.clear();
+  for (const auto& entry : heap_) neighbours_.push_back(in.neighbours[entry.second]);
+}
+
+// The statics as given when they fit; otherwise the nearest max_statics, copied into the
+// buffers (a polygon too large for them becomes its enclosing circle).
+const StaticObstacle* Controller::select_statics(const Perception& in, std::size_t& count,
+                                                 ControlOutput& out) {
+  if (in.static_count <= config_.max_statics) {
+    count = in.static_count;
+    return in.statics;
+  }
+  out.raise(ControlFlag::statics_truncated);
+  const Vec2 p = in.pose.position();
+  const std::size_t k = config_.max_statics;
+  heap_.clear();
+  for (std::size_t i = 0; i < in.static_count; ++i) {
+    const double d = point_obstacle_distance(in.statics[i], p);
+    if (heap_.size() < k) {
+      heap_.emplace_back(d, i);
+      std::push_heap(heap_.begin(), heap_.end());
+    } else if (d < heap_.front().first) {
+      std::pop_heap(heap_.begin(), heap_.end());
+      heap_.back() = {d, i};
+      std::push_heap(heap_.begin(), heap_.end());
+    }
+  }
+  std::sort(heap_.begin(), heap_.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  count = heap_.size();
+  for (std::size_t j = 0; j < count; ++j) {
+    const StaticObstacle& src = in.statics[heap_[j].second];
+    StaticObstacle& dst = statics_[j];
+    dst.kind = src.kind;
+    dst.circle = src.circle;
+    dst.box_center = src.box_center;
+    dst.box_length_m = src.box_length_m;
+    dst.box_width_m = src.box_width_m;
+    dst.box_yaw_rad = src.box_yaw_rad;
+    const std::vector<Vec2>& v = src.polygon.vertices;
+    if (src.kind != StaticObstacle::Kind::circle && v.size() > config_.max_polygon_vertices) {
+      Vec2 centre = Vec2::Zero();
+      for (const Vec2& q : v) centre += q;
+      centre /= static_cast<double>(v.size());
+      double radius = 0.0;
+      for (const Vec2& q : v) radius = std::max(radius, (q - centre).norm());
+      dst.kind = StaticObstacle::Kind::circle;
+      dst.circle = Circle{centre, radius};
+      dst.polygon.vertices.clear();
+      out.raise(ControlFlag::polygon_simplified);
+    } else {
+      dst.polygon.vertices.assign(v.begin(), v.end());  // within the reserved capacity
+    }
+  }
+  return statics_.data();
+}
+
+ControlOutput Controller::update(const Perception& in) noexcept {
+  ControlOutput out;
+  bool valid = is_finite(in.pose) && is_finite(in.velocity) && std::isfinite(in.dt_s) && in.dt_s > 0.0 &&
+               (!in.has_leader || is_finite(in.leader_pose)) &&
+               (in.neighbour_count == 0 || in.neighbours != nullptr) &&
+               (in.static_count == 0 || in.statics != nullptr);
+  for (std::size_t i = 0; valid && i < in.neighbour_count; ++i) valid = finite_disc(in.neighbours[i]);
+  if (!valid) {
+    out.raise(ControlFlag::invalid_input);
+    out.plan = PlanStatus::invalid_input;
+    return out;  // a stop
+  }
+  const DiffDriveParams& drive = config_.drive;
+  const Vec2 position = in.pose.position();
+  std::size_t static_count = 0;
+  const StaticObstacle* statics = select_statics(in, static_count, out);
+
+  // 1. The preferred command: slot tracking (eq 7-11) or Pure Pursuit (eq 3, 4).
+  double time_constant = 0.0, target_distance = 0.0;
+  if (follower_) {
+    if (!in.has_leader) {
+      // No fresh leader pose: brake as hard as the drive allows.
+      out.raise(ControlFlag::no_leader);
+      out.command = apply_limits({}, in.velocity, in.dt_s, drive);
+      return out;
+    }
+    const Vec2 slot = slot_position(in.leader_pose, slot_);
+    const SlotCommand sc = track_slot(in.pose, slot, config_.tracker, drive);
+    out.preferred = sc.command;
+    out.target = slot;
+    out.formation_error_m = sc.distance_m;
+    time_constant = config_.tracker.time_constant_s;
+    target_distance = sc.command.v == 0.0 && sc.command.w == 0.0 ? 0.0 : sc.distance_m;
+  } else {
+    const PursuitCommand pc = pursuit_->update(in.pose, drive);
+    out.preferred = pc.command;
+    out.target = pc.target;
+    time_constant = config_.pursuit.time_constant_s;
+    target_distance = pc.reached ? 0.0 : (pc.target - position).norm();
+    if (pc.reached) out.raise(ControlFlag::reached);
+  }
+  select_neighbours(in, out);
+
+  // 2. Round a static obstacle or a standing robot or human in the way. A slot inside a
+  //    static obstacle can not be reached round it: the follower waits beside it instead.
+  out.steer_target = out.target;
+  const bool reachable = !follower_ || !inside_any(statics, static_count, out.target);
+  if (config_.avoidance && config_.detour.enabled && target_distance > 0.0 && reachable) {
+    standing_.clear();
+    for (std::size_t j = 0; j < neighbours_.size(); ++j) {
+      const MovingDisc& d = neighbours_[j];
+      if (d.velocity.norm() > config_.detour.standing_speed_mps) continue;
+      standing_.push_back({d.position, d.radius_m, d.id >= 0 ? d.id : static_cast<int>(j)});
+    }
+    out.steer_target = detour_target(position, out.target, statics, static_count, standing_.data(),
+                                     standing_.size(), config_.radius_m + config_.vo.safety_margin_m,
+                                     config_.detour, detour_state_);
+    if (out.steer_target != out.target) {
+      out.preferred = steer_towards(in.pose, out.steer_target, time_constant, drive, target_distance);
+    }
+  }
+
+  // 3. The VO planner keeps the command safe; 4. the drive's limits.
+  Twist command = out.preferred;
+  if (config_.avoidance) {
+    const PlanResult plan = planner_.plan({in.pose, in.velocity, config_.radius_m}, out.preferred,
+                                          out.steer_target, neighbours_.data(), neighbours_.size(),
+                                          statics, static_count, in.dt_s);
+    command = plan.command;
+    out.plan = plan.status;
+    out.samples_evaluated = plan.samples_evaluated;
+  }
+  out.command = apply_limits(command, in.velocity, in.dt_s, drive);
+  return out;
+}
+
+}  // namespace vofleet

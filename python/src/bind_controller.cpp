@@ -1,0 +1,117 @@
+// The per-robot controller (controller.hpp): what firmware and the ROS nodes call each cycle.
+#include <limits>
+
+#include "bind_common.hpp"
+#include "vofleet/controller.hpp"
+
+namespace vofleet_py {
+
+using namespace vofleet;
+
+void init_controller(py::module_& m) {
+  const ControllerConfig c0{};
+  py::class_<ControllerConfig> config(m, "ControllerConfig",
+                                      "Everything one robot's controller needs, with its capacities.");
+  config
+      .def(py::init([](double radius_m, const DiffDriveParams& drive, const PurePursuitParams& pursuit,
+                       const SlotTrackerParams& tracker, const VoParams& vo, const DetourParams& detour,
+                       bool avoidance, std::size_t max_neighbours, std::size_t max_statics,
+                       std::size_t max_polygon_vertices) {
+             ControllerConfig c;
+             c.radius_m = radius_m;
+             c.drive = drive;
+             c.pursuit = pursuit;
+             c.tracker = tracker;
+             c.vo = vo;
+             c.detour = detour;
+             c.avoidance = avoidance;
+             c.max_neighbours = max_neighbours;
+             c.max_statics = max_statics;
+             c.max_polygon_vertices = max_polygon_vertices;
+             return c;
+           }),
+           py::arg("radius_m") = c0.radius_m, py::arg_v("drive", c0.drive, "DiffDriveParams()"),
+           py::arg_v("pursuit", c0.pursuit, "PurePursuitParams()"),
+           py::arg_v("tracker", c0.tracker, "SlotTrackerParams()"), py::arg_v("vo", c0.vo, "VoParams()"),
+           py::arg_v("detour", c0.detour, "DetourParams()"), py::arg("avoidance") = c0.avoidance,
+           py::arg("max_neighbours") = c0.max_neighbours, py::arg("max_statics") = c0.max_statics,
+           py::arg("max_polygon_vertices") = c0.max_polygon_vertices)
+      .def_readwrite("radius_m", &ControllerConfig::radius_m, "Footprint radius (m); > 0")
+      .def_readwrite("drive", &ControllerConfig::drive)
+      .def_readwrite("pursuit", &ControllerConfig::pursuit)
+      .def_readwrite("tracker", &ControllerConfig::tracker)
+      .def_readwrite("vo", &ControllerConfig::vo)
+      .def_readwrite("detour", &ControllerConfig::detour)
+      .def_readwrite("avoidance", &ControllerConfig::avoidance,
+                     "False: the preferred command goes to the wheels unfiltered")
+      .def_readwrite("max_neighbours", &ControllerConfig::max_neighbours,
+                     "Moving discs used per call; beyond it the nearest are kept; >= 1")
+      .def_readwrite("max_statics", &ControllerConfig::max_statics,
+                     "Static obstacles used per call; beyond it the nearest are kept; >= 1")
+      .def_readwrite("max_polygon_vertices", &ControllerConfig::max_polygon_vertices,
+                     "Larger polygons become their enclosing circle when statics are truncated; >= 3")
+      .def("validate", &ControllerConfig::validate, py::arg("prefix") = "controller",
+           "Raises ConfigError naming `prefix.field` when a value is out of range.");
+  add_struct_protocols(config, {"radius_m", "drive", "pursuit", "tracker", "vo", "detour", "avoidance",
+                                "max_neighbours", "max_statics", "max_polygon_vertices"});
+
+  py::enum_<ControlFlag>(m, "ControlFlag", py::arithmetic(), "Bits of ControlOutput.flags.")
+      .value("neighbours_truncated", ControlFlag::neighbours_truncated)
+      .value("statics_truncated", ControlFlag::statics_truncated)
+      .value("polygon_simplified", ControlFlag::polygon_simplified)
+      .value("invalid_input", ControlFlag::invalid_input)
+      .value("no_leader", ControlFlag::no_leader)
+      .value("reached", ControlFlag::reached);
+
+  py::class_<ControlOutput> output(m, "ControlOutput", "The result of one control cycle.");
+  output.def(py::init<>())
+      .def_readwrite("command", &ControlOutput::command, "Send this to the drive (within its limits)")
+      .def_readwrite("preferred", &ControlOutput::preferred, "Pure Pursuit or slot tracker output")
+      .def_readwrite("target", &ControlOutput::target, "Look-ahead point or slot (m)")
+      .def_readwrite("steer_target", &ControlOutput::steer_target, "The target, or the detour point (m)")
+      .def_readwrite("plan", &ControlOutput::plan, "The planner's status")
+      .def_readwrite("flags", &ControlOutput::flags, "ControlFlag bits")
+      .def_readwrite("samples_evaluated", &ControlOutput::samples_evaluated)
+      .def_readwrite("formation_error_m", &ControlOutput::formation_error_m,
+                     "Followers: distance to the slot (m), else NaN")
+      .def("has", &ControlOutput::has, py::arg("flag"));
+  add_struct_protocols(output, {"command", "preferred", "target", "steer_target", "plan", "flags",
+                                "samples_evaluated", "formation_error_m"});
+
+  py::class_<Controller>(m, "Controller",
+                         "One robot's controller: the preferred command, the detour, the VO planner "
+                         "and the drive's limits, as the simulation runs them for each robot.")
+      .def_static("path_follower", &Controller::path_follower, py::arg("config"), py::arg("path"),
+                  "A robot that follows `path` ((N, 2) waypoints, m) with Pure Pursuit.")
+      .def_static("follower", &Controller::follower, py::arg("config"), py::arg("slot"),
+                  "A robot that holds `slot` in its leader's frame.")
+      .def(
+          "update",
+          [](Controller& c, const Pose2& pose, const Twist& velocity, double dt_s,
+             const std::optional<Pose2>& leader_pose, const std::vector<MovingDisc>& neighbours,
+             const std::vector<StaticObstacle>& statics) {
+            Perception in;
+            in.pose = pose;
+            in.velocity = velocity;
+            in.dt_s = dt_s;
+            in.has_leader = leader_pose.has_value();
+            if (leader_pose) in.leader_pose = *leader_pose;
+            in.neighbours = neighbours.data();
+            in.neighbour_count = neighbours.size();
+            in.statics = statics.data();
+            in.static_count = statics.size();
+            return c.update(in);
+          },
+          py::arg("pose"), py::arg("velocity"), py::arg("dt_s"), py::arg("leader_pose") = py::none(),
+          py::arg_v("neighbours", std::vector<MovingDisc>{}, "[]"),
+          py::arg_v("statics", std::vector<StaticObstacle>{}, "[]"),
+          "One control cycle: own pose and (v, w), the period dt_s (s), the leader's pose for a "
+          "follower (None: brake), other robots and humans, static obstacles. Never raises; "
+          "invalid input gives a stop with ControlFlag.invalid_input.")
+      .def("reset", &Controller::reset)
+      .def_property_readonly("is_follower", &Controller::is_follower)
+      .def_property_readonly("reached", &Controller::reached)
+      .def_property_readonly("config", &Controller::config, py::return_value_policy::copy);
+}
+
+}  // namespace vofleet_py
