@@ -1,0 +1,59 @@
+// Nearest-neighbour search among discs in the plane: a static 2-d tree, rebuilt from scratch
+// whenever the discs move (O(N log N)), queried for each robot's K nearest (O(log N + K)).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "vofleet/types.hpp"
+
+namespace vofleet {
+
+/// One hit of a query: the disc's index (as given to `build`) and its edge distance (m),
+/// |centre - query point| - radius, computed as (centre - point).norm() - radius.
+struct Neighbour {
+  std::size_t index = 0;
+  double distance_m = 0.0;
+};
+
+/// A k-d tree over disc centres, for "the K discs nearest to a point, edge to edge, within a
+/// range". Exact: a query returns what the brute force would, ties at equal distance going to
+/// the lower index, nearest first. The tree owns its buffers: after the first `build` of N
+/// discs, building again with at most N discs and querying allocate nothing.
+class NeighbourIndex {
+ public:
+  /// Indexes `count` discs (centres in m, radii in m, >= 0). Non-finite centres are left
+  /// out (a query never returns them). The arrays are copied; they need not outlive the call.
+  void build(const Vec2* centers, const double* radii, std::size_t count);
+  void build(const std::vector<Vec2>& centers, const std::vector<double>& radii);
+
+  /// The at most `k` discs whose edge distance from `point` is <= range_m, nearest first
+  /// (ties: lower index first), leaving out the disc `exclude` (pass a value >= size() to
+  /// exclude none). `out` is cleared first. Non-finite `point` or range gives nothing.
+  void nearest(const Vec2& point, double range_m, std::size_t k, std::size_t exclude,
+               std::vector<Neighbour>& out) const;
+
+  /// Number of discs given to the last `build`.
+  std::size_t size() const { return count_; }
+
+ private:
+  struct Node {
+    double min_x, min_y, max_x, max_y;  ///< bounding box of the centres below (m)
+    double max_radius;                  ///< largest radius below (m)
+    std::size_t begin, end;             ///< range of order_ for a leaf
+    std::size_t left, right;            ///< children (0 = none: a leaf)
+  };
+  std::size_t build_node(std::size_t begin, std::size_t end);
+  /// Keeps the k best of (distance, index) in heap_ (a max-heap on that pair).
+  void search(std::size_t node, const Vec2& point, double range_m, std::size_t k,
+              std::size_t exclude) const;
+
+  std::size_t count_ = 0;
+  std::vector<Vec2> centers_;
+  std::vector<double> radii_;
+  std::vector<std::size_t> order_;  // disc indices, grouped by leaf
+  std::vector<Node> nodes_;
+  mutable std::vector<Neighbour> heap_;
+};
+
+}  // namespace vofleet

@@ -1,0 +1,127 @@
+#include "vofleet/neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vofleet {
+
+namespace {
+
+constexpr std::size_t leaf_size = 8;
+
+/// Order of the max-heap: the worst hit (farthest, then higher index) on top.
+bool better(const Neighbour& a, const Neighbour& b) {
+  return a.distance_m < b.distance_m || (a.distance_m == b.distance_m && a.index < b.index);
+}
+
+}  // namespace
+
+void NeighbourIndex::build(const std::vector<Vec2>& centers, const std::vector<double>& radii) {
+  build(centers.data(), radii.data(), std::min(centers.size(), radii.size()));
+}
+
+void NeighbourIndex::build(const Vec2* centers, const double* radii, std::size_t count) {
+  count_ = count;
+  centers_.assign(centers, centers + count);
+  radii_.assign(radii, radii + count);
+  order_.clear();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (is_finite(centers_[i]) && std::isfinite(radii_[i])) order_.push_back(i);
+  }
+  nodes_.clear();
+  // Node 0 is the root, so 0 also serves as "no child".
+  if (!order_.empty()) build_node(0, order_.size());
+}
+
+std::size_t NeighbourIndex::build_node(std::size_t begin, std::size_t end) {
+  const std::size_t id = nodes_.size();
+  nodes_.push_back({});
+  Node node{};
+  node.min_x = node.min_y = std::numeric_limits<double>::infinity();
+  node.max_x = node.max_y = -node.min_x;
+  node.max_radius = 0.0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vec2& c = centers_[order_[i]];
+    node.min_x = std::min(node.min_x, c.x());
+    node.max_x = std::max(node.max_x, c.x());
+    node.min_y = std::min(node.min_y, c.y());
+    node.max_y = std::max(node.max_y, c.y());
+    node.max_radius = std::max(node.max_radius, radii_[order_[i]]);
+  }
+  node.begin = begin;
+  node.end = end;
+  node.left = node.right = 0;
+  if (end - begin > leaf_size) {
+    // Split at the median of the wider side.
+    const bool by_x = node.max_x - node.min_x >= node.max_y - node.min_y;
+    const std::size_t mid = begin + (end - begin) / 2;
+    std::nth_element(order_.begin() + static_cast<std::ptrdiff_t>(begin),
+                     order_.begin() + static_cast<std::ptrdiff_t>(mid),
+                     order_.begin() + static_cast<std::ptrdiff_t>(end), [&](std::size_t a, std::size_t b) {
+                       const double ka = by_x ? centers_[a].x() : centers_[a].y();
+                       const double kb = by_x ? centers_[b].x() : centers_[b].y();
+                       return ka < kb || (ka == kb && a < b);
+                     });
+    node.left = build_node(begin, mid);
+    node.right = build_node(mid, end);
+  }
+  nodes_[id] = node;
+  return id;
+}
+
+void NeighbourIndex::nearest(const Vec2& point, double range_m, std::size_t k, std::size_t exclude,
+                             std::vector<Neighbour>& out) const {
+  out.clear();
+  if (k == 0 || nodes_.empty() || !is_finite(point) || std::isnan(range_m)) return;
+  heap_.clear();
+  search(0, point, range_m, k, exclude);
+  std::sort_heap(heap_.begin(), heap_.end(), better);
+  out.assign(heap_.begin(), heap_.end());
+}
+
+void NeighbourIndex::search(std::size_t id, const Vec2& point, double range_m, std::size_t k,
+                            std::size_t exclude) const {
+  const Node& node = nodes_[id];
+  // The least edge distance any disc below can have (a little less, so that rounding never
+  // prunes a disc the brute force would keep).
+  const double dx = std::max({node.min_x - point.x(), 0.0, point.x() - node.max_x});
+  const double dy = std::max({node.min_y - point.y(), 0.0, point.y() - node.max_y});
+  const double bound = std::sqrt(dx * dx + dy * dy) - node.max_radius - 1e-9;
+  if (bound > range_m) return;
+  if (heap_.size() == k && bound > heap_.front().distance_m) return;
+  if (node.left == 0) {
+    for (std::size_t i = node.begin; i < node.end; ++i) {
+      const std::size_t j = order_[i];
+      if (j == exclude) continue;
+      const Neighbour hit{j, (centers_[j] - point).norm() - radii_[j]};
+      if (!(hit.distance_m <= range_m)) continue;
+      if (heap_.size() < k) {
+        heap_.push_back(hit);
+        std::push_heap(heap_.begin(), heap_.end(), better);
+      } else if (better(hit, heap_.front())) {
+        std::pop_heap(heap_.begin(), heap_.end(), better);
+        heap_.back() = hit;
+        std::push_heap(heap_.begin(), heap_.end(), better);
+      }
+    }
+    return;
+  }
+  // The nearer child first, so that the farther one is pruned more often.
+  const Node& l = nodes_[node.left];
+  const Node& r = nodes_[node.right];
+  const auto box_distance = [&](const Node& n) {
+    const double ex = std::max({n.min_x - point.x(), 0.0, point.x() - n.max_x});
+    const double ey = std::max({n.min_y - point.y(), 0.0, point.y() - n.max_y});
+    return ex * ex + ey * ey;
+  };
+  if (box_distance(l) <= box_distance(r)) {
+    search(node.left, point, range_m, k, exclude);
+    search(node.right, point, range_m, k, exclude);
+  } else {
+    search(node.right, point, range_m, k, exclude);
+    search(node.left, point, range_m, k, exclude);
+  }
+}
+
+}  // namespace vofleet
