@@ -41,8 +41,9 @@ struct ControllerConfig {
   DetourParams detour;
   /// false: the preferred command goes to the wheels unfiltered (no VO, no detour).
   bool avoidance = true;
-  /// Moving discs used per call (m); beyond it the nearest ones (by distance between the
-  /// discs' edges) are kept and `neighbours_truncated` is set; >= 1.
+  /// Moving discs used per call: of those within vo.neighbour_range_m, the nearest ones (by
+  /// distance to the disc's edge) are kept and, when there were more, `neighbours_truncated`
+  /// is set; >= 1.
   std::size_t max_neighbours = 10;
   /// Static obstacles used per call; beyond it the nearest ones are kept and
   /// `statics_truncated` is set; >= 1.

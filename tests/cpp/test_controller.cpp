@@ -1,0 +1,362 @@
+// The per-robot controller: no allocation per cycle, safe answers to bad input, and the same
+// commands as the simulation step for step.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <new>
+#include <random>
+#include <vector>
+
+#include "vofleet/controller.hpp"
+#include "vofleet/error.hpp"
+#include "vofleet/human.hpp"
+#include "vofleet/simulation.hpp"
+
+// ---- a counting global operator new: every allocation of this test binary goes through it ----
+// GCC sees the replaced operators inlined into free() and warns of a mismatch that is not one.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return ::operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+using namespace vofleet;
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct CountAllocations {
+  CountAllocations() {
+    g_allocations = 0;
+    g_counting = true;
+  }
+  ~CountAllocations() { g_counting = false; }
+  long count() const { return g_allocations.load(); }
+};
+
+bool within_limits(const Twist& t, const DiffDriveParams& d) {
+  const WheelSpeeds w = inverse_kinematics(t, d);
+  return std::isfinite(t.v) && std::isfinite(t.w) && t.v <= d.v_max_mps + 1e-9 &&
+         t.v >= d.v_min_mps - 1e-9 && std::abs(t.w) <= d.w_max_radps + 1e-9 &&
+         std::abs(w.left) <= d.wheel_speed_max_radps * (1 + 1e-9) &&
+         std::abs(w.right) <= d.wheel_speed_max_radps * (1 + 1e-9);
+}
+
+ControllerConfig small_config() {
+  ControllerConfig c;
+  c.max_neighbours = 6;
+  c.max_statics = 4;
+  c.max_polygon_vertices = 6;
+  c.drive.wheel_speed_max_radps = 6.0;
+  c.drive.accel_max_mps2 = 1.0;
+  c.drive.angular_accel_max_radps2 = 2.0;
+  return c;
+}
+
+std::vector<StaticObstacle> many_statics() {
+  std::vector<StaticObstacle> s;
+  for (int k = 0; k < 7; ++k) s.push_back(StaticObstacle::make_circle({3.0 + 2.0 * k, 1.2}, 0.3));
+  s.push_back(StaticObstacle::make_box({6.0, -1.4}, 0.8, 0.5, 0.3));
+  // An octagon: more vertices than max_polygon_vertices.
+  std::vector<Vec2> octagon;
+  for (int k = 0; k < 8; ++k) octagon.emplace_back(9.0 + 0.5 * std::cos(k * 0.785), -1.5 + 0.5 * std::sin(k * 0.785));
+  s.push_back(StaticObstacle::make_polygon(octagon));
+  return s;
+}
+
+TEST(Controller, NoAllocationAcrossThousandsOfCallsInAMovingScene) {
+  const ControllerConfig cfg = small_config();
+  Controller leader = Controller::path_follower(cfg, {{0, 0}, {20, 0}});
+  Controller follower = Controller::follower(cfg, v_slot(1.5, 0.5, FormationSide::left));
+  const std::vector<StaticObstacle> statics = many_statics();  // 9 > max_statics: truncated
+  std::vector<MovingDisc> discs(9);                             // 9 > max_neighbours: truncated
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  Pose2 lp{0, 0, 0}, fp{-1.3, 0.7, 0};
+  Twist lv, fv;
+  std::uint32_t flags_seen = 0;
+  long allocations = 0;
+  {
+    CountAllocations counter;
+    for (int cycle = 0; cycle < 5000; ++cycle) {
+      const double t = cycle * 0.01;
+      for (std::size_t k = 0; k < discs.size(); ++k) {
+        const double phase = t * 0.3 + static_cast<double>(k);
+        discs[k].position = Vec2(2.0 + 2.0 * static_cast<double>(k) + jitter(rng), 2.0 * std::sin(phase));
+        discs[k].velocity = Vec2(-0.3, 0.6 * std::cos(phase));
+        discs[k].radius_m = 0.3;
+        discs[k].id = static_cast<int>(k);
+      }
+      Perception in;
+      in.pose = lp;
+      in.velocity = lv;
+      in.neighbours = discs.data();
+      in.neighbour_count = discs.size();
+      in.statics = statics.data();
+      in.static_count = statics.size();
+      in.dt_s = 0.01;
+      const ControlOutput lo = leader.update(in);
+      in.pose = fp;
+      in.velocity = fv;
+      in.has_leader = cycle % 500 < 450;  // the leader's pose goes missing now and then
+      in.leader_pose = lp;
+      const ControlOutput fo = follower.update(in);
+      flags_seen |= lo.flags | fo.flags;
+      lv = lo.command;
+      fv = fo.command;
+      lp = integrate(lp, lv, 0.01);
+      fp = integrate(fp, fv, 0.01);
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0) << "heap allocations in 10000 controller calls";
+  // The scene exercised the over-capacity paths and the missing leader.
+  EXPECT_NE(flags_seen & static_cast<std::uint32_t>(ControlFlag::neighbours_truncated), 0u);
+  EXPECT_NE(flags_seen & static_cast<std::uint32_t>(ControlFlag::statics_truncated), 0u);
+  EXPECT_NE(flags_seen & static_cast<std::uint32_t>(ControlFlag::polygon_simplified), 0u);
+  EXPECT_NE(flags_seen & static_cast<std::uint32_t>(ControlFlag::no_leader), 0u);
+  EXPECT_GT(lp.x, 1.0) << "the leader made progress";
+}
+
+TEST(Controller, TheCounterSeesAllocations) {
+  // The check above can fail: the same counter sees a vector grow.
+  long allocations = 0;
+  {
+    CountAllocations counter;
+    std::vector<int> grows;
+    for (int k = 0; k < 100; ++k) grows.push_back(k);
+    allocations = counter.count();
+  }
+  EXPECT_GT(allocations, 0);
+}
+
+TEST(Controller, InvalidInputGivesAStopAndSaysSo) {
+  const ControllerConfig cfg = small_config();
+  Controller c = Controller::path_follower(cfg, {{0, 0}, {10, 0}});
+  MovingDisc bad_disc;
+  bad_disc.position = {1.0, 0.0};
+  const std::vector<MovingDisc> good{{{2.0, 0.0}, {0, 0}, 0.3, 0}};
+  struct Case {
+    const char* what;
+    Perception in;
+  };
+  std::vector<Case> cases;
+  auto base = [&] {
+    Perception in;
+    in.pose = {0, 0, 0};
+    in.velocity = {0.2, 0.0};
+    in.dt_s = 0.01;
+    return in;
+  };
+  for (double bad : {kNan, kInf, -kInf}) {
+    Perception a = base(); a.pose.x = bad; cases.push_back({"pose.x", a});
+    Perception b = base(); b.pose.theta = bad; cases.push_back({"pose.theta", b});
+    Perception c2 = base(); c2.velocity.v = bad; cases.push_back({"velocity.v", c2});
+    Perception d = base(); d.dt_s = bad; cases.push_back({"dt", d});
+  }
+  Perception zero_dt = base(); zero_dt.dt_s = 0.0; cases.push_back({"dt 0", zero_dt});
+  Perception neg_dt = base(); neg_dt.dt_s = -0.01; cases.push_back({"dt < 0", neg_dt});
+  std::vector<MovingDisc> nan_disc{bad_disc};
+  nan_disc[0].velocity.x() = kNan;
+  Perception e = base(); e.neighbours = nan_disc.data(); e.neighbour_count = 1; cases.push_back({"NaN disc", e});
+  std::vector<MovingDisc> neg_disc{bad_disc};
+  neg_disc[0].radius_m = -0.3;
+  Perception f = base(); f.neighbours = neg_disc.data(); f.neighbour_count = 1; cases.push_back({"negative radius", f});
+  Perception g = base(); g.neighbours = nullptr; g.neighbour_count = 3; cases.push_back({"null neighbours", g});
+  for (const Case& k : cases) {
+    SCOPED_TRACE(k.what);
+    const ControlOutput out = c.update(k.in);
+    EXPECT_TRUE(out.has(ControlFlag::invalid_input));
+    EXPECT_EQ(out.plan, PlanStatus::invalid_input);
+    EXPECT_EQ(out.command.v, 0.0);
+    EXPECT_EQ(out.command.w, 0.0);
+  }
+  // A follower with a non-finite leader pose is invalid input too.
+  Controller f2 = Controller::follower(cfg, v_slot(1.5, 0.5, FormationSide::right));
+  Perception h = base();
+  h.has_leader = true;
+  h.leader_pose = {kNan, 0, 0};
+  EXPECT_TRUE(f2.update(h).has(ControlFlag::invalid_input));
+  // Empty input is valid: the robot drives its path.
+  const ControlOutput empty = c.update(base());
+  EXPECT_EQ(empty.flags, 0u);
+  EXPECT_EQ(empty.plan, PlanStatus::free);
+  EXPECT_GT(empty.command.v, 0.0);
+  Perception with = base();
+  with.neighbours = good.data();
+  with.neighbour_count = good.size();
+  EXPECT_FALSE(c.update(with).has(ControlFlag::invalid_input));
+}
+
+TEST(Controller, SeededRandomInputsGiveFiniteCommandsWithinLimits) {
+  const ControllerConfig cfg = small_config();
+  Controller c = Controller::path_follower(cfg, {{0, 0}, {10, 5}, {0, 10}});
+  Controller f = Controller::follower(cfg, v_slot(1.2, 0.6, FormationSide::left));
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(-6.0, 6.0);
+  const std::vector<StaticObstacle> statics = many_statics();
+  for (int trial = 0; trial < 3000; ++trial) {
+    SCOPED_TRACE("seed 2024 trial " + std::to_string(trial));
+    std::vector<MovingDisc> discs(static_cast<std::size_t>(trial % 15));
+    for (MovingDisc& d : discs) {
+      d.position = {u(rng), u(rng)};
+      d.velocity = {u(rng) / 6.0, u(rng) / 6.0};
+      d.radius_m = 0.2 + std::abs(u(rng)) / 20.0;
+    }
+    Perception in;
+    in.pose = {u(rng), u(rng), u(rng)};
+    in.velocity = clamp_to_limits({std::abs(u(rng)) / 10.0, u(rng) / 6.0}, cfg.drive);
+    in.neighbours = discs.data();
+    in.neighbour_count = discs.size();
+    in.statics = statics.data();
+    in.static_count = trial % 3 == 0 ? 0 : statics.size();
+    in.dt_s = 0.01;
+    in.has_leader = trial % 4 != 0;
+    in.leader_pose = {u(rng), u(rng), u(rng)};
+    std::size_t in_range = 0;  // the flag speaks of the discs within the planner's range
+    for (const MovingDisc& d : discs) {
+      if ((d.position - in.pose.position()).norm() - d.radius_m <= cfg.vo.neighbour_range_m) ++in_range;
+    }
+    for (Controller* ctl : {&c, &f}) {
+      const ControlOutput out = ctl->update(in);
+      ASSERT_TRUE(within_limits(out.command, cfg.drive)) << out.command.v << " " << out.command.w;
+      ASSERT_TRUE(dynamic_window(in.velocity, in.dt_s, cfg.drive).contains(out.command, 1e-9));
+      if (!out.has(ControlFlag::no_leader)) {  // braking without a leader looks at nothing
+        EXPECT_EQ(out.has(ControlFlag::neighbours_truncated), in_range > cfg.max_neighbours);
+      }
+      EXPECT_FALSE(out.has(ControlFlag::invalid_input));
+    }
+  }
+}
+
+TEST(Controller, BadConfigurationThrowsNamingTheField) {
+  ControllerConfig cfg;
+  cfg.max_neighbours = 0;
+  try {
+    (void)Controller::path_follower(cfg, {{1, 0}});
+    FAIL() << "no exception";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "controller.max_neighbours");
+  }
+  cfg = ControllerConfig{};
+  cfg.vo.horizon_s = -1;
+  EXPECT_THROW((void)Controller::follower(cfg, SlotOffset{}), ConfigError);
+  EXPECT_THROW((void)Controller::path_follower(ControllerConfig{}, {}), ConfigError);
+}
+
+// The paper-like scene run twice: by the Simulation, and by a loop written here that builds
+// each robot's perception and calls its own Controller, as firmware would.
+WorldConfig formation_scene() {
+  WorldConfig w;
+  w.dt_s = 0.1;
+  w.time_limit_s = 45.0;
+  w.linger_s = 2.0;
+  RobotConfig lead;
+  lead.name = "lead";
+  lead.path = {{0, 0}, {14, 0}};
+  w.robots.push_back(lead);
+  for (FormationSide side : {FormationSide::left, FormationSide::right}) {
+    RobotConfig f;
+    f.name = side == FormationSide::left ? "left" : "right";
+    f.leader = "lead";
+    f.slot = v_slot(1.5, 0.5236, side);
+    const Vec2 s = slot_position(lead.start, f.slot);
+    f.start = {s.x(), s.y(), 0};
+    f.drive.v_max_mps = 0.65;
+    w.robots.push_back(f);
+  }
+  HumanConfig h1;
+  h1.start = {12, 0.1};
+  h1.velocity = {-0.5, 0};
+  HumanConfig h2;
+  h2.start = {8, -6};
+  h2.velocity = {0, 0.5};
+  w.humans = {h1, h2};
+  w.statics.push_back(StaticObstacle::make_box({4.0, 0.75}, 0.6, 0.6));
+  w.statics.push_back(StaticObstacle::make_circle({10.5, -0.75}, 0.35));
+  return w;
+}
+
+TEST(Controller, SameCommandsAsTheSimulationStepForStep) {
+  const WorldConfig world = formation_scene();
+  Simulation sim(world);
+  const std::size_t n = world.robots.size();
+  std::vector<Controller> controllers;
+  for (const RobotConfig& rc : world.robots) {
+    ControllerConfig cc;
+    cc.radius_m = rc.radius_m;
+    cc.drive = rc.drive;
+    cc.pursuit = rc.pursuit;
+    cc.tracker = rc.tracker;
+    cc.vo = rc.vo;
+    cc.detour = rc.detour;
+    cc.max_neighbours = static_cast<std::size_t>(world.max_neighbours);
+    cc.max_statics = world.statics.size();
+    controllers.push_back(rc.is_follower() ? Controller::follower(cc, rc.slot)
+                                           : Controller::path_follower(cc, rc.path));
+  }
+  std::vector<Pose2> pose;
+  std::vector<Twist> command(n);
+  for (const RobotConfig& rc : world.robots) pose.push_back(rc.start);
+  std::vector<Human> humans(world.humans.begin(), world.humans.end());
+  int steps = 0, avoiding = 0;
+  while (sim.state() == RunState::running && steps < 400) {
+    std::vector<Twist> next(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<MovingDisc> discs;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j != i) discs.push_back({pose[j].position(), velocity_vector(pose[j], command[j]), 0.3, static_cast<int>(j)});
+      }
+      for (std::size_t h = 0; h < humans.size(); ++h) {
+        discs.push_back({humans[h].position(), humans[h].velocity(), humans[h].radius_m(), static_cast<int>(n + h)});
+      }
+      Perception in;
+      in.pose = pose[i];
+      in.velocity = command[i];
+      in.dt_s = world.dt_s;
+      in.has_leader = world.robots[i].is_follower();
+      in.leader_pose = pose[0];
+      in.neighbours = discs.data();
+      in.neighbour_count = discs.size();
+      in.statics = world.statics.data();
+      in.static_count = world.statics.size();
+      const ControlOutput out = controllers[i].update(in);
+      next[i] = out.command;
+      if (out.plan != PlanStatus::free) ++avoiding;
+    }
+    sim.step();
+    ++steps;
+    for (std::size_t i = 0; i < n; ++i) {
+      SCOPED_TRACE("step " + std::to_string(steps) + " robot " + std::to_string(i));
+      ASSERT_EQ(next[i].v, sim.robots()[i].command.v);
+      ASSERT_EQ(next[i].w, sim.robots()[i].command.w);
+      command[i] = next[i];
+      pose[i] = integrate(pose[i], command[i], world.dt_s);
+      ASSERT_EQ(pose[i].x, sim.robots()[i].pose.x);
+      ASSERT_EQ(pose[i].y, sim.robots()[i].pose.y);
+    }
+    for (Human& h : humans) h.step(world.dt_s);
+  }
+  EXPECT_EQ(sim.state(), RunState::completed);
+  EXPECT_GT(avoiding, 0) << "the scene made the planners work";
+  EXPECT_EQ(sim.metrics().collisions.total(), 0);
+}
+
+}  // namespace
