@@ -15,6 +15,14 @@ option(VOFLEET_BUILD_EXAMPLES "Build the C++ examples" OFF)
 option(VOFLEET_BUILD_PYTHON "Build the pybind11 module vofleet._core" OFF)
 option(VOFLEET_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(VOFLEET_BUILD_BENCHMARKS "Build the C++ benchmarks in benchmarks/" OFF)
+# Firmware: only vofleet::control (no FCL, no simulation, tests or Python), for example when
+# cross-compiling for a robot's ARM board.
+option(VOFLEET_CONTROL_ONLY "Build and install only vofleet::control" OFF)
+if(VOFLEET_CONTROL_ONLY)
+  set(VOFLEET_BUILD_TESTS OFF)
+  set(VOFLEET_BUILD_PYTHON OFF)
+  set(VOFLEET_BUILD_BENCHMARKS OFF)
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -24,7 +32,9 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(fcl 0.6 REQUIRED)
+if(NOT VOFLEET_CONTROL_ONLY)
+  find_package(fcl 0.6 REQUIRED)
+endif()
 
 configure_file(cpp/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/vofleet/version.hpp @ONLY)
 
@@ -52,13 +62,17 @@ target_link_libraries(vofleet_control PUBLIC Eigen3::Eigen)
 
 # vofleet::vofleet: the controllers plus the simulation and the FCL collision world. The
 # public headers need Eigen only; FCL is private to the collision world.
-add_library(vofleet ${VOFLEET_SIMULATION_SOURCES})
-add_library(vofleet::vofleet ALIAS vofleet)
-set_target_properties(vofleet PROPERTIES
-  CXX_EXTENSIONS OFF
-  POSITION_INDEPENDENT_CODE ON
-  EXPORT_NAME vofleet)
-target_link_libraries(vofleet PUBLIC vofleet_control PRIVATE fcl)
+set(VOFLEET_INSTALL_TARGETS vofleet_control)
+if(NOT VOFLEET_CONTROL_ONLY)
+  add_library(vofleet ${VOFLEET_SIMULATION_SOURCES})
+  add_library(vofleet::vofleet ALIAS vofleet)
+  set_target_properties(vofleet PROPERTIES
+    CXX_EXTENSIONS OFF
+    POSITION_INDEPENDENT_CODE ON
+    EXPORT_NAME vofleet)
+  target_link_libraries(vofleet PUBLIC vofleet_control PRIVATE fcl)
+  list(APPEND VOFLEET_INSTALL_TARGETS vofleet)
+endif()
 
 # Warnings on our own targets only, never pushed on the directory.
 function(vofleet_warnings target)
@@ -70,8 +84,9 @@ function(vofleet_warnings target)
     endif()
   endif()
 endfunction()
-vofleet_warnings(vofleet_control)
-vofleet_warnings(vofleet)
+foreach(target IN LISTS VOFLEET_INSTALL_TARGETS)
+  vofleet_warnings(${target})
+endforeach()
 
 if(VOFLEET_BUILD_TESTS)
   enable_testing()
@@ -99,7 +114,7 @@ endif()
 
 # The C++ package for firmware: find_package(vofleet) + vofleet::vofleet.
 if(NOT SKBUILD)
-  install(TARGETS vofleet_control vofleet EXPORT vofleetTargets
+  install(TARGETS ${VOFLEET_INSTALL_TARGETS} EXPORT vofleetTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -15,3 +15,11 @@ add_test(NAME install_and_build_example
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
     -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/install_and_build_example.cmake)
+
+# vofleet::control and the firmware example cross-built for aarch64 without FCL (not run).
+add_test(NAME cross_build_control_aarch64
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross_aarch64
+    -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cross_build_control.cmake)

@@ -19,3 +19,5 @@ run_step("configure examples" "${CMAKE_COMMAND}" -S "${SOURCE_DIR}/examples" -B 
 run_step("build examples" "${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
 run_step("run formation_demo" "${WORK_DIR}/build/formation_demo")
 message(STATUS "${last_output}")
+run_step("run firmware_loop" "${WORK_DIR}/build/firmware_loop")
+message(STATUS "${last_output}")
