@@ -74,3 +74,15 @@ obstacles:
     box: {center: [4.0, 0.75], length_m: 0.6, width_m: 0.6}
   - name: pillar
     circle: {center: [12.5, -0.75], radius_m: 0.35}
+
+# `vofleet sweep` varies these (each run from its own seeded generator; see docs/scenarios.md):
+# humans up to 1.0 m/s, twice the leader's top speed, from directions within 30 deg of the
+# scenario's, starting up to 1 m away from the file's starts; obstacles moved by up to 0.3 m;
+# the V's distance and angle.
+sweep:
+  human_speed_mps: [0.3, 1.0]
+  human_heading_deg: [-30.0, 30.0]
+  human_start_m: 1.0
+  obstacle_position_m: 0.3
+  formation_distance_m: [1.2, 1.8]
+  formation_angle_deg: [20.0, 40.0]

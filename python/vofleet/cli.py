@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import json
+import os
 import shutil
 import sys
 import time
@@ -50,7 +52,15 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from .scenario import load_scenario
 
     _check_animation_format(args)
-    scenario = load_scenario(args.scenario)
+    if args.sweep_run is not None:
+        from .sweep import variant_scenario
+
+        if args.sweep_run < 0:
+            raise _BadInput(f"--sweep-run: must be >= 0, got {args.sweep_run}")
+        scenario, drawn = variant_scenario(args.scenario, args.seed, args.sweep_run)
+        print(f"sweep run {args.sweep_run} of seed {args.seed}: {json.dumps(drawn)}")
+    else:
+        scenario = load_scenario(args.scenario)
     if args.no_avoidance:
         scenario = scenario.without_avoidance()
     if args.cones is not None and args.cones not in scenario.robot_names:
@@ -119,6 +129,44 @@ def _cmd_paper(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from .sweep import format_summary, plot_summary, run_sweep, summarise, timed
+
+    if args.runs < 1:
+        raise _BadInput(f"--runs: must be >= 1, got {args.runs}")
+    if args.workers is not None and args.workers < 1:
+        raise _BadInput(f"--workers: must be >= 1, got {args.workers}")
+    name = Path(args.scenario).stem
+    out = Path(args.out) if args.out else Path("out") / "sweeps" / f"{name}_seed{args.seed}_n{args.runs}.jsonl"
+    bar = None
+    try:
+        from tqdm import tqdm
+
+        bar = tqdm(total=args.runs, unit="run", desc=name, file=sys.stderr, disable=None)  # off when not a terminal
+    except ImportError:  # pragma: no cover - tqdm is a dependency
+        pass
+
+    def progress(done: int, failed: int, total: int) -> None:
+        if bar is not None:
+            bar.n = done
+            bar.set_postfix(failed=failed, refresh=False)
+            bar.refresh()
+
+    try:
+        rows, seconds = timed(lambda: run_sweep(args.scenario, args.runs, args.seed, out, workers=args.workers,
+                                                scheduler=args.scheduler, progress=progress))
+    finally:
+        if bar is not None:
+            bar.close()
+    summary = summarise(rows)
+    workers = f"scheduler {args.scheduler}" if args.scheduler else f"{args.workers or os.cpu_count()} workers"
+    print(format_summary(summary, f"{name} (seed {args.seed})"))
+    print(f"  took {seconds:.1f} s with {workers}; rows in {out}")
+    figure = plot_summary(rows, out.with_suffix(".png"), name)
+    print(f"  figure: {figure}")
+    return 0
+
+
 def _cmd_validate(args: argparse.Namespace) -> int:
     from .scenario import ScenarioError, load_scenario
 
@@ -180,6 +228,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--cones", metavar="ROBOT", help="draw this robot's VO cones in the animation")
     run.add_argument("--animation-format", choices=("gif", "mp4"), default="gif",
                      help="mp4 needs ffmpeg on the PATH")
+    run.add_argument("--sweep-run", metavar="K", type=int, default=None,
+                     help="replay run K of `vofleet sweep SCENARIO --seed S` (the scenario's sweep: section)")
+    run.add_argument("--seed", metavar="S", type=int, default=0, help="with --sweep-run: the sweep's seed")
     run.set_defaults(func=_cmd_run)
 
     paper = sub.add_parser("paper", help="reproduce the paper's three scenarios and write REPORT.md",
@@ -197,6 +248,26 @@ def build_parser() -> argparse.ArgumentParser:
     paper.add_argument("--animation-format", choices=("gif", "mp4"), default="gif",
                        help="mp4 needs ffmpeg on the PATH")
     paper.set_defaults(func=_cmd_paper)
+
+    sweep = sub.add_parser("sweep", help="many seeded variants of a scenario, on a process pool or Dask",
+                           formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+                           description="Runs N randomised variants of SCENARIO (its sweep: section says what "
+                                       "varies: human speeds m/s and directions deg, starts m, obstacle "
+                                       "positions m, the V's distance m and angle deg). Run k's generator is "
+                                       "SeedSequence(S).spawn(N)[k]: replay it with `vofleet run SCENARIO "
+                                       "--sweep-run k --seed S`. Each finished run is appended to --out at once "
+                                       "(JSON Lines); the same command again skips the runs already there.")
+    sweep.add_argument("scenario", help="scenario YAML file with a sweep: section")
+    sweep.add_argument("--runs", metavar="N", type=int, required=True, help="number of runs")
+    sweep.add_argument("--seed", metavar="S", type=int, default=0, help="the sweep's seed")
+    sweep.add_argument("--workers", metavar="W", type=int, default=None,
+                       help="local processes (default: one per core)")
+    sweep.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                       help="a Dask scheduler, tcp://HOST:PORT, instead of the local pool")
+    sweep.add_argument("--out", metavar="FILE", default=None,
+                       help="JSON Lines output (default: out/sweeps/<scenario>_seed<S>_n<N>.jsonl); "
+                            "the summary figure goes beside it")
+    sweep.set_defaults(func=_cmd_sweep)
 
     validate = sub.add_parser("validate", help="check scenario files without running them",
                               formatter_class=argparse.ArgumentDefaultsHelpFormatter,

@@ -237,7 +237,7 @@ _SECTION_CLASSES = {DRIVE.name: "drive", PURSUIT.name: "pursuit", TRACKER.name: 
                     DETOUR.name: "detour"}
 _ROBOT_STRUCTURED = ("start", "path", "leader", "slot")
 _HUMAN_STRUCTURED = ("start", "velocity", "heading_deg", "waypoints")
-_TOP_STRUCTURED = ("name", "description", "defaults", "robots", "humans", "obstacles")
+_TOP_STRUCTURED = ("name", "description", "defaults", "robots", "humans", "obstacles", "sweep")
 
 
 @dataclass
@@ -294,6 +294,13 @@ def load_scenario(source: Union[str, Path, Mapping[str, Any]], name: Optional[st
     description = top.get("description", "")
     if not isinstance(description, str):
         reader.error("description", f"must be a string, got {_describe(description)}")
+    if "sweep" in top:
+        from .sweep import SweepSpec  # late: sweep builds on this module
+
+        try:
+            SweepSpec.parse(top["sweep"], label)
+        except ScenarioError as error:
+            reader.problems.extend(error.problems)
     if not reader.problems and world is not None:
         try:
             world.validate()

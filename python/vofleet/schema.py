@@ -165,6 +165,7 @@ STRUCTURED = {
         "robots": "list of robots (at least one)",
         "humans": "list of humans",
         "obstacles": "list of static obstacles",
+        "sweep": "what `vofleet sweep` varies and by how much (see `sweep:` below)",
     },
     "robot": {
         "start": "[x, y] or {x, y, theta_deg} (m, m, deg); for a follower also `slot` (start at its slot)",
@@ -240,4 +241,11 @@ def markdown() -> str:
     prose("Humans", STRUCTURED["human"])
     lines.extend(["## `obstacles[]`", "", "A static obstacle: exactly one of `circle`, `box`, `polygon`.", ""])
     prose("Obstacles", STRUCTURED["obstacle"])
+    from .sweep import SWEEP_KEYS
+
+    lines.extend(["## `sweep`", "", "For `vofleet sweep`: each run draws these from its own seeded generator. "
+                  "Ranges are `[low, high]`; jitters move a position by up to the value in x and in y.", "",
+                  "| key | unit | meaning |", "| --- | --- | --- |"])
+    lines.extend(f"| `{k}` | {unit} | {doc} |" for k, (_kind, unit, doc) in SWEEP_KEYS.items())
+    lines.append("")
     return "\n".join(lines)
