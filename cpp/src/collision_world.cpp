@@ -324,13 +324,15 @@ struct CollisionWorld::Impl {
     current_pairs.clear();
     std::fill(robot_touched.begin(), robot_touched.end(), 0);
     step.new_episodes = 0;
-    for (const Contact& c : step.contacts) {
+    for (Contact& c : step.contacts) {
       const std::uint64_t key = pair_key(c);
+      c.new_episode = false;
       current_pairs.push_back(key);
       robot_touched[static_cast<std::size_t>(c.robot)] = 1;
       if (c.kind == ContactClass::robot_robot) robot_touched[static_cast<std::size_t>(c.other)] = 1;
       if (std::binary_search(previous_pairs.begin(), previous_pairs.end(), key)) continue;
       // A contact that was not there at the last update: a new episode.
+      c.new_episode = true;
       ++step.new_episodes;
       add_episode(episodes, c.kind);
       add_episode(robot_episodes[static_cast<std::size_t>(c.robot)], c.kind);

@@ -1,6 +1,7 @@
 #include "vofleet/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -9,6 +10,7 @@
 
 #include "vofleet/controller.hpp"
 #include "vofleet/error.hpp"
+#include "vofleet/neighbours.hpp"
 
 namespace vofleet {
 
@@ -28,7 +30,32 @@ struct Accumulator {
   std::size_t avoiding_steps = 0;
   double samples = 0.0;
   double min_clearance = inf;
+  CollisionCounts at_fault, passive;
+  // Stalls: the positions of the last stall window, as a ring.
+  std::vector<Vec2> window;
+  std::size_t window_next = 0, window_filled = 0;
+  bool stalled = false;
+  int stalls = 0;
+  std::size_t stalled_steps = 0;
+  // Oscillation: sign changes of w.
+  int last_w_sign = 0;
+  int w_sign_changes = 0;
 };
+
+void add_episode(CollisionCounts& counts, ContactClass kind) {
+  switch (kind) {
+    case ContactClass::robot_robot: ++counts.robot_robot; break;
+    case ContactClass::robot_human: ++counts.robot_human; break;
+    case ContactClass::robot_static: ++counts.robot_static; break;
+  }
+}
+
+CollisionCounts& operator+=(CollisionCounts& a, const CollisionCounts& b) {
+  a.robot_robot += b.robot_robot;
+  a.robot_human += b.robot_human;
+  a.robot_static += b.robot_static;
+  return a;
+}
 }  // namespace
 
 const char* to_string(RobotRole role) {
@@ -80,6 +107,9 @@ void WorldConfig::validate() const {
   require_non_negative("linger_s", linger_s);
   require_at_least("max_neighbours", max_neighbours, 1);
   require_positive("clearance_range_m", clearance_range_m);
+  require_non_negative("moving_threshold_mps", moving_threshold_mps);
+  require_positive("stall_window_s", stall_window_s);
+  require_positive("stall_distance_m", stall_distance_m);
   if (robots.empty()) throw ConfigError("robots", "needs at least one robot", "none");
   std::unordered_map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -135,8 +165,15 @@ struct Simulation::Impl {
   double all_reached_at = -1.0;
   // Scratch buffers reused every step.
   std::vector<MovingDisc> neighbours;
-  std::vector<std::pair<double, int>> candidates;
   std::vector<Vec2> robot_positions, human_positions;
+  // Every robot and human at time t, for the neighbour search: humans first, in reverse
+  // order, then robots, so that the index order is the order of the ids the search used to
+  // break ties with (humans -1 - h, robots j).
+  NeighbourIndex index;
+  std::vector<Vec2> disc_centers;
+  std::vector<double> disc_radii;
+  std::vector<Neighbour> hits;
+  StepTimes times;
 
   explicit Impl(WorldConfig cfg) : config(std::move(cfg)) {
     config.validate();
@@ -145,6 +182,8 @@ struct Simulation::Impl {
     roles.assign(n, RobotRole::independent);
     leader.assign(n, -1);
     acc.resize(n);
+    const auto window_steps = static_cast<std::size_t>(std::max(1.0, std::round(config.stall_window_s / config.dt_s)));
+    for (Accumulator& a : acc) a.window.assign(window_steps, Vec2::Zero());
     for (std::size_t i = 0; i < n; ++i) names[config.robots[i].name] = static_cast<int>(i);
     for (std::size_t i = 0; i < n; ++i) {
       const RobotConfig& rc = config.robots[i];
@@ -199,6 +238,42 @@ struct Simulation::Impl {
     for (std::size_t i = 0; i < robots.size(); ++i) {
       acc[i].min_clearance = std::min(acc[i].min_clearance, step.robot_clearance_m[i]);
     }
+    // A contact that begins is the fault of each robot in it that was moving; a robot standing
+    // still was run into (passive).
+    auto classify = [this](std::size_t i, ContactClass kind) {
+      const bool moving = std::abs(robots[i].command.v) > config.moving_threshold_mps;
+      add_episode(moving ? acc[i].at_fault : acc[i].passive, kind);
+    };
+    for (const Contact& c : step.contacts) {
+      if (!c.new_episode) continue;
+      classify(static_cast<std::size_t>(c.robot), c.kind);
+      if (c.kind == ContactClass::robot_robot) classify(static_cast<std::size_t>(c.other), c.kind);
+    }
+  }
+
+  /// Stall and oscillation bookkeeping of robot i after a step.
+  void watch_progress(std::size_t i) {
+    Accumulator& a = acc[i];
+    const RobotState& r = robots[i];
+    const int sign = r.command.w > 1e-3 ? 1 : (r.command.w < -1e-3 ? -1 : 0);
+    if (sign != 0) {
+      if (a.last_w_sign != 0 && sign != a.last_w_sign) ++a.w_sign_changes;
+      a.last_w_sign = sign;
+    }
+    const std::size_t n = a.window.size();
+    const Vec2 now = r.pose.position();
+    const Vec2 then = a.window[a.window_next];  // the oldest entry once the ring is full
+    a.window[a.window_next] = now;
+    a.window_next = (a.window_next + 1) % n;
+    if (a.window_filled < n) {
+      ++a.window_filled;
+      return;
+    }
+    const bool at_goal = leader[i] < 0 ? r.reached : r.formation_error_m <= config.stall_distance_m;
+    const bool stalled = !at_goal && (now - then).norm() < config.stall_distance_m;
+    if (stalled && !a.stalled) ++a.stalls;
+    a.stalled = stalled;
+    a.stalled_steps += stalled ? 1 : 0;
   }
 
   void record() {
@@ -246,35 +321,37 @@ struct Simulation::Impl {
     return cc;
   }
 
-  /// The nearest moving discs (other robots, humans) within range of robot i, at most K.
-  void gather_neighbours(std::size_t i) {
-    const Vec2 p = robots[i].pose.position();
-    const double range = config.robots[i].vo.neighbour_range_m;
-    candidates.clear();
+  /// Indexes every robot and human where it is now.
+  void index_discs() {
+    const std::size_t h_count = humans.size();
+    disc_centers.resize(h_count + robots.size());
+    disc_radii.resize(h_count + robots.size());
+    for (std::size_t h = 0; h < h_count; ++h) {
+      disc_centers[h_count - 1 - h] = humans[h].position();
+      disc_radii[h_count - 1 - h] = humans[h].radius_m();
+    }
     for (std::size_t j = 0; j < robots.size(); ++j) {
-      if (j == i) continue;
-      const double d = (robots[j].pose.position() - p).norm() - config.robots[j].radius_m;
-      if (d <= range) candidates.emplace_back(d, static_cast<int>(j));
+      disc_centers[h_count + j] = robots[j].pose.position();
+      disc_radii[h_count + j] = config.robots[j].radius_m;
     }
-    for (std::size_t h = 0; h < humans.size(); ++h) {
-      const double d = (humans[h].position() - p).norm() - humans[h].radius_m();
-      if (d <= range) candidates.emplace_back(d, -1 - static_cast<int>(h));
-    }
-    const std::size_t k = static_cast<std::size_t>(config.max_neighbours);
-    if (candidates.size() > k) {
-      std::nth_element(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(k),
-                       candidates.end());
-      candidates.resize(k);
-    }
+    index.build(disc_centers, disc_radii);
+  }
+
+  /// The nearest moving discs (other robots, humans) within range of robot i, edge to edge,
+  /// at most K, nearest first (ties to humans, then to the lower index).
+  void gather_neighbours(std::size_t i) {
+    const std::size_t h_count = humans.size();
+    index.nearest(robots[i].pose.position(), config.robots[i].vo.neighbour_range_m,
+                  static_cast<std::size_t>(config.max_neighbours), h_count + i, hits);
     neighbours.clear();
-    for (const auto& c : candidates) {
-      if (c.second >= 0) {
-        const std::size_t j = static_cast<std::size_t>(c.second);
+    for (const Neighbour& hit : hits) {
+      if (hit.index >= h_count) {
+        const std::size_t j = hit.index - h_count;
         neighbours.push_back({robots[j].pose.position(),
                               velocity_vector(robots[j].pose, robots[j].command),
-                              config.robots[j].radius_m, c.second});
+                              config.robots[j].radius_m, static_cast<int>(j)});
       } else {
-        const std::size_t h = static_cast<std::size_t>(-1 - c.second);
+        const std::size_t h = h_count - 1 - hit.index;
         neighbours.push_back({humans[h].position(), humans[h].velocity(), humans[h].radius_m(),
                               static_cast<int>(robots.size() + h)});
       }
@@ -283,8 +360,15 @@ struct Simulation::Impl {
 
   RunState step() {
     if (state != RunState::running) return state;
+    using clock = std::chrono::steady_clock;
+    const auto seconds = [](clock::time_point a, clock::time_point b) {
+      return std::chrono::duration<double>(b - a).count();
+    };
+    const auto t_start = clock::now();
     const double dt = config.dt_s;
     const std::size_t n = robots.size();
+    index_discs();
+    const auto t_indexed = clock::now();
     // 1. Every robot's controller, from the state at time t: the preferred command, the
     //    detour, the VO planner and the drive's limits.
     std::vector<Twist>& next = next_commands;
@@ -316,6 +400,7 @@ struct Simulation::Impl {
       }
       next[i] = out.command;
     }
+    const auto t_controlled = clock::now();
     // 3. Move everything by dt.
     for (std::size_t i = 0; i < n; ++i) {
       RobotState& r = robots[i];
@@ -345,8 +430,17 @@ struct Simulation::Impl {
       a.fe_final = e;
       ++a.fe_count;
     }
+    for (std::size_t i = 0; i < n; ++i) watch_progress(i);
+    const auto t_moved = clock::now();
     check_collisions();
+    const auto t_checked = clock::now();
     record();
+    const auto t_recorded = clock::now();
+    times.index_s += seconds(t_start, t_indexed);
+    times.control_s += seconds(t_indexed, t_controlled);
+    times.move_s += seconds(t_controlled, t_moved);
+    times.collisions_s += seconds(t_moved, t_checked);
+    times.record_s += seconds(t_checked, t_recorded);
     // 4. Finished? Every path follower has arrived (and the linger time is over), or time is up.
     bool all_reached = true;
     for (std::size_t i = 0; i < n; ++i) {
@@ -389,6 +483,14 @@ struct Simulation::Impl {
         r.collisions = world->robot_episodes()[i];
         r.steps_in_contact = world->robot_steps_in_contact()[i];
       }
+      r.at_fault = a.at_fault;
+      r.passive = a.passive;
+      r.stalls = a.stalls;
+      r.stalled_s = static_cast<double>(a.stalled_steps) * config.dt_s;
+      r.w_sign_changes_per_min = time > 0.0 ? a.w_sign_changes / (time / 60.0) : 0.0;
+      m.at_fault += a.at_fault;
+      m.passive += a.passive;
+      m.stalls += a.stalls;
       r.min_clearance_m = a.min_clearance;
       r.avoiding_s = static_cast<double>(a.avoiding_steps) * config.dt_s;
       r.mean_samples_evaluated = a.samples / steps_d;
@@ -432,6 +534,7 @@ const CollisionWorld* Simulation::collisions() const {
   return impl_->world ? &*impl_->world : nullptr;
 }
 RunMetrics Simulation::metrics() const { return impl_->metrics(); }
+const StepTimes& Simulation::step_times() const { return impl_->times; }
 int Simulation::robot_index(const std::string& name) const {
   const auto it = impl_->names.find(name);
   return it == impl_->names.end() ? -1 : it->second;

@@ -64,7 +64,12 @@ py::dict robot_metrics_to_dict(const RobotMetrics& r) {
   d["formation_error"] = r.formation_error ? py::object(formation_error_to_dict(*r.formation_error))
                                            : py::object(py::none());
   d["collisions"] = counts_to_dict(r.collisions);
+  d["at_fault"] = counts_to_dict(r.at_fault);
+  d["passive"] = counts_to_dict(r.passive);
   d["steps_in_contact"] = r.steps_in_contact;
+  d["stalls"] = r.stalls;
+  d["stalled_s"] = r.stalled_s;
+  d["w_sign_changes_per_min"] = r.w_sign_changes_per_min;
   d["min_clearance_m"] = r.min_clearance_m;
   d["avoiding_s"] = r.avoiding_s;
   d["mean_samples_evaluated"] = r.mean_samples_evaluated;
@@ -81,7 +86,10 @@ py::dict run_metrics_to_dict(const RunMetrics& m) {
   for (const RobotMetrics& r : m.robots) robots.append(robot_metrics_to_dict(r));
   d["robots"] = robots;
   d["collisions"] = counts_to_dict(m.collisions);
+  d["at_fault"] = counts_to_dict(m.at_fault);
+  d["passive"] = counts_to_dict(m.passive);
   d["steps_in_contact"] = m.steps_in_contact;
+  d["stalls"] = m.stalls;
   d["min_clearance_m"] = m.min_clearance_m;
   d["mean_samples_evaluated"] = m.mean_samples_evaluated;
   return d;
@@ -392,6 +400,13 @@ void bind_configs(py::module_& m) {
       .def_readwrite("record", &WorldConfig::record, "Keep the time series")
       .def_readwrite("clearance_range_m", &WorldConfig::clearance_range_m,
                      "Clearance is measured up to this distance (m); > 0")
+      .def_readwrite("moving_threshold_mps", &WorldConfig::moving_threshold_mps,
+                     "A robot faster than this (m/s) when a contact begins is at fault, slower it "
+                     "is passive; >= 0")
+      .def_readwrite("stall_window_s", &WorldConfig::stall_window_s,
+                     "A robot not at its goal that moves less than stall_distance_m in this "
+                     "time (s) is stalled; > 0")
+      .def_readwrite("stall_distance_m", &WorldConfig::stall_distance_m, "m; > 0")
       .def_property(
           "robots", [](const WorldConfig& w) { return w.robots; },
           [](WorldConfig& w, std::vector<RobotConfig> v) { w.robots = std::move(v); },
@@ -409,8 +424,9 @@ void bind_configs(py::module_& m) {
            "leader exists and is not the robot itself, and that leaders form no cycle; raises "
            "ConfigError.");
   add_struct_protocols(world, {"dt_s", "time_limit_s", "linger_s", "max_neighbours",
-                               "check_collisions", "record", "clearance_range_m", "robots",
-                               "humans", "statics"});
+                               "check_collisions", "record", "clearance_range_m",
+                               "moving_threshold_mps", "stall_window_s", "stall_distance_m",
+                               "robots", "humans", "statics"});
 }
 
 void bind_results(py::module_& m) {
@@ -638,13 +654,22 @@ void bind_results(py::module_& m) {
       .def_readwrite("avoiding_s", &RobotMetrics::avoiding_s,
                      "Time the executed command differed from the preferred one (s)")
       .def_readwrite("mean_samples_evaluated", &RobotMetrics::mean_samples_evaluated)
+      .def_readwrite("at_fault", &RobotMetrics::at_fault,
+                     "Episodes that began while this robot moved (faster than moving_threshold_mps)")
+      .def_readwrite("passive", &RobotMetrics::passive, "Episodes that began while it stood still")
+      .def_readwrite("stalls", &RobotMetrics::stalls, "Stall episodes")
+      .def_readwrite("stalled_s", &RobotMetrics::stalled_s, "Time spent stalled (s)")
+      .def_readwrite("w_sign_changes_per_min", &RobotMetrics::w_sign_changes_per_min,
+                     "Oscillation: sign changes of w per minute")
       .def("to_dict", &robot_metrics_to_dict,
            "Plain Python types for JSON: role as 'leader' / 'follower' / 'independent', None "
            "for absent values, nested dicts for formation_error and collisions.");
   add_struct_protocols(robot_metrics, {"name", "role", "mean_v", "mean_w", "mean_abs_w",
                                        "distance_m", "time_to_target_s", "formation_error",
                                        "collisions", "steps_in_contact", "min_clearance_m",
-                                       "avoiding_s", "mean_samples_evaluated"});
+                                       "avoiding_s", "mean_samples_evaluated", "at_fault",
+                                       "passive", "stalls", "stalled_s",
+                                       "w_sign_changes_per_min"});
 
   const RunMetrics run0{};
   py::class_<RunMetrics> run_metrics(m, "RunMetrics", "What a run did, per robot and in total.");
@@ -687,11 +712,15 @@ void bind_results(py::module_& m) {
                      "m; inf when nothing was ever in range")
       .def_readwrite("mean_samples_evaluated", &RunMetrics::mean_samples_evaluated,
                      "Per robot per step")
+      .def_readwrite("at_fault", &RunMetrics::at_fault,
+                     "At-fault episodes summed over robots (a robot-robot one counts for each mover)")
+      .def_readwrite("passive", &RunMetrics::passive, "Passive episodes summed over robots")
+      .def_readwrite("stalls", &RunMetrics::stalls, "Stall episodes over all robots")
       .def("to_dict", &run_metrics_to_dict,
            "Plain Python types for JSON, robots as a list of RobotMetrics.to_dict().");
   add_struct_protocols(run_metrics, {"dt_s", "duration_s", "steps", "completed", "robots",
                                      "collisions", "steps_in_contact", "min_clearance_m",
-                                     "mean_samples_evaluated"});
+                                     "mean_samples_evaluated", "at_fault", "passive", "stalls"});
 
   py::enum_<RunState>(m, "RunState")
       .value("running", RunState::running)

@@ -797,6 +797,10 @@ class WorldConfig:
     record: bool
     clearance_range_m: float
     """Clearance is measured up to this distance (m); > 0."""
+    moving_threshold_mps: float
+    """A robot faster than this (m/s) when a contact begins is at fault; >= 0."""
+    stall_window_s: float
+    stall_distance_m: float
     robots: list[RobotConfig]
     humans: list[HumanConfig]
     statics: list[StaticObstacle]
@@ -1004,6 +1008,11 @@ class RobotMetrics:
     """m; negative = overlap, inf = nothing in range."""
     avoiding_s: float
     mean_samples_evaluated: float
+    at_fault: CollisionCounts
+    passive: CollisionCounts
+    stalls: int
+    stalled_s: float
+    w_sign_changes_per_min: float
     def __init__(
         self,
         name: str = "",
@@ -1037,6 +1046,9 @@ class RunMetrics:
     steps_in_contact: int
     min_clearance_m: float
     mean_samples_evaluated: float
+    at_fault: CollisionCounts
+    passive: CollisionCounts
+    stalls: int
     def __init__(
         self,
         dt_s: _Float = 0.0,

@@ -152,6 +152,11 @@ WORLD = Section(
         Field("linger_s", "float", "s", "the run goes on this long after every path follower arrived", "non_negative"),
         Field("max_neighbours", "int", "-", "moving discs given to each planner, nearest first", "at_least_1"),
         Field("clearance_range_m", "float", "m", "clearance is measured up to this distance", "positive"),
+        Field("moving_threshold_mps", "float", "m/s",
+              "a robot faster than this when a contact begins is at fault, slower it is passive", "non_negative"),
+        Field("stall_window_s", "float", "s",
+              "a robot not at its goal that moves less than stall_distance_m in this time is stalled", "positive"),
+        Field("stall_distance_m", "float", "m", "see stall_window_s", "positive"),
     ),
 )
 

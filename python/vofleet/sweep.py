@@ -312,8 +312,13 @@ def summarise(rows: Sequence[dict]) -> dict:
     """Success rate, collisions by class, timeouts, failures and formation-error percentiles."""
     ok = [r for r in rows if r.get("ok")]
     metrics = [r["metrics"] for r in ok]
-    collisions = {k: sum(m["collisions"][k] for m in metrics)
-                  for k in ("robot_robot", "robot_human", "robot_static", "total")}
+    classes = ("robot_robot", "robot_human", "robot_static", "total")
+    collisions = {k: sum(m["collisions"][k] for m in metrics) for k in classes}
+    at_fault = {k: sum(m["at_fault"][k] for m in metrics) for k in classes}
+    passive = {k: sum(m["passive"][k] for m in metrics) for k in classes}
+    stalls = sum(m["stalls"] for m in metrics)
+    runs_with_stall = sum(1 for m in metrics if m["stalls"] > 0)
+    oscillation = [r["w_sign_changes_per_min"] for m in metrics for r in m["robots"]]
     runs_with_collision = sum(1 for m in metrics if m["collisions"]["total"] > 0)
     timeouts = sum(1 for m in metrics if not m["completed"])
     success = sum(1 for m in metrics if m["completed"] and m["collisions"]["total"] == 0)
@@ -327,6 +332,11 @@ def summarise(rows: Sequence[dict]) -> dict:
         "timeouts": timeouts,
         "runs_with_collision": runs_with_collision,
         "collisions": collisions,
+        "at_fault": at_fault,
+        "passive": passive,
+        "stalls": stalls,
+        "runs_with_stall": runs_with_stall,
+        "w_sign_changes_per_min": _percentiles(oscillation),
         "formation_error_mean": _percentiles(fe),
         "formation_error_max": _percentiles(fe_max),
         "errors": sorted({r["error"] for r in rows if not r.get("ok")})[:5],
@@ -346,6 +356,12 @@ def format_summary(s: dict, title: str) -> str:
         f"  timeouts: {s['timeouts']}; runs with a collision: {s['runs_with_collision']}",
         f"  collisions: robot-robot {c['robot_robot']}, robot-human {c['robot_human']}, "
         f"robot-static {c['robot_static']}, total {c['total']}",
+        f"    at fault (robot moving): robot-robot {s['at_fault']['robot_robot']}, robot-human "
+        f"{s['at_fault']['robot_human']}, robot-static {s['at_fault']['robot_static']}, total {s['at_fault']['total']}",
+        f"    passive (robot standing): robot-robot {s['passive']['robot_robot']}, robot-human "
+        f"{s['passive']['robot_human']}, robot-static {s['passive']['robot_static']}, total {s['passive']['total']}",
+        f"  stalls: {s['stalls']} in {s['runs_with_stall']} runs; oscillation (w sign changes/min): "
+        f"mean {num(s['w_sign_changes_per_min']['mean'])}, p90 {num(s['w_sign_changes_per_min']['p90'])}",
         "  formation error per follower (m)   mean    p50    p90    p99    max",
         f"    mean over the run              {num(fe['mean'])}  {num(fe['p50'])}  {num(fe['p90'])}  "
         f"{num(fe['p99'])}  {num(fe['max'])}",

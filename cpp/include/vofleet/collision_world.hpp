@@ -34,6 +34,7 @@ struct Contact {
   /// (FCL's signed distance; its contact depth is measured along the centre line and is wrong
   /// near corners).
   double penetration_m = 0.0;
+  bool new_episode = false;  ///< the pair was not in contact at the previous update
 };
 
 /// Result of one `update`.

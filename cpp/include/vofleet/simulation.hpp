@@ -54,6 +54,13 @@ struct WorldConfig {
   bool check_collisions = true;  ///< count contacts with the FCL world every step
   bool record = true;            ///< keep the time series (off for large benchmarks)
   double clearance_range_m = 5.0;  ///< clearance is measured up to this distance; > 0
+  /// A robot faster than this (m/s) when a contact begins is at fault; slower, the contact is
+  /// passive (something ran into a robot standing still); >= 0.
+  double moving_threshold_mps = 0.05;
+  /// A robot not yet at its goal that moves less than stall_distance_m in stall_window_s is
+  /// stalled (followers: while their slot is farther than stall_distance_m); both > 0.
+  double stall_window_s = 5.0;
+  double stall_distance_m = 0.1;
   std::vector<RobotConfig> robots;
   std::vector<HumanConfig> humans;
   std::vector<StaticObstacle> statics;
@@ -114,7 +121,12 @@ struct RobotMetrics {
   std::optional<double> time_to_target_s;            ///< path followers that arrived
   std::optional<FormationErrorStats> formation_error; ///< followers
   CollisionCounts collisions;  ///< contact episodes by class
+  CollisionCounts at_fault;    ///< episodes that began while this robot moved
+  CollisionCounts passive;     ///< episodes that began while it stood still
   int steps_in_contact = 0;
+  int stalls = 0;              ///< stall episodes (see WorldConfig::stall_window_s)
+  double stalled_s = 0.0;      ///< time spent stalled
+  double w_sign_changes_per_min = 0.0;  ///< oscillation: sign changes of w per minute
   double min_clearance_m = 0.0;  ///< least clearance over the run (negative = overlap)
   double avoiding_s = 0.0;       ///< time the executed command differed from the preferred one
   double mean_samples_evaluated = 0.0;
@@ -127,9 +139,23 @@ struct RunMetrics {
   bool completed = false;  ///< every path follower reached its goal before the time limit
   std::vector<RobotMetrics> robots;
   CollisionCounts collisions;  ///< episodes over all robots
+  CollisionCounts at_fault;    ///< per robot at fault, summed (a robot-robot episode counts for each mover)
+  CollisionCounts passive;
   int steps_in_contact = 0;
+  int stalls = 0;
   double min_clearance_m = 0.0;
   double mean_samples_evaluated = 0.0;  ///< per robot per step
+};
+
+/// Wall-clock time (s) that step() spent in each of its phases, summed over the steps so far:
+/// where the time of a large world goes.
+struct StepTimes {
+  double index_s = 0.0;       ///< indexing every robot and human for the neighbour search
+  double control_s = 0.0;     ///< every robot's controller: neighbours, preferred command, VO planner
+  double move_s = 0.0;        ///< integrating robots and humans, metrics
+  double collisions_s = 0.0;  ///< the FCL collision world (0 when collisions are not checked)
+  double record_s = 0.0;      ///< the time series (0 when nothing is recorded)
+  double total_s() const { return index_s + control_s + move_s + collisions_s + record_s; }
 };
 
 enum class RunState { running, completed, time_limit };
@@ -161,6 +187,8 @@ class Simulation {
   /// Contacts and clearances of the last step; null when collisions are not checked.
   const CollisionWorld* collisions() const;
   RunMetrics metrics() const;
+  /// Time spent in each phase of step() so far.
+  const StepTimes& step_times() const;
   /// Index of the robot called `name`, or -1.
   int robot_index(const std::string& name) const;
 
