@@ -34,9 +34,16 @@ class ScenarioError(_core.ConfigError):
         self.problems = list(dict.fromkeys(problems))
         super().__init__("\n".join(self.lines()))
 
+    #: At most this many problems are listed; the rest are counted in one more line.
+    MAX_LINES = 10
+
     def lines(self) -> list[str]:
-        return [f"{self.source}: {path}: {message}" if path else f"{self.source}: {message}"
-                for path, message in self.problems]
+        shown = self.problems[: self.MAX_LINES]
+        lines = [f"{self.source}: {path}: {message}" if path else f"{self.source}: {message}"
+                 for path, message in shown]
+        if len(self.problems) > len(shown):
+            lines.append(f"{self.source}: ... and {len(self.problems) - len(shown)} more problems")
+        return lines
 
 
 class _UniqueKeyLoader(yaml.SafeLoader):

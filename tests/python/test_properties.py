@@ -1,0 +1,147 @@
+"""Property tests (Hypothesis): the planner's limits and safety, the integrator, and a scenario
+loader that answers arbitrary input with its own error only. The seed is derandomised in CI
+(print_blob shows the failing example to replay)."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+hypothesis = pytest.importorskip("hypothesis")
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+import vofleet as vf  # noqa: E402
+from vofleet.scenario import ScenarioError, load_scenario  # noqa: E402
+
+SETTINGS = settings(max_examples=300, deadline=None, derandomize=True, print_blob=True,
+                    suppress_health_check=[HealthCheck.too_slow])
+finite = st.floats(min_value=-20.0, max_value=20.0, allow_nan=False, allow_infinity=False)
+DRIVE = vf.DiffDriveParams(wheel_speed_max_radps=6.0)
+VO = vf.VoParams()
+RADIUS = 0.3
+
+
+@st.composite
+def scenes(draw):
+    pose = vf.Pose2(x=draw(finite), y=draw(finite), theta=draw(st.floats(-math.pi, math.pi)))
+    preferred = vf.Twist(v=draw(st.floats(-1.0, 1.0)), w=draw(st.floats(-2.0, 2.0)))
+    discs = []
+    for _ in range(draw(st.integers(0, 6))):
+        angle = draw(st.floats(-math.pi, math.pi))
+        dist = draw(st.floats(0.8, 6.0))
+        discs.append(vf.MovingDisc(position=[pose.x + dist * math.cos(angle), pose.y + dist * math.sin(angle)],
+                                   velocity=[draw(st.floats(-1.0, 1.0)), draw(st.floats(-1.0, 1.0))],
+                                   radius_m=draw(st.floats(0.1, 0.5))))
+    target = [pose.x + draw(finite), pose.y + draw(finite)]
+    return pose, preferred, discs, target
+
+
+def arc(pose: vf.Pose2, twist: vf.Twist, t: np.ndarray) -> np.ndarray:
+    """Closed-form unicycle positions (written here, independent of the core)."""
+    if abs(twist.w) < 1e-9:
+        local = np.stack([twist.v * t, np.zeros_like(t)], axis=1)
+    else:
+        r = twist.v / twist.w
+        local = np.stack([r * np.sin(twist.w * t), r * (1.0 - np.cos(twist.w * t))], axis=1)
+    c, s = math.cos(pose.theta), math.sin(pose.theta)
+    return np.stack([pose.x + c * local[:, 0] - s * local[:, 1], pose.y + s * local[:, 0] + c * local[:, 1]], axis=1)
+
+
+@SETTINGS
+@given(scenes())
+def test_planner_commands_are_within_limits_and_admissible_ones_are_safe(scene) -> None:
+    pose, preferred, discs, target = scene
+    planner = vf.VoPlanner(VO, DRIVE)
+    result = planner.plan(vf.PlannerRobot(pose=pose, current=vf.Twist(), radius_m=RADIUS), preferred, target,
+                          discs, [], 0.1)
+    cmd = result.command
+    assert math.isfinite(cmd.v) and math.isfinite(cmd.w)
+    assert DRIVE.v_min_mps - 1e-9 <= cmd.v <= DRIVE.v_max_mps + 1e-9
+    assert abs(cmd.w) <= DRIVE.w_max_radps + 1e-9
+    wheels = vf.inverse_kinematics(cmd, DRIVE)
+    assert max(abs(wheels.left), abs(wheels.right)) <= DRIVE.wheel_speed_max_radps * (1 + 1e-9)
+    if result.status not in (vf.PlanStatus.free, vf.PlanStatus.avoiding):
+        return
+    t = np.linspace(0.0, VO.horizon_s, 301)
+    path = arc(pose, cmd, t)
+    for d in discs:
+        start_gap = math.hypot(d.position[0] - pose.x, d.position[1] - pose.y) - RADIUS - d.radius_m
+        if start_gap < VO.safety_margin_m:
+            continue  # already inside the margin: the planner only promises not to close in
+        centres = np.asarray(d.position) + np.outer(t, d.velocity)
+        gaps = np.hypot(*(path - centres).T) - RADIUS - d.radius_m
+        assert gaps.min() >= VO.safety_margin_m - 1e-6, (gaps.min(), cmd)
+
+
+@SETTINGS
+@given(finite, finite, st.floats(-10, 10), st.floats(-2, 2), st.floats(-5, 5), st.floats(0, 5))
+def test_integrator_is_finite_for_finite_input(x, y, theta, v, w, dt) -> None:
+    p = vf.integrate(vf.Pose2(x=x, y=y, theta=theta), vf.Twist(v=v, w=w), dt)
+    assert all(math.isfinite(c) for c in (p.x, p.y, p.theta))
+    assert -math.pi < p.theta <= math.pi
+    assert math.hypot(p.x - x, p.y - y) <= abs(v) * dt + 1e-9  # a chord is no longer than its arc
+
+
+yaml_scalars = st.one_of(st.none(), st.booleans(), st.integers(-10**12, 10**12),
+                         st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=8))
+yaml_keys = st.sampled_from(["dt_s", "robots", "humans", "obstacles", "name", "start", "path", "leader",
+                             "slot", "radius_m", "drive", "vo", "x", "y", "circle", "box", "polygon",
+                             "center", "vertices", "sweep", "defaults", "velocity", "bogus"])
+yaml_trees = st.recursive(yaml_scalars, lambda children: st.one_of(
+    st.lists(children, max_size=4), st.dictionaries(yaml_keys, children, max_size=5)), max_leaves=30)
+
+
+@SETTINGS
+@given(yaml_trees)
+def test_loader_raises_only_its_own_error_on_arbitrary_trees(tree) -> None:
+    try:
+        load_scenario(tree if isinstance(tree, dict) else {"robots": tree}, name="fuzz.yaml")
+    except ScenarioError as error:
+        assert str(error).startswith("fuzz.yaml")
+
+
+@SETTINGS
+@given(yaml_trees)
+def test_loader_raises_only_its_own_error_on_arbitrary_files(tmp_path_factory, tree) -> None:
+    path = tmp_path_factory.mktemp("fuzz") / "f.yaml"
+    path.write_text(yaml.safe_dump(tree, allow_unicode=True))
+    try:
+        load_scenario(path)
+    except ScenarioError as error:
+        assert str(error).startswith(str(path))
+
+
+BOMB = "\n".join(["a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]"] + [
+    f"{k}: &{k} [" + ", ".join([f"*{p}"] * 9) + "]" for p, k in zip("abcdefgh", "bcdefghi")] + ["robots: *i", ""])
+
+
+@pytest.mark.parametrize("name, content", [
+    ("bomb.yaml", BOMB.encode()),
+    ("deep.yaml", b"[" * 20000 + b"]" * 20000),
+    ("binary.yaml", bytes(range(256)) * 8),
+    ("empty.yaml", b""),
+    ("not_yaml.yaml", b"robots: [\n  {name: a,\n"),
+    ("latin1.yaml", "name: caf\xe9\n".encode("latin-1")),
+])
+def test_cli_exits_2_with_one_line_promptly(tmp_path: Path, name: str, content: bytes) -> None:
+    path = tmp_path / name
+    path.write_bytes(content)
+    for command in ("validate", "run"):
+        start = time.perf_counter()
+        out = subprocess.run([sys.executable, "-m", "vofleet.cli", command, str(path)], capture_output=True,
+                             text=True, timeout=120)
+        elapsed = time.perf_counter() - start
+        print(f"{command} {name}: exit {out.returncode} in {elapsed:.2f} s")
+        assert out.returncode == 2, out.stderr
+        assert "Traceback" not in out.stderr
+        lines = out.stderr.strip().splitlines()
+        assert lines and all(line.startswith(str(path)) for line in lines), lines
+        assert len(lines) <= 12
