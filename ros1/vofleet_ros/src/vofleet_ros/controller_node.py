@@ -1,0 +1,305 @@
+"""The ``leader`` and ``follower`` nodes: one robot's controller, on a timer at ``~rate_hz``.
+
+Inputs: its own ``odom``, every other robot's ``/<name>/odom`` of the scenario, ``/obstacles``
+(humans and static obstacles), and for a follower its leader's ``/<leader>/controller_state``.
+Outputs: ``cmd_vel`` (geometry_msgs/Twist) and ``controller_state`` (vofleet_ros/ControllerState)
+at every tick. The step itself is :class:`vofleet_ros.control.RobotController`, i.e. the core.
+
+All poses must be in one fixed frame (the world node's odometry frames coincide with ``map``;
+on real robots remap the odometry topics to poses in a shared frame). A node brakes to a stop
+(and says so in a throttled warning) when its own odometry is older than ``~odom_timeout_s``;
+a follower also when its leader's odometry or its leader's controller_state is older than
+``~leader_timeout_s``, and follows again as soon as fresh data arrive.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from typing import Optional
+
+import rospy
+
+from vofleet import _core
+
+from . import convert
+from .control import RobotController, RobotView, role_of
+from .log import warn_throttled
+from .params import BadInput, Param, fail, load_scenario_or_fail, read_params
+from vofleet_ros.msg import ControllerState, ObstacleArray
+
+
+#: The shared frame the odometry poses are taken to be in (see the module's docstring).
+FIXED_FRAME = "map"
+
+
+def params_for(role: str) -> list[Param]:
+    params = [
+        Param("scenario", None, "str", doc="path of a scenario file"),
+        Param("robot", "", "str", doc="the robot's name in the scenario ('' = the node's namespace)"),
+        Param("rate_hz", 0.0, "float", "non_negative", "control rate (Hz); 0 = 1 / the scenario's dt_s"),
+        Param("odom_timeout_s", 0.5, "float", "positive", "brake when the own odometry is older (s)"),
+        Param("input_sync_s", 0.2, "float", "non_negative",
+              "with /use_sim_time: wall s a tick waits for inputs stamped at its time"),
+        Param("use_scenario_obstacles", False, "bool",
+              doc="take the static obstacles from the scenario file instead of /obstacles"),
+    ]
+    if role == "follower":
+        params.append(Param("leader_timeout_s", 0.5, "float", "positive",
+                            "brake when the leader's odometry or controller_state is older (s)"))
+    return params
+
+
+class _Latest:
+    """The newest value of an input, with its stamp (ROS time)."""
+
+    __slots__ = ("stamp", "value")
+
+    def __init__(self) -> None:
+        self.stamp: Optional[rospy.Time] = None
+        self.value = None
+
+
+class ControllerNode:
+    def __init__(self, role: str, scenario, params: dict, index: int):
+        self.role = role
+        self.p = params
+        self.world = scenario.world
+        self.index = index
+        self.controller = RobotController(self.world, index)
+        self.config = self.world.robots[index]
+        self.name = self.config.name
+        self.names = [r.name for r in self.world.robots]
+        self.role_name = role_of(self.world, index).name
+        rate = params["rate_hz"] or 1.0 / self.world.dt_s
+        self.period_ns = int(round(1e9 / rate))
+        self.dt_s = self.period_ns * 1e-9
+        self.sim_time = bool(rospy.get_param("/use_sim_time", False))
+        self.leader_index = self.names.index(self.config.leader) if self.config.leader else -1
+        self._cond = threading.Condition()
+        self.odom = [_Latest() for _ in self.names]
+        self.obstacles = _Latest()
+        self.leader_state = _Latest()
+        self._sync = set(range(len(self.names))) | {"obstacles"}  # inputs a tick waits for (sim time)
+        self._stopped_because = ""
+        self.cmd_pub = rospy.Publisher("cmd_vel", convert.Twist, queue_size=10)
+        self.state_pub = rospy.Publisher("controller_state", ControllerState, queue_size=10)
+        self.subs = []
+        for i, name in enumerate(self.names):
+            topic = "odom" if i == index else f"/{name}/odom"
+            self.subs.append(rospy.Subscriber(topic, convert.Odometry, self._on_odom, i, queue_size=10))
+        self.subs.append(rospy.Subscriber("/obstacles", ObstacleArray, self._on_obstacles, queue_size=10))
+        if self.leader_index >= 0:
+            leader = self.names[self.leader_index]
+            self.subs.append(rospy.Subscriber(f"/{leader}/controller_state", ControllerState, self._on_leader_state,
+                                              queue_size=10))
+        if params["use_scenario_obstacles"]:
+            self._statics = list(self.world.statics)
+        else:
+            self._statics = []
+
+    # ---- inputs -----------------------------------------------------------------------------
+
+    def _on_odom(self, msg, i: int) -> None:
+        try:
+            value = convert.odometry_from_msg(msg)
+        except convert.BadMessage as error:
+            topic = self.subs[i].resolved_name
+            warn_throttled(topic, 2.0, f"{topic}: dropped an Odometry: {error}")
+            return
+        with self._cond:
+            self.odom[i].stamp, self.odom[i].value = msg.header.stamp, value
+            self._sync.add(i)
+            self._cond.notify_all()
+
+    def _on_obstacles(self, msg) -> None:
+        try:
+            statics, humans = convert.obstacles_from_msg(msg)
+        except convert.BadMessage as error:
+            warn_throttled("/obstacles", 2.0, f"/obstacles: dropped an ObstacleArray: {error}")
+            return
+        with self._cond:
+            self.obstacles.stamp, self.obstacles.value = msg.header.stamp, (statics, humans)
+            self._sync.add("obstacles")
+            self._cond.notify_all()
+
+    def _on_leader_state(self, msg) -> None:
+        with self._cond:
+            self.leader_state.stamp = msg.header.stamp
+
+    # ---- the tick ---------------------------------------------------------------------------
+
+    def _wait_inputs(self, now: rospy.Time) -> None:
+        """With simulated time, waits (briefly, wall clock) for the inputs stamped at ``now``, so
+        that every robot plans from the same instant, as in ``vofleet run``. An input that does
+        not come is not waited for again until it is heard."""
+        limit = self.p["input_sync_s"]
+        if not self.sim_time or limit <= 0:
+            return
+        deadline = time.monotonic() + limit
+
+        def missing() -> list:
+            out = []
+            for key in self._sync:
+                latest = self.obstacles if key == "obstacles" else self.odom[key]
+                if latest.stamp is None or latest.stamp < now:
+                    out.append(key)
+            return out
+
+        with self._cond:
+            while not rospy.is_shutdown():
+                late = missing()
+                remaining = deadline - time.monotonic()
+                if not late:
+                    return
+                if remaining <= 0:
+                    for key in late:
+                        self._sync.discard(key)
+                    return
+                self._cond.wait(remaining)
+
+    def _age(self, latest: _Latest, now: rospy.Time) -> Optional[float]:
+        return None if latest.stamp is None else (now - latest.stamp).to_sec()
+
+    def tick(self, now: rospy.Time, started: rospy.Time) -> None:
+        self._wait_inputs(now)
+        with self._cond:
+            odom = [o.value for o in self.odom]
+            own_age = self._age(self.odom[self.index], now)
+            leader_age = self._age(self.odom[self.leader_index], now) if self.leader_index >= 0 else None
+            # Before the leader's first state the node counts from its own start.
+            state_stamp = self.leader_state.stamp or started
+            obstacles = self.obstacles.value
+        pose, current = odom[self.index]
+        key, reason = "", ""
+        if own_age is None or own_age > self.p["odom_timeout_s"]:
+            key = "odom"
+            reason = f"own odometry is {own_age:.2f} s old (odom_timeout_s {self.p['odom_timeout_s']:g})"
+        elif self.leader_index >= 0:
+            leader = self.names[self.leader_index]
+            timeout = self.p["leader_timeout_s"]
+            state_age = (now - state_stamp).to_sec()
+            if leader_age is None or leader_age > timeout:
+                key = "leader odom"
+                reason = (f"leader {leader}'s odometry is "
+                          f"{'missing' if leader_age is None else f'{leader_age:.2f} s old'} "
+                          f"(leader_timeout_s {timeout:g})")
+            elif state_age > timeout:
+                key = "leader state"
+                reason = (f"leader {leader}'s controller is silent for {state_age:.2f} s "
+                          f"(leader_timeout_s {timeout:g})")
+        if reason:
+            self._stop(now, current, key, reason)
+            return
+        if self._stopped_because:
+            rospy.loginfo(f"{self.name}: inputs fresh again: {self.role} control resumes")
+            self._stopped_because = ""
+        statics, humans = obstacles if obstacles is not None else ([], [])
+        if self.p["use_scenario_obstacles"]:
+            statics = self._statics
+        robots = [RobotView(j, odom[j][0], odom[j][1], self.world.robots[j].radius_m)
+                  for j in range(len(self.names)) if j != self.index and odom[j] is not None]
+        leader_pose = odom[self.leader_index][0] if self.leader_index >= 0 else None
+        result = self.controller.step(pose, current, self.dt_s, leader_pose, robots, humans, statics)
+        # The state first: the world steps as soon as it has every command.
+        self.state_pub.publish(self._state(now, int(result.status), result.preferred, result.command, result.target,
+                                           result.steer_target, result.samples_evaluated,
+                                           result.distance_to_target_m, result.reached))
+        self.cmd_pub.publish(convert.twist_to_msg(result.command))
+
+    def _stop(self, now: rospy.Time, current: _core.Twist, key: str, reason: str) -> None:
+        if key != self._stopped_because:
+            rospy.logwarn(f"{self.name}: {reason}: braking to a stop")
+        else:
+            warn_throttled("stopped", 5.0, f"{self.name}: {reason}: stopped")
+        self._stopped_because = key
+        command = self.controller.stop(current, self.dt_s)
+        pose = self.odom[self.index].value[0]
+        self.state_pub.publish(self._state(now, ControllerState.STOPPED, _core.Twist(), command, pose.position(),
+                                           pose.position(), 0, 0.0, False, reason))
+        self.cmd_pub.publish(convert.twist_to_msg(command))
+
+    def _state(self, now, status: int, preferred, command, target, steer_target, samples: int, distance: float,
+               reached: bool, reason: str = "") -> ControllerState:
+        msg = ControllerState(robot=self.name, role=self.role_name, status=status, reason=reason,
+                              preferred=convert.twist_to_msg(preferred), command=convert.twist_to_msg(command),
+                              target=convert.point_msg(target), steer_target=convert.point_msg(steer_target),
+                              samples_evaluated=samples, distance_to_target=distance, reached=reached)
+        msg.header.stamp = now
+        msg.header.frame_id = FIXED_FRAME
+        return msg
+
+    def run(self) -> int:
+        own = self.subs[self.index].resolved_name
+        rospy.loginfo(f"{self.name} ({self.role_name}): waiting for {own}")
+        next_note = time.monotonic() + 5.0
+        while not rospy.is_shutdown():
+            with self._cond:
+                if self.odom[self.index].stamp is not None:
+                    break
+                self._cond.wait(0.1)
+            if time.monotonic() > next_note:
+                rospy.loginfo(f"{self.name}: still waiting for {own}")
+                next_note = time.monotonic() + 5.0
+        period = rospy.Duration(0, self.period_ns)
+        next_tick = rospy.get_rostime()
+        started = next_tick
+        rospy.loginfo(f"{self.name} ({self.role_name}): {1e9 / self.period_ns:g} Hz on {self.cmd_pub.resolved_name}")
+        while not rospy.is_shutdown():
+            now = rospy.get_rostime()
+            if now < next_tick:
+                if not _sleep_until(next_tick):
+                    next_tick = rospy.get_rostime()  # the clock went backwards: start again
+                continue
+            self.tick(next_tick if now - next_tick < period else now, started)
+            next_tick = next_tick + period
+            if next_tick <= now:  # fell behind by more than a period: skip the missed ticks
+                next_tick = now + period
+        return 0
+
+
+def _sleep_until(t: rospy.Time) -> bool:
+    """Sleeps until ROS time ``t`` (or shutdown); False if the clock went backwards.
+
+    Not rospy.sleep: with simulated time at 0 it first waits for the clock to move and then
+    sleeps the whole duration, which skips the first period.
+    """
+    start = rospy.get_rostime()
+    if rospy.rostime.is_wallclock():
+        remaining = (t - start).to_sec()
+        if remaining > 0:
+            time.sleep(min(remaining, 0.5))
+        return rospy.get_rostime() >= start
+    cond = rospy.rostime.get_rostime_cond()
+    with cond:
+        while not rospy.is_shutdown():
+            now = rospy.get_rostime()
+            if now < start:
+                return False
+            if now >= t:
+                return True
+            cond.wait(0.5)
+    return True
+
+
+def main(role: str) -> int:
+    rospy.init_node(role)
+    try:
+        params = read_params(params_for(role))
+        scenario = load_scenario_or_fail(params["scenario"])
+        names = [r.name for r in scenario.world.robots]
+        robot = params["robot"] or rospy.get_namespace().strip("/").split("/")[-1]
+        if not robot:
+            raise BadInput("~robot: is required when the node runs outside a robot's namespace")
+        if robot not in names:
+            raise BadInput(f"~robot: no robot called {robot!r} in {params['scenario']} (robots: {', '.join(names)})")
+        index = names.index(robot)
+        is_follower = scenario.world.robots[index].is_follower()
+        if role == "leader" and is_follower:
+            raise BadInput(f"~robot: {robot} follows {scenario.world.robots[index].leader} in "
+                           f"{params['scenario']}: run the follower node for it")
+        if role == "follower" and not is_follower:
+            raise BadInput(f"~robot: {robot} follows a path in {params['scenario']}: run the leader node for it")
+    except BadInput as error:
+        fail(error)
+    return ControllerNode(role, scenario, params, index).run()
