@@ -1,0 +1,190 @@
+"""Fixtures of the ROS 1 tests: a probe node in this process, launch files in subprocesses.
+
+tools/ros-test.sh builds the catkin package, sources its devel space, starts a roscore of its
+own on a free port and runs these tests. Without a master (plain ``pytest tests/ros``) the
+tests that need one are skipped and the others (tests/ros/test_control.py, ...) still run.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+from typing import Any, Callable, Optional
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+PACKAGE = ROOT / "ros1" / "vofleet_ros"
+SCENARIOS = ROOT / "scenarios"
+
+try:  # the devel space of the catkin workspace (messages and the Python package)
+    import vofleet_ros.msg  # noqa: F401
+    HAVE_DEVEL = True
+except ImportError:  # the ROS-free modules still load from the source tree
+    sys.path.insert(0, str(PACKAGE / "src"))
+    HAVE_DEVEL = False
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    # rospy (Debian's 1.15) still calls Condition.notifyAll.
+    config.addinivalue_line("filterwarnings", "ignore:notifyAll:DeprecationWarning")
+
+
+def master_online() -> bool:
+    if not HAVE_DEVEL or not os.environ.get("ROS_MASTER_URI"):
+        return False
+    import rosgraph
+
+    return rosgraph.is_master_online()
+
+
+needs_master = pytest.mark.skipif(not master_online(), reason="needs tools/ros-test.sh (a roscore and the "
+                                                            "catkin devel space)")
+
+
+@pytest.fixture(scope="session")
+def probe_node() -> str:
+    """This test process as a rospy node (once: rospy allows one node per process)."""
+    import rospy
+
+    rospy.init_node("vofleet_test_probe", anonymous=True, disable_signals=True)
+    return rospy.get_name()
+
+
+class Recorder:
+    """Subscribes to topics and keeps every message with the world's latest /clock (s)."""
+
+    def __init__(self) -> None:
+        import rospy
+        from rosgraph_msgs.msg import Clock
+
+        self.lock = threading.Lock()
+        self.clock = 0.0
+        self.messages: dict[str, list[tuple[float, Any]]] = {}
+        self.subs = [rospy.Subscriber("/clock", Clock, self._on_clock)]
+        self.listeners: list[Callable[[float], None]] = []
+
+    def _on_clock(self, msg: Any) -> None:
+        with self.lock:
+            self.clock = msg.clock.to_sec()
+        for listener in list(self.listeners):
+            listener(self.clock)
+
+    def record(self, topic: str, msg_type: Any) -> None:
+        import rospy
+
+        self.messages[topic] = []
+
+        def store(msg: Any) -> None:
+            with self.lock:
+                self.messages[topic].append((self.clock, msg))
+
+        # queue_size None: keep every message (the test counts them).
+        self.subs.append(rospy.Subscriber(topic, msg_type, store, queue_size=None))
+
+    def get(self, topic: str) -> list[tuple[float, Any]]:
+        with self.lock:
+            return list(self.messages[topic])
+
+    def wait_connected(self, timeout_s: float = 10.0) -> None:
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline and any(s.get_num_connections() == 0 for s in self.subs[1:]):
+            time.sleep(0.05)
+
+    def close(self) -> None:
+        for s in self.subs:
+            s.unregister()
+
+
+@pytest.fixture
+def recorder(probe_node: str):
+    r = Recorder()
+    yield r
+    r.close()
+
+
+class Launch:
+    """``roslaunch vofleet_ros FILE args...`` in a subprocess, its output in a log file."""
+
+    def __init__(self, log_dir: Path, launch_file: str, **args: Any):
+        self.log = log_dir / f"{launch_file}.log"
+        command = ["roslaunch", "--screen", "vofleet_ros", launch_file] + [f"{k}:={v}" for k, v in args.items()]
+        self.handle = open(self.log, "w")
+        self.process = subprocess.Popen(command, stdout=self.handle, stderr=subprocess.STDOUT, start_new_session=True)
+        self.started = time.monotonic()
+
+    def wait(self, timeout_s: float) -> int:
+        try:
+            return self.process.wait(timeout_s)
+        except subprocess.TimeoutExpired:
+            self.stop()
+            pytest.fail(f"roslaunch did not end within {timeout_s:g} s; its output:\n{self.output()[-4000:]}")
+
+    def stop(self) -> None:
+        if self.process.poll() is None:
+            os.killpg(self.process.pid, signal.SIGINT)
+            try:
+                self.process.wait(20)
+            except subprocess.TimeoutExpired:
+                os.killpg(self.process.pid, signal.SIGKILL)
+                self.process.wait()
+        self.handle.close()
+
+    def output(self) -> str:
+        self.handle.flush()
+        return self.log.read_text(errors="replace")
+
+
+@pytest.fixture
+def launch(tmp_path: Path):
+    started: list[Launch] = []
+
+    def start(launch_file: str, **args: Any) -> Launch:
+        lf = Launch(tmp_path, launch_file, **args)
+        started.append(lf)
+        return lf
+
+    yield start
+    for lf in started:
+        lf.stop()
+
+
+def node_pid(node: str, probe: str) -> int:
+    """The process id of a running ROS node, asked through its XML-RPC API."""
+    import xmlrpc.client
+
+    import rosgraph
+
+    try:
+        uri = rosgraph.Master(probe).lookupNode(node)
+    except rosgraph.MasterError as error:
+        raise LookupError(f"{node} is not registered: {error}") from None
+    code, message, pid = xmlrpc.client.ServerProxy(uri).getPid(probe)
+    if code != 1:
+        raise LookupError(f"{node}: getPid: {message}")
+    return int(pid)
+
+
+def wait_for(condition: Callable[[], bool], timeout_s: float, what: str) -> None:
+    deadline = time.monotonic() + timeout_s
+    while not condition():
+        if time.monotonic() > deadline:
+            pytest.fail(f"timed out after {timeout_s:g} s waiting for {what}")
+        time.sleep(0.02)
+
+
+def finite(*values: float) -> bool:
+    return all(math.isfinite(v) for v in values)
+
+
+def run_node(node_type: str, *args: str, timeout_s: float = 30.0,
+             env: Optional[dict] = None) -> subprocess.CompletedProcess:
+    """Runs a node of the package like rosrun would, to its end."""
+    return subprocess.run([str(PACKAGE / "scripts" / node_type), *args], capture_output=True, text=True,
+                          timeout=timeout_s, env=env)

@@ -1,0 +1,76 @@
+"""Nodes started with a bad parameter or a bad scenario exit with code 2 and one clear line
+per problem on stderr, never a traceback."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from conftest import SCENARIOS, needs_master, run_node
+
+GOOD = str(SCENARIOS / "paper_0deg.yaml")
+
+
+def _bad_scenario(tmp_path: Path) -> str:
+    text = (SCENARIOS / "paper_0deg.yaml").read_text().replace("v_max_mps: 0.5 ", "v_max_mps: -0.5 ", 1)
+    assert "v_max_mps: -0.5" in text
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    return str(path)
+
+
+CASES = {
+    # name: (node, params, what the line must say)
+    "missing scenario file": ("leader", {"scenario": "/nonexistent/scenario.yaml", "robot": "robot1"},
+                              ["~scenario: /nonexistent/scenario.yaml: cannot read the file"]),
+    "no scenario": ("follower", {"robot": "robot2"}, ["~scenario: is required"]),
+    "invalid scenario": ("world", {"scenario": "BAD"},
+                         ["~scenario: ", "bad.yaml: defaults.drive.v_max_mps: must be > 0, got -0.5"]),
+    "negative rate": ("follower", {"scenario": GOOD, "robot": "robot2", "rate_hz": -10},
+                      ["~rate_hz: must be >= 0, got -10"]),
+    "timeout not a number": ("follower", {"scenario": GOOD, "robot": "robot2", "leader_timeout_s": "soon"},
+                             ["~leader_timeout_s: must be a number, got 'soon'"]),
+    "misspelt parameter": ("leader", {"scenario": GOOD, "robot": "robot1", "rate_hx": 10},
+                           ["~rate_hx: unknown parameter (did you mean ~rate_hz?)"]),
+    "robot not in the scenario": ("leader", {"scenario": GOOD, "robot": "robot9"}, ["no robot called 'robot9'"]),
+    "leader node for a follower": ("leader", {"scenario": GOOD, "robot": "robot2"}, ["run the follower node"]),
+    "world real time factor": ("world", {"scenario": GOOD, "real_time_factor": -1},
+                               ["~real_time_factor: must be >= 0, got -1"]),
+}
+
+
+@needs_master
+@pytest.mark.parametrize("case", list(CASES))
+def test_bad_input_gives_one_clear_line(case: str, tmp_path: Path) -> None:
+    import rospy
+
+    node, params, expected = CASES[case]
+    name = "bad_" + case.replace(" ", "_")
+    rospy.set_param("/use_sim_time", True)
+    args = [f"__name:={name}"]
+    for key, value in params.items():
+        if value == "BAD":
+            value = _bad_scenario(tmp_path)
+        # Set on the server, typed, as a launch file would.
+        rospy.set_param(f"/{name}/{key}", value)
+    try:
+        out = run_node(node, *args)
+    finally:
+        rospy.delete_param(f"/{name}")
+    assert out.returncode == 2, (out.returncode, out.stdout, out.stderr)
+    assert "Traceback" not in out.stderr + out.stdout
+    lines = [line for line in out.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1, lines
+    assert lines[0].startswith(f"/{name}: ")
+    for text in expected:
+        assert text in lines[0], lines[0]
+
+
+@needs_master
+def test_formation_launch_with_a_bad_path_ends_with_the_clear_line(launch) -> None:
+    run = launch("formation.launch", scenario="/nonexistent/scenario.yaml")
+    run.wait(60)
+    out = run.output()
+    assert "/world: ~scenario: /nonexistent/scenario.yaml: cannot read the file: No such file or directory" in out
+    assert "Traceback" not in out

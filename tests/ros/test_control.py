@@ -1,0 +1,124 @@
+"""The nodes' per-robot step and world model against the core's Simulation, without ROS.
+
+The leader and follower nodes call RobotController.step and the world node WorldModel.step; a
+fleet of them stepped in lockstep must give exactly the run that ``vofleet run`` gives, so that
+the ROS nodes are the same controllers and not a re-implementation that drifts away.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from conftest import SCENARIOS
+from vofleet import _core
+from vofleet.scenario import load_scenario
+from vofleet_ros.control import HumanView, RobotController, RobotView
+from vofleet_ros.world_model import Plan, WorldModel
+
+
+def _lockstep_run(scenario) -> dict:
+    model = WorldModel(scenario)
+    world = scenario.world
+    controllers = [RobotController(world, i) for i in range(len(world.robots))]
+    while model.running:
+        humans = [HumanView(h.position, h.velocity, h.radius_m) for h in model.humans]
+        commands, plans = [], []
+        for i, controller in enumerate(controllers):
+            others = [RobotView(j, model.poses[j], model.commands[j], world.robots[j].radius_m)
+                      for j in range(len(controllers)) if j != i]
+            leader_pose = model.poses[model.leader[i]] if model.leader[i] >= 0 else None
+            step = controller.step(model.poses[i], model.commands[i], world.dt_s, leader_pose, others, humans,
+                                   world.statics)
+            commands.append(step.command)
+            plans.append(Plan(step.preferred, step.samples_evaluated))
+        model.step(commands, plans)
+    return model.result().to_dict()
+
+
+@pytest.mark.parametrize("name", ["paper_0deg", "paper_m45deg", "paper_m90deg"])
+def test_nodes_step_gives_the_simulations_run(name: str) -> None:
+    scenario = load_scenario(SCENARIOS / f"{name}.yaml")
+    ours = _lockstep_run(scenario)
+    theirs = scenario.run(record=False).to_dict()
+    assert json.dumps(ours, sort_keys=True) == json.dumps(theirs, sort_keys=True)
+
+
+def test_no_avoidance_also_matches() -> None:
+    scenario = load_scenario(SCENARIOS / "paper_0deg.yaml").without_avoidance()
+    ours = _lockstep_run(scenario)
+    theirs = scenario.run(record=False).to_dict()
+    assert ours == theirs
+    assert ours["collisions"]["total"] > 0  # the control case: the planner is what prevents them
+
+
+CROWD = {
+    "name": "crowd", "dt_s": 0.1, "time_limit_s": 80.0, "linger_s": 25.0,
+    "max_neighbours": 2,  # fewer than the discs around: the nearest are kept
+    "defaults": {"drive": {"accel_max_mps2": 1.0}},
+    "robots": [
+        {"name": "lead", "start": {"x": 0, "y": 0, "theta_deg": 0}, "path": [[0, 0], [8, 0], [8, 6]]},
+        {"name": "f1", "leader": "lead", "slot": {"distance_m": 1.0, "angle_deg": 30, "side": "left"},
+         "start": "slot"},
+        {"name": "f2", "leader": "lead", "slot": {"distance_m": 1.0, "angle_deg": 30, "side": "right"},
+         "start": "slot"},
+        {"name": "f3", "leader": "f1", "slot": {"forward_m": -1.0, "left_m": 0.0}, "start": "slot"},
+        {"name": "stuck", "leader": "lead", "slot": {"forward_m": 0.0, "left_m": -3.0}, "start": [0, -4]},
+    ],
+    "humans": [
+        {"start": [6, 0.2], "heading_deg": 180, "speed_mps": 0.4},
+        {"start": [4, -1.5], "velocity": [0.0, 0.3]},
+        {"start": [8, 4], "waypoints": [[8, 1], [6, 1]], "speed_mps": 0.5},
+        {"start": [3, 2], "velocity": [0.0, 0.0]},
+    ],
+    "obstacles": [
+        {"circle": {"center": [5, 0.8], "radius_m": 0.3}},
+        {"box": {"center": [11, 6], "length_m": 2.0, "width_m": 2.0}},  # holds stuck's last slot: it stalls
+    ],
+}
+
+
+# A follower whose slot is inside a box waits beside it: a stall.
+STALL = {
+    "name": "stall", "dt_s": 0.1, "time_limit_s": 30.0, "linger_s": 15.0,
+    "robots": [
+        {"name": "lead", "start": {"x": 0, "y": 0, "theta_deg": 0}, "path": [[0, 0]]},
+        {"name": "waiter", "leader": "lead", "slot": {"forward_m": 3.0, "left_m": 0.0},
+         "start": {"x": 0, "y": -2, "theta_deg": 0}},
+    ],
+    "obstacles": [{"box": {"center": [3, 0], "length_m": 1.0, "width_m": 1.0}}],
+}
+
+
+@pytest.mark.parametrize("data", [CROWD, STALL], ids=["crowd", "stall"])
+def test_crowded_and_stuck_scenes_match_too(data: dict) -> None:
+    scenario = load_scenario(data, name=data["name"])
+    ours = _lockstep_run(scenario)
+    theirs = scenario.run(record=False).to_dict()
+    assert json.dumps(ours, sort_keys=True) == json.dumps(theirs, sort_keys=True)
+    if data is STALL:
+        assert theirs["stalls"] >= 1  # the case this scene is for
+
+
+def test_world_limits_what_it_is_sent() -> None:
+    scenario = load_scenario(SCENARIOS / "paper_0deg.yaml")
+    model = WorldModel(scenario)
+    v_max = scenario.world.robots[0].drive.v_max_mps
+    model.step([_core.Twist(5.0, 0.0)] + [_core.Twist()] * 2)
+    assert model.commands[0].v == pytest.approx(v_max)
+    assert model.poses[0].x == pytest.approx(scenario.world.robots[0].start.x + v_max * scenario.world.dt_s)
+
+
+def test_follower_stop_brakes_within_the_limits() -> None:
+    scenario = load_scenario({
+        "dt_s": 0.1,
+        "robots": [
+            {"name": "a", "start": {"x": 0, "y": 0, "theta_deg": 0}, "path": [[0, 0], [5, 0]]},
+            {"name": "b", "leader": "a", "slot": {"forward_m": -1.0, "left_m": 0.0}, "start": "slot",
+             "drive": {"accel_max_mps2": 1.0}},
+        ],
+    })
+    controller = RobotController(scenario.world, 1)
+    assert controller.stop(_core.Twist(0.5, 0.2), 0.1).v == pytest.approx(0.4)
+    assert controller.stop(_core.Twist(0.05, 0.0), 0.1).v == 0.0
