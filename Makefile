@@ -16,7 +16,7 @@ VPY := $(VENV)/bin/python
 demo: install
 	$(VENV)/bin/vofleet paper --out $(OUT)/paper
 
-test: cpp-test py-test
+test: cpp-test py-test ros-test
 
 deps:
 	@tools/install-debian-deps.sh
@@ -44,3 +44,9 @@ py-test: install
 
 clean:
 	rm -rf build $(OUT)
+
+# ROS 1: builds ros1/vofleet_ros with catkin in build/ros1_ws and runs tests/ros against a
+# roscore of its own on a free port (tools/ros-test.sh).
+.PHONY: ros-test
+ros-test: install
+	VENV=$(VENV) ROS_WS=build/ros1_ws tools/ros-test.sh
