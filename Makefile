@@ -16,7 +16,7 @@ VPY := $(VENV)/bin/python
 demo: install
 	$(VENV)/bin/vofleet paper --out $(OUT)/paper
 
-test: cpp-test py-test ros-test
+test: cpp-test py-test ros-test sanitize
 
 deps:
 	@tools/install-debian-deps.sh
@@ -50,3 +50,9 @@ clean:
 .PHONY: ros-test
 ros-test: install
 	VENV=$(VENV) ROS_WS=build/ros1_ws tools/ros-test.sh
+
+# The core, its tests and the Python module once more under AddressSanitizer and
+# UndefinedBehaviorSanitizer: the C++ tests and the 0-degree paper scenario must run clean.
+.PHONY: sanitize
+sanitize: install
+	SANITIZE_BUILD=build/sanitize tools/sanitize.sh $(VPY)
