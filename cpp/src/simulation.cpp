@@ -154,6 +154,7 @@ struct Simulation::Impl {
   std::vector<RobotRole> roles;
   std::vector<int> leader;                 // index of the leader, -1 for path followers
   std::vector<Controller> controllers;     // one per robot: the same code firmware runs
+  std::vector<std::optional<PurePursuit>> goals;  // path followers' arrival, for step_external
   std::vector<Human> humans;
   std::optional<CollisionWorld> world;
   Recording recording;
@@ -185,6 +186,7 @@ struct Simulation::Impl {
     const auto window_steps = static_cast<std::size_t>(std::max(1.0, std::round(config.stall_window_s / config.dt_s)));
     for (Accumulator& a : acc) a.window.assign(window_steps, Vec2::Zero());
     for (std::size_t i = 0; i < n; ++i) names[config.robots[i].name] = static_cast<int>(i);
+    goals.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const RobotConfig& rc = config.robots[i];
       robots[i].pose = rc.start;
@@ -195,6 +197,7 @@ struct Simulation::Impl {
         controllers.push_back(Controller::follower(cc, rc.slot));
       } else {
         controllers.push_back(Controller::path_follower(cc, rc.path));
+        goals[i].emplace(rc.path, rc.pursuit);
       }
     }
     for (std::size_t i = 0; i < n; ++i) {
@@ -358,12 +361,13 @@ struct Simulation::Impl {
     }
   }
 
+  using clock = std::chrono::steady_clock;
+  static double seconds(clock::time_point a, clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  }
+
   RunState step() {
     if (state != RunState::running) return state;
-    using clock = std::chrono::steady_clock;
-    const auto seconds = [](clock::time_point a, clock::time_point b) {
-      return std::chrono::duration<double>(b - a).count();
-    };
     const auto t_start = clock::now();
     const double dt = config.dt_s;
     const std::size_t n = robots.size();
@@ -400,6 +404,48 @@ struct Simulation::Impl {
       }
       next[i] = out.command;
     }
+    return advance(t_start, t_indexed);
+  }
+
+  /// A step with the commands of controllers outside the simulation (ROS nodes, hardware in
+  /// the loop): the drive's limits, the motion, the collisions and the metrics are the
+  /// simulation's; the controllers are not run. A robot without a command (short vector)
+  /// or with a non-finite one is sent a stop.
+  RunState step_external(const std::vector<ExternalCommand>& commands) {
+    if (state != RunState::running) return state;
+    const auto t_start = clock::now();
+    const std::size_t n = robots.size();
+    std::vector<Twist>& next = next_commands;
+    next.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      RobotState& r = robots[i];
+      const RobotConfig& rc = config.robots[i];
+      const ExternalCommand c = i < commands.size() ? commands[i] : ExternalCommand{};
+      r.preferred = is_finite(c.preferred) ? c.preferred : Twist{};
+      r.status = c.status;
+      r.samples_evaluated = c.samples_evaluated;
+      if (leader[i] >= 0) {
+        r.target = slot_position(robots[static_cast<std::size_t>(leader[i])].pose, rc.slot);
+      } else {
+        // "Reached" as the robot's own Pure Pursuit decides it, from the same pose.
+        const PursuitCommand pc = goals[i]->update(r.pose, rc.drive);
+        r.target = pc.target;
+        if (pc.reached && !r.reached) {
+          r.reached = true;
+          r.time_to_target_s = time;
+        }
+      }
+      r.steer_target = r.target;
+      next[i] = apply_limits(c.command, r.command, config.dt_s, rc.drive);
+    }
+    return advance(t_start, t_start);
+  }
+
+  /// Moves everything by dt with next_commands, then the bookkeeping of the step.
+  RunState advance(clock::time_point t_start, clock::time_point t_indexed) {
+    const double dt = config.dt_s;
+    const std::size_t n = robots.size();
+    const std::vector<Twist>& next = next_commands;
     const auto t_controlled = clock::now();
     // 3. Move everything by dt.
     for (std::size_t i = 0; i < n; ++i) {
@@ -515,6 +561,9 @@ Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 RunState Simulation::step() { return impl_->step(); }
+RunState Simulation::step_external(const std::vector<ExternalCommand>& commands) {
+  return impl_->step_external(commands);
+}
 
 RunMetrics Simulation::run() {
   while (impl_->step() == RunState::running) {

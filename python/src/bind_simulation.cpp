@@ -203,8 +203,10 @@ void bind_collisions(py::module_& m) {
       .def_readwrite("kind", &Contact::kind)
       .def_readwrite("robot", &Contact::robot)
       .def_readwrite("other", &Contact::other)
-      .def_readwrite("penetration_m", &Contact::penetration_m, "Overlap depth (m), >= 0");
-  add_struct_protocols(contact, {"kind", "robot", "other", "penetration_m"});
+      .def_readwrite("penetration_m", &Contact::penetration_m, "Overlap depth (m), >= 0")
+      .def_readwrite("new_episode", &Contact::new_episode,
+                     "The pair was not in contact at the previous update");
+  add_struct_protocols(contact, {"kind", "robot", "other", "penetration_m", "new_episode"});
 
   const CollisionStep s0{};
   py::class_<CollisionStep> step(m, "CollisionStep", "Result of one CollisionWorld.update.");
@@ -722,6 +724,23 @@ void bind_results(py::module_& m) {
                                      "collisions", "steps_in_contact", "min_clearance_m",
                                      "mean_samples_evaluated", "at_fault", "passive", "stalls"});
 
+  const ExternalCommand e0{};
+  py::class_<ExternalCommand> external(m, "ExternalCommand",
+                                       "What a robot's own controller did in a step (for "
+                                       "Simulation.step_external).");
+  external
+      .def(py::init([](const Twist& command, const Twist& preferred, PlanStatus status,
+                       int samples_evaluated) {
+             return ExternalCommand{command, preferred, status, samples_evaluated};
+           }),
+           py::arg_v("command", e0.command, "Twist()"), py::arg_v("preferred", e0.preferred, "Twist()"),
+           py::arg("status") = e0.status, py::arg("samples_evaluated") = e0.samples_evaluated)
+      .def_readwrite("command", &ExternalCommand::command, "The command sent (limits applied by the simulation)")
+      .def_readwrite("preferred", &ExternalCommand::preferred, "Its preferred command (for avoiding_s)")
+      .def_readwrite("status", &ExternalCommand::status)
+      .def_readwrite("samples_evaluated", &ExternalCommand::samples_evaluated);
+  add_struct_protocols(external, {"command", "preferred", "status", "samples_evaluated"});
+
   py::enum_<RunState>(m, "RunState")
       .value("running", RunState::running)
       .value("completed", RunState::completed)
@@ -748,6 +767,12 @@ void bind_sim(py::module_& m) {
           },
           py::arg("steps") = 1, py::call_guard<py::gil_scoped_release>(),
           "Advances `steps` steps of dt_s (fewer if the run finishes) and returns the state.")
+      .def("step_external", &Simulation::step_external, py::arg("commands"),
+           py::call_guard<py::gil_scoped_release>(),
+           "One step of dt_s with commands from controllers outside the simulation (ROS nodes), "
+           "one ExternalCommand per robot in order: the drive's limits, the motion, collisions "
+           "and metrics are the simulation's; its own controllers are not run. A missing or "
+           "non-finite command is a stop.")
       .def("run", &Simulation::run, py::call_guard<py::gil_scoped_release>(),
            "Steps until the run is finished and returns the metrics.")
       .def_property_readonly("state", &Simulation::state)

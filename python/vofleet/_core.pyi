@@ -677,6 +677,7 @@ class Contact:
     robot: int
     other: int
     penetration_m: float
+    new_episode: bool
     def __init__(
         self,
         kind: ContactClass = ...,
@@ -1071,6 +1072,23 @@ class RunState(_Enum):
     completed: ClassVar[RunState]
     time_limit: ClassVar[RunState]
 
+class ExternalCommand:
+    """What a robot's own controller did in a step (for Simulation.step_external)."""
+
+    command: Twist
+    preferred: Twist
+    status: PlanStatus
+    samples_evaluated: int
+    def __init__(
+        self,
+        command: Twist = ...,
+        preferred: Twist = ...,
+        status: PlanStatus = ...,
+        samples_evaluated: _Int = 0,
+    ) -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
 class Simulation:
     """Steps every robot synchronously; step() and run() release the GIL."""
 
@@ -1078,6 +1096,8 @@ class Simulation:
         """Copies and validates the configuration (raises ConfigError)."""
     def step(self, steps: _Int = 1) -> RunState:
         """Advances ``steps`` steps (fewer if the run finishes)."""
+    def step_external(self, commands: Sequence[ExternalCommand]) -> RunState:
+        """One step with commands from controllers outside the simulation (ROS nodes)."""
     def run(self) -> RunMetrics:
         """Steps until the run is finished and returns the metrics."""
     @property

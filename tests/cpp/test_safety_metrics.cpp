@@ -4,6 +4,8 @@
 #include "vofleet/error.hpp"
 #include "vofleet/simulation.hpp"
 
+#include <limits>
+
 namespace {
 
 using namespace vofleet;
@@ -104,6 +106,68 @@ TEST(SafetyMetrics, BadThresholdsAreRejected) {
   w.stall_window_s = 5.0;
   w.moving_threshold_mps = -0.1;
   EXPECT_THROW(w.validate(), ConfigError);
+}
+
+}  // namespace
+
+namespace {
+
+// The same scene stepped by the simulation's own controllers and by controllers outside it
+// that hand their commands in with step_external: the same motion and the same metrics.
+TEST(SimulationExternal, ExternalCommandsGiveTheSameRunAsTheSimulationsOwn) {
+  WorldConfig w;
+  w.time_limit_s = 40.0;
+  w.linger_s = 1.0;
+  RobotConfig lead = robot("lead", {0, 0, 0}, {{0, 0}, {10, 0}});
+  RobotConfig wing;
+  wing.name = "wing";
+  wing.leader = "lead";
+  wing.slot = v_slot(1.5, 0.5, FormationSide::left);
+  const Vec2 s = slot_position(lead.start, wing.slot);
+  wing.start = {s.x(), s.y(), 0};
+  wing.drive.v_max_mps = 0.65;
+  w.robots = {lead, wing};
+  HumanConfig h;
+  h.start = {6.0, -3.0};
+  h.velocity = {0.0, 0.5};
+  w.humans = {h};
+  w.statics.push_back(StaticObstacle::make_circle({4.0, 1.0}, 0.3));
+  Simulation own(w), external(w);
+  while (own.state() == RunState::running) {
+    own.step();
+    std::vector<ExternalCommand> commands;
+    for (const RobotState& r : own.robots()) {
+      commands.push_back({r.command, r.preferred, r.status, r.samples_evaluated});
+    }
+    external.step_external(commands);
+    for (std::size_t i = 0; i < 2; ++i) {
+      ASSERT_EQ(own.robots()[i].pose.x, external.robots()[i].pose.x);
+      ASSERT_EQ(own.robots()[i].pose.y, external.robots()[i].pose.y);
+    }
+  }
+  EXPECT_EQ(external.state(), own.state());
+  const RunMetrics a = own.metrics(), b = external.metrics();
+  EXPECT_EQ(a.steps, b.steps);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(a.robots[i].distance_m, b.robots[i].distance_m);
+    EXPECT_EQ(a.robots[i].time_to_target_s, b.robots[i].time_to_target_s);
+    EXPECT_EQ(a.robots[i].avoiding_s, b.robots[i].avoiding_s);
+    EXPECT_EQ(a.robots[i].min_clearance_m, b.robots[i].min_clearance_m);
+  }
+}
+
+TEST(SimulationExternal, MissingOrNonFiniteCommandsAreStops) {
+  WorldConfig w;
+  w.robots = {robot("a", {0, 0, 0}, {{0, 0}, {5, 0}}), robot("b", {0, 3, 0}, {{0, 3}, {5, 3}})};
+  Simulation sim(w);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  sim.step_external({{Twist{nan, 0.0}, {}, PlanStatus::free, 0}});  // b has none
+  EXPECT_EQ(sim.robots()[0].command.v, 0.0);
+  EXPECT_EQ(sim.robots()[1].command.v, 0.0);
+  EXPECT_EQ(sim.robots()[0].pose.x, 0.0);
+  sim.step_external({{Twist{0.3, 0.0}, {}, PlanStatus::free, 0}, {Twist{9.0, 0.0}, {}, PlanStatus::free, 0}});
+  EXPECT_DOUBLE_EQ(sim.robots()[0].command.v, 0.3);
+  EXPECT_DOUBLE_EQ(sim.robots()[1].command.v, w.robots[1].drive.v_max_mps);  // the drive's limits
 }
 
 }  // namespace

@@ -159,6 +159,15 @@ struct StepTimes {
 };
 
 enum class RunState { running, completed, time_limit };
+
+/// What a robot's own controller did in a step, when the simulation does not run it (ROS
+/// nodes, a robot in the loop): see Simulation::step_external.
+struct ExternalCommand {
+  Twist command;    ///< the command it sent; the drive's limits are applied by the simulation
+  Twist preferred;  ///< its preferred command (for avoiding_s)
+  PlanStatus status = PlanStatus::free;
+  int samples_evaluated = 0;
+};
 const char* to_string(RunState state);
 
 /// Steps every robot synchronously: preferred commands and plans are computed from the
@@ -173,6 +182,11 @@ class Simulation {
 
   /// One step of dt. Returns the state after it; a finished run does not step further.
   RunState step();
+  /// One step of dt with commands from controllers outside the simulation, one per robot in
+  /// order: the simulation applies the drive's limits, moves robots and humans, counts
+  /// collisions and keeps the metrics, as `step` does, but runs no controller of its own. A
+  /// missing or non-finite command is a stop. Never throws.
+  RunState step_external(const std::vector<ExternalCommand>& commands);
   /// Steps until the run is finished and returns the metrics.
   RunMetrics run();
 
