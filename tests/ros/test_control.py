@@ -1,8 +1,9 @@
 """The nodes' per-robot step and world model against the core's Simulation, without ROS.
 
-The leader and follower nodes call RobotController.step and the world node WorldModel.step; a
-fleet of them stepped in lockstep must give exactly the run that ``vofleet run`` gives, so that
-the ROS nodes are the same controllers and not a re-implementation that drifts away.
+The leader and follower nodes call RobotController.step (a vofleet.Controller) and the world
+node WorldModel.step (Simulation.step_external); a fleet of them stepped in lockstep must give
+exactly the run that ``vofleet run`` gives, so that the ROS nodes are the same controllers and
+not a re-implementation that drifts away.
 """
 
 from __future__ import annotations
@@ -21,18 +22,20 @@ from vofleet_ros.world_model import Plan, WorldModel
 def _lockstep_run(scenario) -> dict:
     model = WorldModel(scenario)
     world = scenario.world
+    names = [r.name for r in world.robots]
+    leader = [names.index(r.leader) if r.leader else -1 for r in world.robots]
     controllers = [RobotController(world, i) for i in range(len(world.robots))]
     while model.running:
+        poses, executing = model.poses, model.commands
         humans = [HumanView(h.position, h.velocity, h.radius_m) for h in model.humans]
         commands, plans = [], []
         for i, controller in enumerate(controllers):
-            others = [RobotView(j, model.poses[j], model.commands[j], world.robots[j].radius_m)
+            others = [RobotView(j, poses[j], executing[j], world.robots[j].radius_m)
                       for j in range(len(controllers)) if j != i]
-            leader_pose = model.poses[model.leader[i]] if model.leader[i] >= 0 else None
-            step = controller.step(model.poses[i], model.commands[i], world.dt_s, leader_pose, others, humans,
-                                   world.statics)
-            commands.append(step.command)
-            plans.append(Plan(step.preferred, step.samples_evaluated))
+            leader_pose = poses[leader[i]] if leader[i] >= 0 else None
+            out = controller.step(poses[i], executing[i], world.dt_s, leader_pose, others, humans, world.statics)
+            commands.append(out.command)
+            plans.append(Plan(out.preferred, out.samples_evaluated, out.plan))
         model.step(commands, plans)
     return model.result().to_dict()
 
@@ -122,3 +125,15 @@ def test_follower_stop_brakes_within_the_limits() -> None:
     controller = RobotController(scenario.world, 1)
     assert controller.stop(_core.Twist(0.5, 0.2), 0.1).v == pytest.approx(0.4)
     assert controller.stop(_core.Twist(0.05, 0.0), 0.1).v == 0.0
+
+
+def test_world_stops_a_robot_without_a_valid_command() -> None:
+    scenario = load_scenario(SCENARIOS / "paper_0deg.yaml")
+    world = scenario.world
+    model = WorldModel(scenario)
+    model.step([_core.Twist(0.3, 0.0)] * 3)
+    before = model.commands
+    assert before[0].v > 0.0
+    model.step([_core.Twist(float("nan"), 0.0)])  # robot 0 non-finite, the others missing
+    for robot, was, now in zip(world.robots, before, model.commands):
+        assert now.v == _core.apply_limits(_core.Twist(), was, world.dt_s, robot.drive).v < was.v

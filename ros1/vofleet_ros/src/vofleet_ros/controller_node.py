@@ -3,7 +3,8 @@
 Inputs: its own ``odom``, every other robot's ``/<name>/odom`` of the scenario, ``/obstacles``
 (humans and static obstacles), and for a follower its leader's ``/<leader>/controller_state``.
 Outputs: ``cmd_vel`` (geometry_msgs/Twist) and ``controller_state`` (vofleet_ros/ControllerState)
-at every tick. The step itself is :class:`vofleet_ros.control.RobotController`, i.e. the core.
+at every tick. The step itself is :class:`vofleet_ros.control.RobotController`, i.e. a
+``vofleet.Controller``: the core's per-robot controller, the one the Simulation runs.
 
 All poses must be in one fixed frame (the world node's odometry frames coincide with ``map``;
 on real robots remap the odometry topics to poses in a shared frame). A node brakes to a stop
@@ -18,6 +19,7 @@ import threading
 import time
 from typing import Optional
 
+import numpy as np
 import rospy
 
 from vofleet import _core
@@ -200,12 +202,23 @@ class ControllerNode:
         robots = [RobotView(j, odom[j][0], odom[j][1], self.world.robots[j].radius_m)
                   for j in range(len(self.names)) if j != self.index and odom[j] is not None]
         leader_pose = odom[self.leader_index][0] if self.leader_index >= 0 else None
-        result = self.controller.step(pose, current, self.dt_s, leader_pose, robots, humans, statics)
+        out = self.controller.step(pose, current, self.dt_s, leader_pose, robots, humans, statics)
+        if out.has(_core.ControlFlag.invalid_input):
+            warn_throttled("invalid input", 5.0, f"{self.name}: the controller refused a non-finite or negative "
+                                                 "input: stopping")
+        if out.has(_core.ControlFlag.statics_truncated) or out.has(_core.ControlFlag.neighbours_truncated):
+            warn_throttled("truncated", 30.0, f"{self.name}: more obstacles than the scenario's capacities: "
+                                              "the nearest are kept")
+        if self.controller.is_follower:
+            distance = out.formation_error_m
+        else:
+            d = out.target - pose.position()
+            distance = float(np.hypot(d[0], d[1]))
         # The state first: the world steps as soon as it has every command.
-        self.state_pub.publish(self._state(now, int(result.status), result.preferred, result.command, result.target,
-                                           result.steer_target, result.samples_evaluated,
-                                           result.distance_to_target_m, result.reached))
-        self.cmd_pub.publish(convert.twist_to_msg(result.command))
+        self.state_pub.publish(self._state(now, int(out.plan), out.preferred, out.command, out.target,
+                                           out.steer_target, out.samples_evaluated, distance,
+                                           out.has(_core.ControlFlag.reached)))
+        self.cmd_pub.publish(convert.twist_to_msg(out.command))
 
     def _stop(self, now: rospy.Time, current: _core.Twist, key: str, reason: str) -> None:
         if key != self._stopped_because:

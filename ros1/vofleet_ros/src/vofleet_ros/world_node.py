@@ -1,7 +1,8 @@
 """The ``world`` node: a simulator of a scenario's robots, humans and obstacles.
 
-It integrates each robot from ``/<name>/cmd_vel`` (the core's limits and exact arcs), walks the
-humans, and publishes, at every step of the scenario's dt_s, in this order:
+It is one ``vofleet.Simulation`` of the scenario driven with the commands of ``/<name>/cmd_vel``
+(``Simulation.step_external``: the core's limits, motion, humans and metrics), and publishes,
+at every step of the scenario's dt_s, in this order:
 ``/<name>/odom`` (nav_msgs/Odometry, frame ``<name>/odom``, child ``<name>/base_link``), ``/tf``,
 ``/obstacles`` (vofleet_ros/ObstacleArray, frame ``map``), ``~markers`` (MarkerArray for RViz)
 and ``/clock``. The clock is the scenario's time, so the nodes must run with /use_sim_time.
@@ -104,7 +105,9 @@ class WorldNode:
                                               "non-finite value")
             return
         with self._cond:
-            plan = Plan(_core.Twist(p.linear.x, p.angular.z), int(msg.samples_evaluated))
+            # STOPPED (the node braked) is not a planner's status: the planner did not run.
+            status = _core.PlanStatus(msg.status) if msg.status < ControllerState.STOPPED else _core.PlanStatus.free
+            plan = Plan(_core.Twist(p.linear.x, p.angular.z), int(msg.samples_evaluated), status)
             self._plans[i] = (msg.header.stamp, plan)
             self._cond.notify_all()
 
