@@ -67,6 +67,23 @@ const char* to_string(RobotRole role) {
   return "unknown";
 }
 
+ControllerConfig controller_config(const RobotConfig& rc, const WorldConfig& world) {
+  ControllerConfig cc;
+  cc.radius_m = rc.radius_m;
+  cc.drive = rc.drive;
+  cc.pursuit = rc.pursuit;
+  cc.tracker = rc.tracker;
+  cc.vo = rc.vo;
+  cc.detour = rc.detour;
+  cc.avoidance = rc.avoidance;
+  cc.max_neighbours = static_cast<std::size_t>(std::max(1, world.max_neighbours));
+  cc.max_statics = std::max<std::size_t>(1, world.statics.size());
+  std::size_t vertices = 3;
+  for (const StaticObstacle& o : world.statics) vertices = std::max(vertices, o.polygon.vertices.size());
+  cc.max_polygon_vertices = vertices;
+  return cc;
+}
+
 const char* to_string(RunState state) {
   switch (state) {
     case RunState::running: return "running";
@@ -190,7 +207,7 @@ struct Simulation::Impl {
     for (std::size_t i = 0; i < n; ++i) {
       const RobotConfig& rc = config.robots[i];
       robots[i].pose = rc.start;
-      const ControllerConfig cc = controller_config(rc);
+      const ControllerConfig cc = controller_config(rc, config);
       if (rc.is_follower()) {
         leader[i] = names.at(rc.leader);
         roles[i] = RobotRole::follower;
@@ -305,24 +322,6 @@ struct Simulation::Impl {
     }
   }
 
-  /// The controller of one robot: its config, with capacities that never truncate what the
-  /// simulation gives it (all statics; the K nearest discs, chosen here).
-  ControllerConfig controller_config(const RobotConfig& rc) const {
-    ControllerConfig cc;
-    cc.radius_m = rc.radius_m;
-    cc.drive = rc.drive;
-    cc.pursuit = rc.pursuit;
-    cc.tracker = rc.tracker;
-    cc.vo = rc.vo;
-    cc.detour = rc.detour;
-    cc.avoidance = rc.avoidance;
-    cc.max_neighbours = static_cast<std::size_t>(config.max_neighbours);
-    cc.max_statics = std::max<std::size_t>(1, config.statics.size());
-    std::size_t vertices = 3;
-    for (const StaticObstacle& o : config.statics) vertices = std::max(vertices, o.polygon.vertices.size());
-    cc.max_polygon_vertices = vertices;
-    return cc;
-  }
 
   /// Indexes every robot and human where it is now.
   void index_discs() {

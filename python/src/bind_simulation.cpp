@@ -724,6 +724,10 @@ void bind_results(py::module_& m) {
                                      "collisions", "steps_in_contact", "min_clearance_m",
                                      "mean_samples_evaluated", "at_fault", "passive", "stalls"});
 
+  m.def("controller_config", &controller_config, py::arg("robot"), py::arg("world"),
+        "The ControllerConfig of `robot` in `world`, as the Simulation builds it (capacities "
+        "that never truncate what the world holds).");
+
   const ExternalCommand e0{};
   py::class_<ExternalCommand> external(m, "ExternalCommand",
                                        "What a robot's own controller did in a step (for "

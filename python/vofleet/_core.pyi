@@ -1072,6 +1072,9 @@ class RunState(_Enum):
     completed: ClassVar[RunState]
     time_limit: ClassVar[RunState]
 
+def controller_config(robot: RobotConfig, world: WorldConfig) -> ControllerConfig:
+    """The ControllerConfig of ``robot`` in ``world``, as the Simulation builds it."""
+
 class ExternalCommand:
     """What a robot's own controller did in a step (for Simulation.step_external)."""
 

@@ -300,15 +300,7 @@ TEST(Controller, SameCommandsAsTheSimulationStepForStep) {
   const std::size_t n = world.robots.size();
   std::vector<Controller> controllers;
   for (const RobotConfig& rc : world.robots) {
-    ControllerConfig cc;
-    cc.radius_m = rc.radius_m;
-    cc.drive = rc.drive;
-    cc.pursuit = rc.pursuit;
-    cc.tracker = rc.tracker;
-    cc.vo = rc.vo;
-    cc.detour = rc.detour;
-    cc.max_neighbours = static_cast<std::size_t>(world.max_neighbours);
-    cc.max_statics = world.statics.size();
+    const ControllerConfig cc = controller_config(rc, world);
     controllers.push_back(rc.is_follower() ? Controller::follower(cc, rc.slot)
                                            : Controller::path_follower(cc, rc.path));
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vofleet/collision_world.hpp"
+#include "vofleet/controller.hpp"
 #include "vofleet/detour.hpp"
 #include "vofleet/diff_drive.hpp"
 #include "vofleet/formation.hpp"
@@ -157,6 +158,12 @@ struct StepTimes {
   double record_s = 0.0;      ///< the time series (0 when nothing is recorded)
   double total_s() const { return index_s + control_s + move_s + collisions_s + record_s; }
 };
+
+/// The controller config of robot `robot` of `world`, as the simulation builds it: the robot's
+/// parameters, with capacities that never truncate what the world holds (every static
+/// obstacle, world.max_neighbours discs). Firmware and ROS nodes use it to run the
+/// simulation's controller.
+ControllerConfig controller_config(const RobotConfig& robot, const WorldConfig& world);
 
 enum class RunState { running, completed, time_limit };
 

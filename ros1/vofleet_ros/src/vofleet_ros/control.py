@@ -53,13 +53,7 @@ def role_of(world: _core.WorldConfig, index: int) -> _core.RobotRole:
 def controller_config(world: _core.WorldConfig, index: int) -> _core.ControllerConfig:
     """Robot ``index``'s ControllerConfig, as the Simulation builds it (controller_config() in
     cpp/src/simulation.cpp): capacities that never truncate what the scenario holds."""
-    rc = world.robots[index]
-    statics = list(world.statics)
-    return _core.ControllerConfig(
-        radius_m=rc.radius_m, drive=rc.drive, pursuit=rc.pursuit, tracker=rc.tracker, vo=rc.vo, detour=rc.detour,
-        avoidance=rc.avoidance, max_neighbours=int(world.max_neighbours), max_statics=max(1, len(statics)),
-        max_polygon_vertices=max([3] + [len(s.vertices) for s in statics
-                                        if s.kind == _core.StaticObstacleKind.polygon]))
+    return _core.controller_config(robot=world.robots[index], world=world)
 
 
 class RobotController:
