@@ -71,6 +71,8 @@ void VoParams::validate(const std::string& prefix) const {
   }
   require_non_negative(join_field(prefix, "weight_command"), weight_command);
   require_non_negative(join_field(prefix, "weight_heading"), weight_heading);
+  require_non_negative(join_field(prefix, "weight_keep_right"), weight_keep_right);
+  require_non_negative(join_field(prefix, "weight_slowdown"), weight_slowdown);
   require_positive(join_field(prefix, "neighbour_range_m"), neighbour_range_m);
   require_at_least(join_field(prefix, "arc_segments"), arc_segments, 1);
   if (arc_segments > 16) {
@@ -122,6 +124,9 @@ VoPlanner::VoPlanner(VoParams params, DiffDriveParams drive)
   dir_y_ = Eigen::ArrayXd::Zero(size);
   chord_vx_ = Eigen::ArrayXd::Zero(size);
   chord_vy_ = Eigen::ArrayXd::Zero(size);
+  chord_speed_ = Eigen::ArrayXd::Zero(size);
+  bucket_of_.assign(n, 0);
+  ttc_.assign(n, 0.0);
   penalty_ = Eigen::ArrayXd::Zero(size);
   inflation_.assign(n, 0.0);
   static_inflation_.assign(n, 0.0);
@@ -190,6 +195,7 @@ void VoPlanner::fill_sample(std::size_t index, const Twist& twist, bool with_sta
   dir_y_[i] = direction.y();
   chord_vx_[i] = chord.x() / params_.horizon_s;
   chord_vy_[i] = chord.y() / params_.horizon_s;
+  chord_speed_[i] = len / params_.horizon_s;
   fill_pieces(&pieces_[index * pieces_per_sample_], inflation_[index], twist, params_.horizon_s);
   static_pieces_valid_[index] = with_static_pieces ? 1 : 0;
   if (with_static_pieces) {
@@ -343,6 +349,46 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
   return std::max(0.0, first);
 }
 
+double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, double until_s) const {
+  const std::size_t m = pieces_per_sample_;
+  const Piece* pieces = &pieces_[index * m];
+  const double inflation = inflation_[index];
+  double least = inf;
+  for (std::size_t j = 0; j < near_moving_.size(); ++j) {
+    const NearDisc& d = near_moving_[j];
+    for (std::size_t k = 0; k < m; ++k) {
+      const double t0 = piece_s_ * static_cast<double>(k);
+      if (t0 >= until_s) break;
+      const Piece& pc = pieces[k];
+      const Vec2 P(near_piece_x_[j * m + k] - pc.start_x, near_piece_y_[j * m + k] - pc.start_y);
+      const Vec2 U(pc.vel_x - d.vel_x, pc.vel_y - d.vel_y);
+      const double span = std::min(piece_s_, until_s - t0);
+      least = std::min(least, std::sqrt(closest_squared(P, U, span)) - d.radius_m - inflation);
+    }
+  }
+  if (near_statics_.empty()) return least;
+  const Piece* spieces = &static_pieces_[index * m];
+  const double static_inflation = static_inflation_[index];
+  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
+  const Vec2 p = pose.position();
+  const double clearance = robot_radius_ + params_.safety_margin_m + static_inflation;
+  for (const NearStatic& ns : near_statics_) {
+    const StaticObstacle& o = *ns.obstacle;
+    for (std::size_t k = 0; k < m; ++k) {
+      const double t0 = static_piece_s_ * static_cast<double>(k);
+      if (t0 >= until_s) break;
+      const double span = std::min(static_piece_s_, until_s - t0);
+      const Vec2 a = p + rotate(Vec2(spieces[k].start_x, spieces[k].start_y), c, sn);
+      const Vec2 b = a + rotate(Vec2(spieces[k].vel_x, spieces[k].vel_y), c, sn) * span;
+      const double dist = o.kind == StaticObstacle::Kind::circle
+                              ? point_segment_distance(o.circle.center, a, b) - o.circle.radius_m
+                              : segment_polygon_distance(o.polygon, a, b);
+      least = std::min(least, dist - clearance);
+    }
+  }
+  return least;
+}
+
 bool VoPlanner::next_bucket() {
   const std::size_t buckets = bucket_start_.size() - 1;
   while (next_bucket_ < buckets) {
@@ -491,33 +537,41 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   if (target_dist > 1e-9) {
     const Vec2 local = rotate(to_target / target_dist, c, -sn);  // target direction, robot frame
     penalty_ += params_.weight_heading * (0.5 * (1.0 - (dir_x_ * local.x() + dir_y_ * local.y())));
+    // Keep right: a sample that drives left of the target direction pays for it, so that an
+    // avoiding robot passes others on their left and robots that meet head on pick mirrored
+    // sides instead of dancing.
+    if (params_.weight_keep_right > 0.0) {
+      penalty_ += params_.weight_keep_right * (local.x() * dir_y_ - local.y() * dir_x_).max(0.0);
+    }
+  }
+  // Going round rather than slowing: a sample slower than the preferred command pays for the
+  // speed it loses, so that a robot does not slow down just to push a conflict beyond the
+  // horizon (the truncated cone's way into a standstill).
+  if (params_.weight_slowdown > 0.0) {
+    const double pref_speed = chord_speed_[static_cast<Eigen::Index>(pref_index)];
+    penalty_ += (params_.weight_slowdown * speed_scale) * (pref_speed - chord_speed_).max(0.0);
   }
 
   // Best-first over the rest: the first admissible sample in penalty order is the optimum.
   // The order is built lazily: a counting sort into buckets by penalty (monotone, so bucket
   // order never contradicts penalty order), then each bucket is sorted only when reached.
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (std::size_t i = 0; i < sample_count_; ++i) {
-    if (i == pref_index || !usable_[i]) continue;
-    const double pen = penalty_[static_cast<Eigen::Index>(i)];
-    lo = std::min(lo, pen);
-    hi = std::max(hi, pen);
-  }
+  // The range over every sample (the preferred and unusable ones too: only monotony matters).
+  const double lo = penalty_.minCoeff(), hi = penalty_.maxCoeff();
   const std::size_t buckets = bucket_start_.size() - 1;
   const double scale = hi > lo ? static_cast<double>(buckets) / (hi - lo) : 0.0;
-  auto bucket_of = [&](std::size_t i) {
-    const double pos = (penalty_[static_cast<Eigen::Index>(i)] - lo) * scale;
-    return std::min(buckets - 1, static_cast<std::size_t>(pos));
-  };
   std::fill(bucket_start_.begin(), bucket_start_.end(), 0);
   for (std::size_t i = 0; i < sample_count_; ++i) {
-    if (i != pref_index && usable_[i]) ++bucket_start_[bucket_of(i) + 1];
+    if (i == pref_index || !usable_[i]) continue;
+    const double pos = (penalty_[static_cast<Eigen::Index>(i)] - lo) * scale;
+    const std::size_t b = std::min(buckets - 1, static_cast<std::size_t>(pos));
+    bucket_of_[i] = static_cast<int>(b);
+    ++bucket_start_[b + 1];
   }
   for (std::size_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
   order_.assign(bucket_start_.begin(), bucket_start_.end() - 1);  // fill positions (scratch)
   for (std::size_t i = 0; i < sample_count_; ++i) {
     if (i != pref_index && usable_[i]) {
-      bucket_items_[static_cast<std::size_t>(order_[bucket_of(i)]++)] = static_cast<int>(i);
+      bucket_items_[static_cast<std::size_t>(order_[static_cast<std::size_t>(bucket_of_[i])]++)] = static_cast<int>(i);
     }
   }
   order_.clear();
@@ -532,17 +586,38 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
       return out;
     }
   }
-  // Nothing is admissible: take the sample that stays clear longest (least penalty on ties).
-  // A sample is dropped as soon as it is known to come no later than the best so far.
-  double best_ttc = time_to_collision(pref_index, robot.pose, -inf);
-  Twist best = pref;
+  // Nothing is admissible: take the sample that stays clear longest. A sample is dropped as
+  // soon as it is known to come no later than the best so far.
+  // ttc_ keeps each sample's value: exact, or (when dropped early) an upper bound of it.
+  double best_ttc = ttc_[pref_index] = time_to_collision(pref_index, robot.pose, -inf);
   for (int index : order_) {
-    const double ttc = time_to_collision(static_cast<std::size_t>(index), robot.pose, best_ttc + 1e-9);
-    if (ttc > best_ttc + 1e-9) {
-      best_ttc = ttc;
-      best = twist_[static_cast<std::size_t>(index)];
-    }
+    const auto i = static_cast<std::size_t>(index);
+    const double ttc = ttc_[i] = time_to_collision(i, robot.pose, best_ttc + 1e-9);
+    if (ttc > best_ttc + 1e-9) best_ttc = ttc;
   }
+  // Among those that stay clear that long (within 1e-9 s), the one that keeps farthest from
+  // the obstacles' margins during the next control period, then over the horizon, then the
+  // least penalty. In a crowd that already presses on the robot every sample "touches" at
+  // once (time 0); the clearances then tell backing off from driving on into the press, which
+  // least penalty alone would choose.
+  Twist best = pref;
+  double best_near = -inf, best_clearance = -inf;
+  const double near_s = std::min(dt_s, piece_s_);
+  auto consider = [&](std::size_t index) {
+    if (ttc_[index] < best_ttc - 1e-9) return;  // an upper bound already falls short
+    const double ttc = time_to_collision(index, robot.pose, best_ttc - 2e-9);
+    if (ttc < best_ttc - 1e-9) return;
+    const double near = std::min(0.0, predicted_clearance(index, robot.pose, near_s));
+    if (near < best_near - 1e-12) return;
+    const double clearance = predicted_clearance(index, robot.pose, params_.horizon_s);
+    if (near > best_near + 1e-12 || clearance > best_clearance) {
+      best_near = near;
+      best_clearance = clearance;
+      best = twist_[index];
+    }
+  };
+  consider(pref_index);
+  for (int index : order_) consider(static_cast<std::size_t>(index));
   out.command = best;
   out.status = PlanStatus::no_admissible;
   out.time_to_collision_s = best_ttc;

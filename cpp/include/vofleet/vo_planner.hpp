@@ -28,12 +28,22 @@ struct VoParams {
   /// evaluated too.
   int linear_samples = 11;
   int angular_samples = 21;
-  /// Penalty = weight_command * |u - u_pref| / v_max + weight_heading * (1 - cos e) / 2, where
-  /// u is the velocity a sample produces over the horizon (its chord divided by the horizon),
-  /// u_pref that of the preferred command, and e the angle between the direction the sample
-  /// drives over the horizon and the direction to the target. Both weights >= 0.
+  /// Penalty = weight_command * |u - u_pref| / v_max + weight_heading * (1 - cos e) / 2
+  ///         + weight_keep_right * max(0, sin e) + weight_slowdown * max(0, |u_pref| - |u|) / v_max,
+  /// where u is the velocity a sample produces over the horizon (its chord divided by the
+  /// horizon), u_pref that of the preferred command, and e the angle (positive to the left)
+  /// from the direction to the target to the direction the sample drives over the horizon.
+  /// The penalty only orders the samples: it never makes one admissible. All weights >= 0.
   double weight_command = 1.0;
   double weight_heading = 0.5;
+  /// Keep right: samples that drive left of the target direction pay this much per unit of
+  /// sin e, so that robots meeting head on pass each other on the same side (left to left)
+  /// instead of mirroring each other's dodges.
+  double weight_keep_right = 0.3;
+  /// Go round rather than slow down: samples slower than the preferred command pay this much
+  /// per unit of (normalised) speed lost. Without it, slowing until the conflict lies beyond
+  /// the horizon is always cheapest, and robots that meet in a crowd creep to a standstill.
+  double weight_slowdown = 1.0;
   /// A sample's arc is checked as `arc_segments` chords in sequence, each a straight piece of
   /// the relative motion (1 = the classic VO of the chord over the whole horizon); >= 1, <= 16.
   int arc_segments = 3;
@@ -161,8 +171,11 @@ class VoPlanner {
   /// Time (s) to the first contact of the sample with any obstacle in range, capped at the
   /// horizon; stops early (returning a value <= cutoff_s) once it is at or below cutoff_s.
   double time_to_collision(std::size_t index, const Pose2& pose, double cutoff_s) const;
-  /// Orders the usable samples but `skip` best-first into order_, one bucket at a time
-  /// (see plan()); returns false when every bucket is used up.
+  /// The least distance (m) the sample's pieces keep from any obstacle in range during
+  /// [0, until_s], beyond the sum of radii plus the margin (negative: inside the margin).
+  double predicted_clearance(std::size_t index, const Pose2& pose, double until_s) const;
+  /// Appends the next non-empty bucket of samples to order_, sorted by (penalty, index);
+  /// false when every bucket is used up.
   bool next_bucket();
 
   VoParams params_;
@@ -176,7 +189,10 @@ class VoPlanner {
   std::vector<char> static_pieces_valid_;
   Eigen::ArrayXd dir_x_, dir_y_;       // unit direction it drives over the horizon (robot frame)
   Eigen::ArrayXd chord_vx_, chord_vy_; // chord over the horizon / horizon (robot frame, m/s)
+  Eigen::ArrayXd chord_speed_;         // |chord| / horizon (m/s)
   Eigen::ArrayXd penalty_;
+  std::vector<int> bucket_of_;         // per sample, this call's bucket
+  std::vector<double> ttc_;            // per sample, time to collision (no admissible sample)
   std::vector<double> inflation_, static_inflation_;  // m, per sample
   std::vector<Piece> pieces_;          // arc_segments per sample, over horizon_s
   std::vector<Piece> static_pieces_;   // arc_segments per sample, over static_horizon_s

@@ -1,0 +1,89 @@
+// The dense differential-drive Circle of the benchmark (python/vofleet/bench.py, circle_scene):
+// N robots of radius 0.3 m on a circle of radius max(4, 1.2 N 2r / pi) swap to their antipodes at
+// 1 m/s with dt = 0.1 s. Every robot must arrive within 6 times its free-flight steps, with no
+// contact between footprints (FCL), and the same run twice gives the same result.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "vofleet/simulation.hpp"
+
+namespace {
+
+using vofleet::RobotConfig;
+using vofleet::Simulation;
+using vofleet::Vec2;
+using vofleet::WorldConfig;
+
+constexpr double kPi = 3.14159265358979323846;
+
+WorldConfig dense_circle(int n, bool avoidance) {
+  WorldConfig config;
+  config.dt_s = 0.1;
+  config.record = false;
+  const double r = 0.3;
+  const double radius = std::max(4.0, 1.2 * n * 2.0 * r / kPi);
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * kPi * i / n;
+    RobotConfig robot;
+    robot.name = "r" + std::to_string(i);
+    robot.radius_m = r;
+    robot.start = {radius * std::cos(a), radius * std::sin(a), a + kPi};
+    robot.path = {robot.start.position(), -robot.start.position()};
+    robot.drive.v_max_mps = 1.0;
+    robot.drive.w_max_radps = 2.0;
+    robot.vo.linear_samples = 16;  // S = 400, as in the benchmark
+    robot.vo.angular_samples = 25;
+    robot.avoidance = avoidance;
+    config.robots.push_back(robot);
+  }
+  return config;
+}
+
+TEST(DenseCircle, TenRobotsSwapWithinSixTimesFreeFlightWithoutContact) {
+  const int n = 10;
+  // Free flight: the same robots with nothing to avoid (avoidance off, collisions not counted).
+  WorldConfig alone = dense_circle(n, false);
+  alone.check_collisions = false;
+  const vofleet::RunMetrics free_flight = Simulation(alone).run();
+  ASSERT_TRUE(free_flight.completed);
+  const double free_s = static_cast<double>(free_flight.steps) * alone.dt_s;
+
+  WorldConfig config = dense_circle(n, true);
+  config.time_limit_s = 6.0 * free_s;
+  Simulation sim(config);
+  const vofleet::RunMetrics m = sim.run();
+  std::cout << "[ circle ] n " << n << ": " << m.steps << " steps (free flight " << free_flight.steps
+            << "), contacts " << m.collisions.total() << ", least clearance " << m.min_clearance_m << " m\n";
+  EXPECT_TRUE(m.completed) << "not every robot arrived within " << 6.0 * free_s << " s";
+  for (std::size_t i = 0; i < m.robots.size(); ++i) {
+    ASSERT_TRUE(m.robots[i].time_to_target_s.has_value()) << m.robots[i].name << " never arrived";
+    EXPECT_LE(*m.robots[i].time_to_target_s, 6.0 * *free_flight.robots[i].time_to_target_s + 1e-9)
+        << m.robots[i].name;
+  }
+  EXPECT_EQ(m.collisions.total(), 0);
+  EXPECT_GT(m.min_clearance_m, 0.0);
+
+  // Deterministic: the same world again, step for step.
+  const vofleet::RunMetrics again = Simulation(config).run();
+  EXPECT_EQ(again.steps, m.steps);
+  EXPECT_EQ(again.min_clearance_m, m.min_clearance_m);
+}
+
+// Larger dense Circles jam (see BENCHMARKS.md); what must hold regardless is that nobody is
+// driven into anybody: no contact while the robots press together at the centre.
+TEST(DenseCircle, ThirtyRobotsNeverTouchEvenWhenTheyJam) {
+  WorldConfig config = dense_circle(30, true);
+  config.time_limit_s = 60.0;
+  const vofleet::RunMetrics m = Simulation(config).run();
+  std::cout << "[ circle ] n 30: completed " << m.completed << " after " << m.steps << " steps, contacts "
+            << m.collisions.total() << ", least clearance " << m.min_clearance_m << " m\n";
+  EXPECT_EQ(m.collisions.total(), 0);
+  EXPECT_GT(m.min_clearance_m, 0.0);
+}
+
+}  // namespace
