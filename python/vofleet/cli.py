@@ -198,6 +198,15 @@ def _cmd_schema(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_bench(args: argparse.Namespace) -> int:
+    from .bench import main_bench
+
+    try:
+        return main_bench(args, sys.argv[2:] if len(sys.argv) > 1 and sys.argv[1] == "bench" else [])
+    except ValueError as error:
+        raise _BadInput(str(error)) from error
+
+
 class _BadInput(Exception):
     """A wrong command-line value: one line, exit code 2."""
 
@@ -280,6 +289,31 @@ def build_parser() -> argparse.ArgumentParser:
                             formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     schema.add_argument("--out", metavar="FILE", help="write it to FILE instead")
     schema.set_defaults(func=_cmd_schema)
+
+    bench = sub.add_parser("bench", help="time vofleet beside ORCA, HRVO and a NumPy VO; write BENCHMARKS.md",
+                           formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+                           description="Runs the Circle swap, RVO2's sparse Circle and a random crossing crowd "
+                                       "with humans for vofleet (planner alone and whole step), pyrvo's ORCA, "
+                                       "navground's ORCA and HRVO (pip install vofleet[bench]) and a NumPy "
+                                       "sampling VO; prints and writes the cost per agent-step (us), steps to "
+                                       "completion, minimum distance and overlaps (FCL). Timings are measured, "
+                                       "never asserted.")
+    bench.add_argument("--scenes", default="circle,circle-rvo,crowd", help="comma-separated: circle, circle-rvo, crowd")
+    bench.add_argument("--sizes", default="10,100,1000,10000", help="robots N of the dense Circle, comma-separated")
+    bench.add_argument("--crowd-n", type=int, default=100, help="robots of the crowd scene (humans: n/5)")
+    bench.add_argument("--impls", default="vofleet-planner,vofleet-step,pyrvo-orca,navground-orca,navground-hrvo,numpy",
+                       help="comma-separated implementations")
+    bench.add_argument("--repeats", type=int, default=3, help="timed repeats of each run (median)")
+    bench.add_argument("--budget-s", type=float, default=120.0,
+                       help="wall-time budget of one run (s): a run still going then is cut short (trunc)")
+    bench.add_argument("--seed", type=int, default=1, help="seed of the crowd scene")
+    bench.add_argument("--cpp-bench", metavar="EXE", help="benchmarks/vofleet_bench (default: build/bench/...)")
+    bench.add_argument("--build-cpp", action="store_true", help="build benchmarks/vofleet_bench with cmake if missing")
+    bench.add_argument("--json", metavar="FILE", help="write one JSON row per measurement to FILE")
+    bench.add_argument("--out-md", metavar="FILE", default="BENCHMARKS.md", help="the Markdown report")
+    bench.add_argument("--plot", metavar="PNG", default="docs/benchmarks.png",
+                       help="log-log plot of cost per agent-step against N")
+    bench.set_defaults(func=_cmd_bench)
     return parser
 
 

@@ -1,0 +1,79 @@
+"""A smoke run of `vofleet bench` (tiny scenes, one repeat) so that the benchmark cannot rot. Its
+timings are printed, never asserted: only that every row is there and well formed, that the
+outcomes are sane, and that the report, the JSON and the plot are written."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+from vofleet import bench
+from vofleet.cli import main
+
+REQUIRED = {"scene", "n", "impl", "arrived", "us_per_agent_step", "steps", "completed", "min_distance", "sum_radii",
+            "overlaps"}
+
+
+def test_bench_smoke_run_writes_report_json_and_plot(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    md, js, png = tmp_path / "BENCHMARKS.md", tmp_path / "bench.json", tmp_path / "plot.png"
+    impls = "vofleet-planner,vofleet-step,pyrvo-orca,navground-orca,navground-hrvo,numpy"
+    code = main(["bench", "--scenes", "circle,crowd", "--sizes", "4", "--crowd-n", "4", "--repeats", "1",
+                 "--budget-s", "20", "--impls", impls, "--out-md", str(md), "--json", str(js), "--plot", str(png)])
+    out = capsys.readouterr()
+    assert code == 0, out.err
+    rows = json.loads(js.read_text())["rows"]
+    print("\n" + "\n".join(f"{r['scene']} n={r['n']} {r['impl']} {r.get('driver', '')}: "
+                           f"{r.get('us_per_agent_step')} us/agent-step" for r in rows))
+    measured = [r for r in rows if "skipped" not in r]
+    assert {r["impl"] for r in measured} >= {"vofleet-step", "numpy"}
+    for r in measured:
+        assert REQUIRED <= set(r), r
+        assert r["us_per_agent_step"] > 0 and math.isfinite(r["us_per_agent_step"])
+        assert 0 <= r["arrived"] <= r["n"]
+        assert r["steps"] > 0
+    for r in rows:
+        if r["impl"] == "vofleet-step":
+            assert r["overlaps"] == 0, r  # four robots on a circle of 4 m swap without contact
+            assert r["completed"], r
+    text = md.read_text()
+    assert "| scene | n | impl |" in text and "nproc" in text and "vofleet bench" in text
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_scenes_have_the_issue_geometry() -> None:
+    s = bench.circle_scene(100)
+    radius = max(4.0, 1.2 * 100 * 2 * 0.3 / math.pi)
+    assert s.n == 100 and s.radius_m == 0.3 and s.dt == 0.1 and s.v_max_mps == 1.0 and s.samples == 400
+    assert math.hypot(*s.starts[7, :2]) == pytest.approx(radius)
+    assert s.goals[7] == pytest.approx(-s.starts[7, :2])
+    rvo = bench.rvo_circle_scene()
+    assert (rvo.n, rvo.radius_m, rvo.v_max_mps) == (250, 1.5, 2.0)
+    crowd = bench.crowd_scene(20, seed=3)
+    again = bench.crowd_scene(20, seed=3)
+    assert crowd.humans == 4 and (crowd.starts == again.starts).all() and (crowd.goals == again.goals).all()
+
+
+def test_numpy_reference_agrees_with_the_cone_test() -> None:
+    """The NumPy VO keeps the preferred command when nothing is near, and avoids a head-on disc."""
+    import numpy as np
+
+    scene = bench.circle_scene(2)
+    vo = bench.NumpyVo(scene)
+    pos = np.array([[0.0, 0.0]])
+    theta = np.array([0.0])
+    pref = np.array([[1.0, 0.0]])
+    target = np.array([[5.0, 0.0]])
+    far = vo.plan(pos, theta, pref, target, np.array([[[50.0, 0.0]]]), np.zeros((1, 1, 2)), np.array([[0.3]]),
+                  np.array([[True]]))
+    assert far[0] == pytest.approx([1.0, 0.0])
+    near = vo.plan(pos, theta, pref, target, np.array([[[2.0, 0.0]]]), np.array([[[-1.0, 0.0]]]), np.array([[0.3]]),
+                   np.array([[True]]))
+    assert not np.allclose(near[0], [1.0, 0.0])
+
+
+def test_bad_bench_arguments_exit_2(capsys: pytest.CaptureFixture) -> None:
+    assert main(["bench", "--impls", "orca9000"]) == 2
+    assert "orca9000" in capsys.readouterr().err
