@@ -14,7 +14,7 @@ void init_planner(py::module_& m) {
   vo.def(py::init([](double horizon_s, double static_horizon_s, double safety_margin_m,
                      int linear_samples, int angular_samples, double weight_command,
                      double weight_heading, int arc_segments, bool arc_inflation,
-                     double neighbour_range_m) {
+                     double neighbour_range_m, double weight_keep_right, double weight_slowdown) {
            VoParams p;
            p.horizon_s = horizon_s;
            p.static_horizon_s = static_horizon_s;
@@ -26,6 +26,8 @@ void init_planner(py::module_& m) {
            p.arc_segments = arc_segments;
            p.arc_inflation = arc_inflation;
            p.neighbour_range_m = neighbour_range_m;
+           p.weight_keep_right = weight_keep_right;
+           p.weight_slowdown = weight_slowdown;
            return p;
          }),
          py::arg("horizon_s") = vo0.horizon_s, py::arg("static_horizon_s") = vo0.static_horizon_s,
@@ -36,7 +38,9 @@ void init_planner(py::module_& m) {
          py::arg("weight_heading") = vo0.weight_heading,
          py::arg("arc_segments") = vo0.arc_segments,
          py::arg("arc_inflation") = vo0.arc_inflation,
-         py::arg("neighbour_range_m") = vo0.neighbour_range_m)
+         py::arg("neighbour_range_m") = vo0.neighbour_range_m,
+         py::arg("weight_keep_right") = vo0.weight_keep_right,
+         py::arg("weight_slowdown") = vo0.weight_slowdown)
       .def_readwrite("horizon_s", &VoParams::horizon_s,
                      "tau: cones of moving discs are truncated at this time (s); > 0")
       .def_readwrite("static_horizon_s", &VoParams::static_horizon_s,
@@ -60,12 +64,19 @@ void init_planner(py::module_& m) {
                      "the chord point, so an admissible rollout keeps the margin")
       .def_readwrite("neighbour_range_m", &VoParams::neighbour_range_m,
                      "Obstacles farther than this are ignored (m); > 0")
+      .def_readwrite("weight_keep_right", &VoParams::weight_keep_right,
+                     "Weight of max(0, sin e): a sample driving left of the target direction pays, "
+                     "so robots meeting head on pass left to left; >= 0")
+      .def_readwrite("weight_slowdown", &VoParams::weight_slowdown,
+                     "Weight of max(0, |u_pref| - |u|) / v_max: going round beats creeping to a "
+                     "standstill; >= 0")
       .def("validate", &VoParams::validate, py::arg("prefix") = "vo",
            "Raises ConfigError naming `prefix.field` when a value is out of range.")
       .def("grid_samples", &VoParams::grid_samples, "linear_samples * angular_samples.");
   add_struct_protocols(vo, {"horizon_s", "static_horizon_s", "safety_margin_m", "linear_samples",
                             "angular_samples", "weight_command", "weight_heading",
-                            "arc_segments", "arc_inflation", "neighbour_range_m"});
+                            "arc_segments", "arc_inflation", "neighbour_range_m",
+                            "weight_keep_right", "weight_slowdown"});
 
   const MovingDisc disc0{};
   py::class_<MovingDisc> disc(m, "MovingDisc",

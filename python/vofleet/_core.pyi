@@ -483,6 +483,10 @@ class VoParams:
     arc_inflation: bool
     neighbour_range_m: float
     """Obstacles farther than this are ignored (m); > 0."""
+    weight_keep_right: float
+    """Penalty weight of max(0, sin e) for driving left of the target; >= 0."""
+    weight_slowdown: float
+    """Penalty weight of the speed lost against the preferred command; >= 0."""
     def __init__(
         self,
         horizon_s: _Float = 3.0,
@@ -495,6 +499,8 @@ class VoParams:
         arc_segments: _Int = 3,
         arc_inflation: bool = True,
         neighbour_range_m: _Float = 10.0,
+        weight_keep_right: _Float = 0.3,
+        weight_slowdown: _Float = 1.0,
     ) -> None: ...
     def validate(self, prefix: str = "vo") -> None: ...
     def grid_samples(self) -> int: ...
