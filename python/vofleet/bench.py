@@ -877,7 +877,7 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
              f"- command: `{command}`",
              f"- machine: {machine['cpu']}, nproc {machine['nproc']}, {machine['platform']}",
              "- versions: " + ", ".join(f"{k} {v}" for k, v in machine["versions"].items()),
-             f"- wall time of the run: {seconds:.0f} s", "",
+             f"- wall time of the run: {seconds:.0f} s" if math.isfinite(seconds) else "- wall time of the run: -", "",
              "Cost is the median over repeats of wall time per agent-step (µs), on one core. "
              "`ratio` is that cost over pyrvo's ORCA (do_step alone) on the same scene. "
              "`arrived` counts robots at their goal (`in time`: within 6x their free-flight steps); "
@@ -905,8 +905,10 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
                                  _fmt(r.get("completed")), _fmt(r.get("min_distance"), 3),
                                  _fmt(r.get("sum_radii"), 2), _overlaps(r), note, ""]).strip())
     lines += ["", "## Binding overhead", "",
-              "The same vofleet step driven from Python one call per step (`python-step`), in one call "
-              "for the whole run (`python-run`), and by a plain C++ loop (`cpp`):", "",
+              "The same vofleet step (µs per agent-step) driven by a plain C++ loop (`cpp`, its own process), "
+              "from Python in one call for the whole run (`python-run`) and one call per step "
+              "(`python-step`), the two Python ones back to back in one process. The overhead of a call is "
+              "(python-step - python-run) x n; on a shared machine differences of a few percent are noise.", "",
               "| scene | n | cpp (µs) | python-run (µs) | python-step (µs) | overhead per call (µs) |",
               "| --- | ---: | ---: | ---: | ---: | ---: |"]
     by_key: dict = {}
@@ -914,7 +916,7 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
         if r.get("impl") == "vofleet-step" and r.get("us_per_agent_step") is not None:
             by_key.setdefault((r["scene"], r["n"]), {})[r["driver"]] = r["us_per_agent_step"]
     for (scene, n), d in by_key.items():
-        per_call = ((d["python-step"] - d["cpp"]) * n) if ("python-step" in d and "cpp" in d) else None
+        per_call = ((d["python-step"] - d["python-run"]) * n) if ("python-step" in d and "python-run" in d) else None
         lines.append(f"| {scene} | {n} | {_fmt(d.get('cpp'), 3)} | {_fmt(d.get('python-run'), 3)} | "
                      f"{_fmt(d.get('python-step'), 3)} | {_fmt(per_call, 1)} |")
     phase_rows = [r for r in rows if r.get("phases_us")]
@@ -956,14 +958,14 @@ def plot_cost(rows: Sequence[dict], path: Path) -> Path:
 
 
 def write_outputs(rows: Sequence[dict], command: str, seconds: float, md_path: Optional[Path],
-                  json_path: Optional[Path], plot_path: Optional[Path]) -> list:
-    machine = machine_description()
+                  json_path: Optional[Path], plot_path: Optional[Path], machine: Optional[dict] = None) -> list:
+    machine = machine or machine_description()
     written = []
     if json_path is not None:
         clean = [{k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in r.items()}
                  for r in rows]
-        written.append(write_atomic(json_path, json.dumps({"machine": machine, "command": command, "rows": clean},
-                                                          indent=1) + "\n"))
+        written.append(write_atomic(json_path, json.dumps({"machine": machine, "command": command, "seconds": seconds,
+                                                           "rows": clean}, indent=1) + "\n"))
     if md_path is not None:
         text = markdown(rows, machine, command, seconds)
         if plot_path is not None:
@@ -996,6 +998,14 @@ def dataclass_row(scene: Scene) -> dict:
 
 def main_bench(args: Any, argv: Sequence[str]) -> int:
     """The body of `vofleet bench` (python/vofleet/cli.py parses the arguments)."""
+    if args.render:
+        # The report and the plot again from the JSON of an earlier run (nothing is measured).
+        data = json.loads(Path(args.render).read_text())
+        md = Path(args.out_md) if args.out_md else None
+        for path in write_outputs(data["rows"], data["command"], float(data.get("seconds", float("nan"))), md, None,
+                                  Path(args.plot) if args.plot else None, machine=data["machine"]):
+            print(f"wrote {path}")
+        return 0
     impls = parse_list(args.impls, IMPLS)
     scenes = scenes_for(parse_list(args.scenes, SCENES), [int(s) for s in parse_list(args.sizes)],
                         args.crowd_n, args.seed)

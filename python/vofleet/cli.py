@@ -310,6 +310,8 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--cpp-bench", metavar="EXE", help="benchmarks/vofleet_bench (default: build/bench/...)")
     bench.add_argument("--build-cpp", action="store_true", help="build benchmarks/vofleet_bench with cmake if missing")
     bench.add_argument("--json", metavar="FILE", help="write one JSON row per measurement to FILE")
+    bench.add_argument("--render", metavar="JSON", help="measure nothing: write the report and the plot again "
+                       "from the --json FILE of an earlier run")
     bench.add_argument("--out-md", metavar="FILE", default="BENCHMARKS.md", help="the Markdown report")
     bench.add_argument("--plot", metavar="PNG", default="docs/benchmarks.png",
                        help="log-log plot of cost per agent-step against N")
