@@ -603,6 +603,87 @@ class VoPlanner:
     @property
     def drive(self) -> DiffDriveParams: ...
 
+# ---- per-robot controller (controller.hpp) -------------------------------------------------
+
+class ControllerConfig:
+    """Everything one robot's controller needs, with its capacities."""
+
+    radius_m: float
+    drive: DiffDriveParams
+    pursuit: PurePursuitParams
+    tracker: SlotTrackerParams
+    vo: VoParams
+    detour: DetourParams
+    avoidance: bool
+    max_neighbours: int
+    max_statics: int
+    max_polygon_vertices: int
+    def __init__(
+        self,
+        radius_m: _Float = 0.3,
+        drive: DiffDriveParams = ...,
+        pursuit: PurePursuitParams = ...,
+        tracker: SlotTrackerParams = ...,
+        vo: VoParams = ...,
+        detour: DetourParams = ...,
+        avoidance: bool = True,
+        max_neighbours: _Int = 10,
+        max_statics: _Int = 16,
+        max_polygon_vertices: _Int = 16,
+    ) -> None: ...
+    def validate(self, prefix: str = "controller") -> None: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class ControlFlag(_Enum):
+    neighbours_truncated: ClassVar[ControlFlag]
+    statics_truncated: ClassVar[ControlFlag]
+    polygon_simplified: ClassVar[ControlFlag]
+    invalid_input: ClassVar[ControlFlag]
+    no_leader: ClassVar[ControlFlag]
+    reached: ClassVar[ControlFlag]
+
+class ControlOutput:
+    """The result of one control cycle."""
+
+    command: Twist
+    preferred: Twist
+    target: _FloatArray
+    steer_target: _FloatArray
+    plan: PlanStatus
+    flags: int
+    samples_evaluated: int
+    formation_error_m: float
+    def __init__(self) -> None: ...
+    def has(self, flag: ControlFlag) -> bool: ...
+    def __getstate__(self, /) -> dict[str, Any]: ...
+    def __setstate__(self, state: dict[str, Any], /) -> None: ...
+
+class Controller:
+    """One robot's controller: preferred command, detour, VO planner and the drive's limits."""
+
+    @staticmethod
+    def path_follower(config: ControllerConfig, path: ArrayLike) -> Controller: ...
+    @staticmethod
+    def follower(config: ControllerConfig, slot: SlotOffset) -> Controller: ...
+    def update(
+        self,
+        pose: Pose2,
+        velocity: Twist,
+        dt_s: _Float,
+        leader_pose: Pose2 | None = None,
+        neighbours: Sequence[MovingDisc] = [],
+        statics: Sequence[StaticObstacle] = [],
+    ) -> ControlOutput:
+        """One control cycle; never raises (invalid input gives a stop)."""
+    def reset(self) -> None: ...
+    @property
+    def is_follower(self) -> bool: ...
+    @property
+    def reached(self) -> bool: ...
+    @property
+    def config(self) -> ControllerConfig: ...
+
 # ---- simulation (human.hpp, collision_world.hpp, simulation.hpp) ----------------------------
 
 class HumanConfig:
