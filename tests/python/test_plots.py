@@ -91,7 +91,7 @@ def test_animation_gif_has_frames_within_the_limit(result, tmp_path):
     out = plots.animate(result, tmp_path / "run.gif", max_frames=4, fps=5)
     image = Image.open(out)
     assert image.format == "GIF"
-    assert 1 < image.n_frames <= 4
+    assert image.n_frames > 1 and image.n_frames <= 4
     assert image.size[0] >= 400 and image.size[1] >= 200
     assert _files(tmp_path) == ["run.gif"]
 
@@ -102,7 +102,7 @@ def test_frame_indices_stay_within_max_frames(max_frames, stride):
     for instants in range(1, 400, 7):
         frames = plots._frame_indices(instants, max_frames, stride)
         case = f"instants={instants} max_frames={max_frames} stride={stride}: {frames}"
-        assert 1 <= len(frames) <= max_frames, case
+        assert len(frames) >= 1 and len(frames) <= max_frames, case
         assert frames[-1] == instants - 1, case
         if len(frames) > 1:
             assert frames[0] == 0, case
@@ -205,7 +205,7 @@ def test_plots_leave_pyplot_alone(result, tmp_path):
 
 def test_cones_of_the_leader(result, tmp_path):
     out = plots.animate(result, tmp_path / "cones.gif", cones="leader", max_frames=4)
-    assert 1 < Image.open(out).n_frames <= 4
+    assert Image.open(out).n_frames in range(2, 5)
     paths = plots.write_figures(result, tmp_path / "all", cones="left", max_frames=3)
     assert len(paths) == 4 and all(p.is_file() for p in paths)
 

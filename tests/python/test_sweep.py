@@ -43,7 +43,7 @@ def test_variant_draws_within_the_ranges() -> None:
             assert d["speed_mps"] == human["speed_mps"]
         for robot in out["robots"]:
             if "slot" in robot:
-                assert 1.2 <= robot["slot"]["distance_m"] <= 1.8
+                assert robot["slot"]["distance_m"] >= 1.2 and robot["slot"]["distance_m"] <= 1.8
                 assert 20.0 <= robot["slot"]["angle_deg"] <= 40.0
         load_scenario(out)  # every variant is a valid scenario
     assert "sweep" in data  # the original is left alone
