@@ -179,6 +179,9 @@ VoPlanner::VoPlanner(VoParams params, DiffDriveParams drive)
   penalty_ = Eigen::ArrayXd::Zero(size);
   inflation_.assign(n, 0.0);
   static_inflation_.assign(n, 0.0);
+  period_vx_.assign(n, 0.0);
+  period_vy_.assign(n, 0.0);
+  period_inflation_.assign(n, 0.0);
   pieces_.resize(n * pieces_per_sample_);
   static_pieces_.resize(n * pieces_per_sample_);
   order_.reserve(n);
@@ -249,11 +252,36 @@ void VoPlanner::fill_sample(std::size_t index, const Twist& twist, bool with_sta
   ahead_x_[i] = ahead.x();
   ahead_y_[i] = ahead.y();
   fill_pieces(&pieces_[index * pieces_per_sample_], inflation_[index], twist, params_.horizon_s);
+  fill_period(index);
   static_pieces_valid_[index] = with_static_pieces ? 1 : 0;
   if (with_static_pieces) {
     fill_pieces(&static_pieces_[index * pieces_per_sample_], static_inflation_[index], twist,
                 params_.static_horizon_s);
   }
+}
+
+// Over a control period h the arc deviates from the chord point moving with it by at most
+// |v| h |w h| / 8 while |w h| <= 1 rad (the sagitta's leading term, which bounds it there), and
+// never by more than |v| h (both points stay within |v| min(s, h - s) of the chord's ends).
+void VoPlanner::fill_period(std::size_t index) {
+  const Twist& twist = twist_[index];
+  if (!(period_s_ > 0.0)) {
+    period_vx_[index] = period_vy_[index] = period_inflation_[index] = 0.0;
+    return;
+  }
+  const Vec2 chord = arc_displacement(twist, period_s_);
+  period_vx_[index] = chord.x() / period_s_;
+  period_vy_[index] = chord.y() / period_s_;
+  const double length = std::abs(twist.v) * period_s_, turn = std::abs(twist.w) * period_s_;
+  period_inflation_[index] = turn <= 1.0 ? 0.125 * length * turn : length;
+}
+
+bool VoPlanner::clear_of_stopped(std::size_t index, const NearDisc& d) const {
+  const Vec2 P(d.now_x, d.now_y);
+  const Vec2 U(period_vx_[index], period_vy_[index]);
+  const double reach = d.contact_real + period_inflation_[index];
+  const double limit = std::min(P.squaredNorm() - 1e-12, reach * reach);
+  return closest_squared(P, U, period_s_) >= limit;
 }
 
 void VoPlanner::build_grid(const VelocityWindow& window) {
@@ -315,6 +343,10 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
         last_blocker_ = j;
         return false;
       }
+    }
+    if (d.stop_check && !clear_of_stopped(index, d)) {
+      last_blocker_ = j;
+      return false;
     }
   }
   return near_statics_.empty() || statics_admissible(index, pose);
@@ -521,6 +553,12 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     }
   }
 
+  // The samples' motion over the control period, for the stop test: recomputed only when the
+  // period changes (the grid below fills it for the samples it rebuilds).
+  if (dt_s != period_s_) {
+    period_s_ = dt_s;
+    for (std::size_t i = 0; i < sample_count_; ++i) fill_period(i);
+  }
   // The window of reachable commands; rebuild the grid only when it moved.
   const VelocityWindow window = drive_.has_acceleration_limits()
                                     ? dynamic_window(robot.current, dt_s, drive_)
@@ -600,8 +638,14 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
       vel_local = rotate(d.velocity, c, -sn);
     }
     // Touching is the sum of radii; a virtual disc's frame halves its margin like its radius.
+    // The stop test is needed only for a disc the robot could reach within the period (its
+    // arc strays from the chord by at most its length).
+    const double contact_real = robot.radius_m + d.radius_m;
+    const bool stop_check = params_.neighbours_may_stop && dist - contact_real <= 2.0 * reach * dt_s;
+    const Vec2 now_local = scale == 1.0 ? rel_local : Vec2(2.0 * rel_local);
     near_moving_.push_back({vel_local.x(), vel_local.y(), r, r - moving_margin_m_ / scale, dist_frame,
-                            dist_frame * dist_frame, dist_frame < r, scale});
+                            dist_frame * dist_frame, dist_frame < r, scale, stop_check, now_local.x(),
+                            now_local.y(), contact_real});
     for (std::size_t k = 0; k < m; ++k) {
       const double t0 = piece_s_ * static_cast<double>(k);
       near_piece_x_.push_back(rel_local.x() + vel_local.x() * t0);
@@ -744,7 +788,10 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     // (The time is capped at the horizon: a sample that touches nothing within it gives the
     // horizon, which is no contact, however long stopping takes.)
     const double touch_s = time_to_collision(best, robot.pose, stop_s, false);
-    if (touch_s <= stop_s && touch_s < params_.horizon_s) {
+    // It also stops when the sample would run into a disc that stopped now (neighbours_may_stop).
+    bool into_stopped = false;
+    for (const NearDisc& d : near_moving_) into_stopped = into_stopped || (d.stop_check && !clear_of_stopped(best, d));
+    if ((touch_s <= stop_s && touch_s < params_.horizon_s) || into_stopped) {
       out.command = twist_[stop_index];
       out.status = PlanStatus::braking;
       return out;

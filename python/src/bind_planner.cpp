@@ -26,7 +26,7 @@ void init_planner(py::module_& m) {
                      double neighbour_range_m, double weight_keep_right, double weight_slowdown,
                      bool passive_safety, Reciprocity reciprocity, double weight_slot,
                      double slot_lookahead_s, double position_sigma_m, double velocity_sigma_mps,
-                     double uncertainty_k) {
+                     double uncertainty_k, bool neighbours_may_stop) {
            VoParams p;
            p.horizon_s = horizon_s;
            p.static_horizon_s = static_horizon_s;
@@ -47,6 +47,7 @@ void init_planner(py::module_& m) {
            p.position_sigma_m = position_sigma_m;
            p.velocity_sigma_mps = velocity_sigma_mps;
            p.uncertainty_k = uncertainty_k;
+           p.neighbours_may_stop = neighbours_may_stop;
            return p;
          }),
          py::arg("horizon_s") = vo0.horizon_s, py::arg("static_horizon_s") = vo0.static_horizon_s,
@@ -65,7 +66,8 @@ void init_planner(py::module_& m) {
          py::arg("slot_lookahead_s") = vo0.slot_lookahead_s,
          py::arg("position_sigma_m") = vo0.position_sigma_m,
          py::arg("velocity_sigma_mps") = vo0.velocity_sigma_mps,
-         py::arg("uncertainty_k") = vo0.uncertainty_k)
+         py::arg("uncertainty_k") = vo0.uncertainty_k,
+         py::arg("neighbours_may_stop") = vo0.neighbours_may_stop)
       .def_readwrite("horizon_s", &VoParams::horizon_s,
                      "tau: cones of moving discs are truncated at this time (s); > 0")
       .def_readwrite("static_horizon_s", &VoParams::static_horizon_s,
@@ -98,6 +100,9 @@ void init_planner(py::module_& m) {
       .def_readwrite("passive_safety", &VoParams::passive_safety,
                      "When the no-admissible fallback's sample touches (no margin) sooner than the "
                      "robot can stop, command the stop (status braking): at rest when contact comes")
+      .def_readwrite("neighbours_may_stop", &VoParams::neighbours_may_stop,
+                     "A command must also keep out of contact during the control period with every "
+                     "moving disc held where it is now, as if it stopped at once")
       .def_readwrite("reciprocity", &VoParams::reciprocity,
                      "How other robots (discs flagged reciprocating) are avoided: vo, rvo or hrvo; "
                      "humans are always plain velocity obstacles")
@@ -123,7 +128,7 @@ void init_planner(py::module_& m) {
                             "arc_segments", "arc_inflation", "neighbour_range_m",
                             "weight_keep_right", "weight_slowdown", "passive_safety",
                             "reciprocity", "weight_slot", "slot_lookahead_s", "position_sigma_m",
-                            "velocity_sigma_mps", "uncertainty_k"});
+                            "velocity_sigma_mps", "uncertainty_k", "neighbours_may_stop"});
 
   const MovingDisc disc0{};
   py::class_<MovingDisc> disc(m, "MovingDisc",

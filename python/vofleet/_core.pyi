@@ -536,6 +536,8 @@ class VoParams:
     """Penalty weight of the speed lost against the preferred command; >= 0."""
     passive_safety: bool
     """Stop when the fallback's sample touches sooner than stopping takes (status braking)."""
+    neighbours_may_stop: bool
+    """Keep out of contact for one control period with every moving disc as if it stopped now."""
     reciprocity: Reciprocity
     """How other robots (discs flagged reciprocating) are avoided: vo, rvo or hrvo."""
     weight_slot: float
@@ -569,6 +571,7 @@ class VoParams:
         position_sigma_m: _Float = 0.0,
         velocity_sigma_mps: _Float = 0.0,
         uncertainty_k: _Float = 2.0,
+        neighbours_may_stop: bool = True,
     ) -> None: ...
     def validate(self, prefix: str = "vo") -> None: ...
     def grid_samples(self) -> int: ...

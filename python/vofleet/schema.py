@@ -112,6 +112,9 @@ VO = Section(
         Field("neighbour_range_m", "float", "m", "obstacles farther than this are ignored", "positive"),
         Field("passive_safety", "bool", "-",
               "stop when the no-admissible fallback would touch sooner than stopping takes"),
+        Field("neighbours_may_stop", "bool", "-",
+              "a command must also keep out of contact during the control period with every moving disc "
+              "held where it is now, as if it stopped at once (a robot braking ahead, a person stopping)"),
         Field("reciprocity", "choice", "-",
               "other robots are avoided as velocity obstacles that do not react (vo), as reciprocal ones "
               "taking half of the avoidance (rvo), or as hybrid reciprocal ones (hrvo, Snape et al. 2011); "

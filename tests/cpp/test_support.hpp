@@ -197,6 +197,44 @@ inline RolloutCheck check_rollout(const Pose2& pose, double robot_radius, const 
   return result;
 }
 
+/// VoParams::neighbours_may_stop, checked on the exact arc: over one control period the command
+/// keeps out of contact with every moving disc held where it is now (a disc in contact already is
+/// skipped, as in check_rollout: only the chord is held to "no closer than now" there).
+inline RolloutCheck check_against_stopped(const Pose2& pose, double robot_radius, const Twist& command,
+                                          const std::vector<vofleet::MovingDisc>& moving, double dt_s,
+                                          double tolerance, int steps = 100) {
+  RolloutCheck result;
+  std::ostringstream out;
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    const auto& d = moving[i];
+    const double contact = robot_radius + d.radius_m;
+    const double start = (pose.position() - d.position).norm();
+    if (start < contact) continue;
+    const double need = contact;
+    for (int k = 0; k <= steps; ++k) {
+      const double t = dt_s * k / steps;
+      const double dist = (arc_position(pose, command, t) - d.position).norm();
+      if (dist < need - tolerance) {
+        result.safe = false;
+        out << "disc " << i << " held still at t=" << t << ": distance " << dist << " < " << need << "; ";
+        break;
+      }
+    }
+  }
+  result.detail = out.str();
+  return result;
+}
+
+/// True when some moving disc lies within `reach_m` of contact with the robot: the only ones
+/// the stop test of neighbours_may_stop can flag (reach 2 v_max dt).
+inline bool disc_within_reach(const Pose2& pose, double robot_radius,
+                              const std::vector<vofleet::MovingDisc>& moving, double reach_m) {
+  for (const auto& d : moving) {
+    if ((pose.position() - d.position).norm() - robot_radius - d.radius_m <= reach_m) return true;
+  }
+  return false;
+}
+
 inline std::string describe(const Pose2& p) {
   std::ostringstream out;
   out << "pose(" << p.x << ", " << p.y << ", " << p.theta << ")";

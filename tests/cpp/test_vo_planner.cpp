@@ -41,6 +41,8 @@ using vofleet::VoParams;
 using vofleet::VoPlanner;
 using vofleet_test::arc_position;
 using vofleet_test::check_rollout;
+using vofleet_test::check_against_stopped;
+using vofleet_test::disc_within_reach;
 using vofleet_test::describe;
 using vofleet_test::kPi;
 using vofleet_test::limit_violation;
@@ -266,17 +268,25 @@ TEST(VoPlannerProperty, AdmissibleCommandsAreSafeOnTheActualArc) {
           check_rollout(scene.robot.pose, scene.robot.radius_m, r.command, scene.moving, scene.statics,
                         scene.vo.horizon_s, scene.vo.static_horizon_s, scene.vo.safety_margin_m, kTolerance);
       ASSERT_TRUE(check.safe) << check.detail;
+      const vofleet_test::RolloutCheck stopped = check_against_stopped(
+          scene.robot.pose, scene.robot.radius_m, r.command, scene.moving, scene.dt, kTolerance);
+      ASSERT_TRUE(stopped.safe) << stopped.detail;
     }
     if (r.status == PlanStatus::no_admissible) {
       ASSERT_GE(r.time_to_collision_s, 0.0);
       ASSERT_LE(r.time_to_collision_s, scene.vo.horizon_s + 1e-9);
     }
     if (r.status == PlanStatus::braking) {
-      // Passive safety: contact sooner than one period whatever the robot does, so it stops.
+      // Passive safety: contact sooner than one period whatever the robot does, or the
+      // fallback would run into a disc that stopped now (only one within reach can be), so it
+      // stops.
       ASSERT_EQ(r.command.v, 0.0);
       ASSERT_EQ(r.command.w, 0.0);
       ASSERT_GE(r.time_to_collision_s, 0.0);
-      ASSERT_LE(r.time_to_collision_s, scene.dt);
+      const double reach = 2.0 * std::max(scene.drive.v_max_mps, -scene.drive.v_min_mps) * scene.dt;
+      ASSERT_TRUE(r.time_to_collision_s <= scene.dt ||
+                  disc_within_reach(scene.robot.pose, scene.robot.radius_m, scene.moving, reach))
+          << "time to collision " << r.time_to_collision_s;
     }
     // A fresh planner gives the same answer: nothing of an earlier call leaks into this one.
     if (i % 10 == 3) {
@@ -355,15 +365,22 @@ TEST(VoPlannerProperty, WithAccelerationLimitsCommandsStayExecutable) {
           check_rollout(scene.robot.pose, scene.robot.radius_m, r.command, scene.moving, scene.statics,
                         scene.vo.horizon_s, scene.vo.static_horizon_s, scene.vo.safety_margin_m, kTolerance);
       ASSERT_TRUE(check.safe) << check.detail;
+      const vofleet_test::RolloutCheck stopped = check_against_stopped(
+          scene.robot.pose, scene.robot.radius_m, r.command, scene.moving, scene.dt, kTolerance);
+      ASSERT_TRUE(stopped.safe) << stopped.detail;
     }
     if (r.status == PlanStatus::braking) {
-      // The slowest command within reach, and contact sooner than stopping from here takes.
+      // The slowest command within reach, and contact sooner than stopping from here takes
+      // (something is hit within the horizon: a slow drive, stopping longer than the horizon,
+      // is no reason to brake when nothing comes), or the fallback would run into a disc
+      // that stopped now, which only one within reach of the window can be.
       ASSERT_EQ(r.command.v, std::clamp(0.0, lo_v, hi_v));
       ASSERT_EQ(r.command.w, std::clamp(0.0, lo_w, hi_w));
-      ASSERT_LE(r.time_to_collision_s, scene.dt + std::abs(scene.robot.current.v) / d.accel_max_mps2 + 1e-12);
-      // Something is hit within the horizon: a slow drive (stopping longer than the horizon)
-      // is no reason to brake when nothing comes.
-      ASSERT_LT(r.time_to_collision_s, scene.vo.horizon_s);
+      const bool touches = r.time_to_collision_s <= scene.dt + std::abs(scene.robot.current.v) / d.accel_max_mps2 + 1e-12 &&
+                           r.time_to_collision_s < scene.vo.horizon_s;
+      const double reach = 2.0 * std::max(std::abs(lo_v), std::abs(hi_v)) * scene.dt;
+      ASSERT_TRUE(touches || disc_within_reach(scene.robot.pose, scene.robot.radius_m, scene.moving, reach))
+          << "time to collision " << r.time_to_collision_s;
     }
   }
   std::cout << "[ property ] " << cases << " cases with acceleration limits: free " << counts[0] << ", avoiding "
@@ -564,6 +581,38 @@ TEST(VoPlanner, SlowStoppingBrakesOnlyForAContactThatComes) {
   const PlanResult brake = planner.plan(robot, Twist{1.0, 0.0}, Vec2{10.0, 0.0}, {}, near, 0.1);
   EXPECT_EQ(brake.status, PlanStatus::braking) << vofleet::to_string(brake.status) << " " << describe(brake.command);
   EXPECT_NEAR(brake.command.v, 0.97, 1e-9);  // the slowest command within reach
+}
+
+// Following close behind someone at their own speed is safe for the cones (no relative motion),
+// but if they stop dead the follower covers v dt before it sees it: 0.13 m here, more than the
+// 0.11 m gap. With neighbours_may_stop the planner slows until a stop ahead is no contact;
+// without it, it keeps the preferred speed.
+TEST(VoPlanner, AFollowerKeepsAGapItCanStopIn) {
+  DiffDriveParams drive;
+  drive.v_max_mps = 1.5;
+  drive.wheel_speed_max_radps = 40.0;
+  PlannerRobot robot;
+  robot.pose = Pose2{0.0, 0.0, 0.0};
+  robot.current = Twist{1.3, 0.0};
+  const std::vector<MovingDisc> ahead{MovingDisc{{0.71, 0.0}, {1.3, 0.0}, 0.3}};
+  const Twist pref{1.3, 0.0};
+  const double dt = 0.1;
+  VoParams vo;
+  {
+    VoPlanner planner(vo, drive);
+    const PlanResult r = planner.plan(robot, pref, Vec2{10.0, 0.0}, ahead, {}, dt);
+    ASSERT_EQ(r.status, PlanStatus::avoiding) << vofleet::to_string(r.status) << " " << describe(r.command);
+    const vofleet_test::RolloutCheck stopped =
+        check_against_stopped(robot.pose, robot.radius_m, r.command, ahead, dt, 1e-9);
+    EXPECT_TRUE(stopped.safe) << stopped.detail << describe(r.command);
+    EXPECT_LE(r.command.v * dt, 0.71 - 0.6 + 1e-9) << describe(r.command);
+    EXPECT_GT(r.command.v, 0.5) << "it follows, slower, rather than stopping: " << describe(r.command);
+  }
+  vo.neighbours_may_stop = false;
+  VoPlanner planner(vo, drive);
+  const PlanResult r = planner.plan(robot, pref, Vec2{10.0, 0.0}, ahead, {}, dt);
+  EXPECT_EQ(r.status, PlanStatus::free) << vofleet::to_string(r.status);
+  EXPECT_FALSE(check_against_stopped(robot.pose, robot.radius_m, r.command, ahead, dt, 1e-9).safe);
 }
 
 // Inside the margin and a hair from contact, a sharp turn whose chord moves away can still

@@ -73,6 +73,13 @@ struct VoParams {
   /// it faster than it drives, but it must not drive into anyone. Off: it drives the fallback's
   /// sample (status no_admissible) in every case.
   bool passive_safety = true;
+  /// Neighbours may stop: a command must also keep out of contact (the sum of radii, without
+  /// the margin) during the coming control period with every moving disc held where it is now,
+  /// as if it stopped at once (and, when already closer than that, get no closer). The cones
+  /// assume each disc keeps its velocity; a robot ahead that brakes (passive safety) or a
+  /// person who stops breaks that promise for one period before the robot sees it, and a robot
+  /// that followed it closely would run into it. Off: the cones alone.
+  bool neighbours_may_stop = true;
   /// How other robots (discs flagged `reciprocating`) are avoided: vo (default: they are
   /// obstacles that keep their velocity), rvo or hrvo (they take their share of the
   /// avoidance). Humans and discs without the flag stay plain velocity obstacles in every
@@ -236,6 +243,10 @@ class VoPlanner {
     bool inside_margin;   ///< already closer than radius_m: "gets no closer than now"
     double scale;         ///< real distance per distance in this frame: 1, or 2 for a reciprocal
                           ///< virtual disc (half-distances, see plan())
+    /// The disc could be touched within one control period if it stopped now (real frame).
+    bool stop_check;
+    double now_x, now_y;  ///< m, its real position now, robot frame
+    double contact_real;  ///< sum of radii (m)
   };
   struct NearStatic {
     const StaticObstacle* obstacle;
@@ -246,6 +257,13 @@ class VoPlanner {
   void build_grid(const VelocityWindow& window);
   bool admissible(std::size_t index, const Pose2& pose);
   bool statics_admissible(std::size_t index, const Pose2& pose) const;
+  /// The stop test of VoParams::neighbours_may_stop against disc d: true when the sample keeps
+  /// out of contact with d held still during the control period.
+  bool clear_of_stopped(std::size_t index, const NearDisc& d) const;
+  /// The sample's motion over one control period (dt_s): its chord velocity and the largest
+  /// distance between the arc and the chord point moving with it. Recomputed for every sample
+  /// when the control period changes.
+  void fill_period(std::size_t index);
   /// Time (s) to the first contact of the sample with any obstacle in range (the sum of radii
   /// plus the margin, or without the margin), capped at the horizon; stops early (returning a
   /// value <= cutoff_s) once it is at or below cutoff_s.
@@ -275,6 +293,8 @@ class VoPlanner {
   std::vector<int> bucket_of_;         // per sample, this call's bucket
   std::vector<double> ttc_;            // per sample, time to collision (no admissible sample)
   std::vector<double> inflation_, static_inflation_;  // m, per sample
+  std::vector<double> period_vx_, period_vy_, period_inflation_;  // per sample, over period_s_
+  double period_s_ = 0.0;              // the control period the samples' period data are for
   std::vector<Piece> pieces_;          // arc_segments per sample, over horizon_s
   std::vector<Piece> static_pieces_;   // arc_segments per sample, over static_horizon_s
   VelocityWindow grid_window_{};       // the window the grid was built for
