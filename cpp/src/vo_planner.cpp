@@ -22,6 +22,17 @@ double closest_squared(const Vec2& P, const Vec2& U, double T) {
   return (P - U * s).squaredNorm();
 }
 
+/// closest_squared(P, U, T) < limit, without its division: between the ends the closest squared
+/// distance is |P|^2 - b^2 / a (b = P.U, a = |U|^2 > 0), compared after multiplying by a.
+bool comes_within(const Vec2& P, const Vec2& U, double T, double limit) {
+  const double pp = P.squaredNorm();
+  const double b = P.dot(U);
+  if (b <= 0.0) return pp < limit;
+  const double a = U.squaredNorm();
+  if (b >= a * T) return pp - 2.0 * T * b + T * T * a < limit;
+  return pp * a - b * b < limit * a;
+}
+
 /// A pointer and a count as a range for `for`.
 template <class T>
 struct Range {
@@ -319,12 +330,17 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
   const std::size_t m = pieces_per_sample_;
   const Piece* pieces = &pieces_[index * m];
   const double inflation = inflation_[index];
+  // Every point the sample's pieces pass lies within its arc length of the start.
+  const double travel = std::abs(twist_[index].v) * params_.horizon_s;
   const std::size_t count = near_moving_.size();
   for (std::size_t q = 0; q < count; ++q) {
     std::size_t j = last_blocker_ + q;
     if (j >= count) j -= count;
     const NearDisc& d = near_moving_[j];
     const double r = d.radius_m + inflation;
+    // Out of reach of this sample over the horizon (and of the stop test, which looks at less):
+    // nothing to test.
+    if (!d.inside_margin && d.distance_m - r > travel + d.travel_m && !d.stop_check) continue;
     // Inside the margin the chord may come no closer than now, and its arc, which strays from
     // the chord by up to the inflation, must not reach contact (the sum of radii) either: close
     // to contact only arcs that stray less (straight lines, turns on the spot) remain.
@@ -339,7 +355,7 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
       const Piece& pc = pieces[k];
       const Vec2 P(px[k] - pc.start_x, py[k] - pc.start_y);
       const Vec2 U(pc.vel_x - d.vel_x, pc.vel_y - d.vel_y);
-      if (closest_squared(P, U, piece_s_) < limit) {
+      if (comes_within(P, U, piece_s_, limit)) {
         last_blocker_ = j;
         return false;
       }
@@ -645,7 +661,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     const Vec2 now_local = scale == 1.0 ? rel_local : Vec2(2.0 * rel_local);
     near_moving_.push_back({vel_local.x(), vel_local.y(), r, r - moving_margin_m_ / scale, dist_frame,
                             dist_frame * dist_frame, dist_frame < r, scale, stop_check, now_local.x(),
-                            now_local.y(), contact_real});
+                            now_local.y(), contact_real, speed * params_.horizon_s});
     for (std::size_t k = 0; k < m; ++k) {
       const double t0 = piece_s_ * static_cast<double>(k);
       near_piece_x_.push_back(rel_local.x() + vel_local.x() * t0);

@@ -247,6 +247,7 @@ class VoPlanner {
     bool stop_check;
     double now_x, now_y;  ///< m, its real position now, robot frame
     double contact_real;  ///< sum of radii (m)
+    double travel_m;      ///< how far it moves over the horizon, in this frame (m)
   };
   struct NearStatic {
     const StaticObstacle* obstacle;
