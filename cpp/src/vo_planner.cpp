@@ -287,10 +287,10 @@ void VoPlanner::fill_period(std::size_t index) {
   period_inflation_[index] = turn <= 1.0 ? 0.125 * length * turn : length;
 }
 
-bool VoPlanner::clear_of_stopped(std::size_t index, const NearDisc& d) const {
+bool VoPlanner::clear_within_period(std::size_t index, const NearDisc& d, double extra_m) const {
   const Vec2 P(d.now_x, d.now_y);
   const Vec2 U(period_vx_[index], period_vy_[index]);
-  const double reach = d.contact_real + period_inflation_[index];
+  const double reach = d.contact_real + period_inflation_[index] + extra_m;
   const double limit = std::min(P.squaredNorm() - 1e-12, reach * reach);
   return closest_squared(P, U, period_s_) >= limit;
 }
@@ -330,6 +330,7 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
   const std::size_t m = pieces_per_sample_;
   const Piece* pieces = &pieces_[index * m];
   const double inflation = inflation_[index];
+  const bool may_stop = params_.neighbours_may_stop;
   // Every point the sample's pieces pass lies within its arc length of the start.
   const double travel = std::abs(twist_[index].v) * params_.horizon_s;
   const std::size_t count = near_moving_.size();
@@ -340,7 +341,7 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
     const double r = d.radius_m + inflation;
     // Out of reach of this sample over the horizon (and of the stop test, which looks at less):
     // nothing to test.
-    if (!d.inside_margin && d.distance_m - r > travel + d.travel_m && !d.stop_check) continue;
+    if (!d.inside_margin && d.distance_m - r > travel + d.travel_m && !(d.stop_check && may_stop)) continue;
     // Inside the margin the chord may come no closer than now, and its arc, which strays from
     // the chord by up to the inflation, must not reach contact (the sum of radii) either: close
     // to contact only arcs that stray less (straight lines, turns on the spot) remain.
@@ -360,7 +361,7 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
         return false;
       }
     }
-    if (d.stop_check && !clear_of_stopped(index, d)) {
+    if (may_stop && d.stop_check && !clear_within_period(index, d, 0.0)) {
       last_blocker_ = j;
       return false;
     }
@@ -657,11 +658,12 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     // The stop test is needed only for a disc the robot could reach within the period (its
     // arc strays from the chord by at most its length).
     const double contact_real = robot.radius_m + d.radius_m;
-    const bool stop_check = params_.neighbours_may_stop && dist - contact_real <= 2.0 * reach * dt_s;
+    const double own_speed = d.velocity.norm();
+    const bool stop_check = dist - contact_real <= (2.0 * reach + own_speed) * dt_s;
     const Vec2 now_local = scale == 1.0 ? rel_local : Vec2(2.0 * rel_local);
     near_moving_.push_back({vel_local.x(), vel_local.y(), r, r - moving_margin_m_ / scale, dist_frame,
                             dist_frame * dist_frame, dist_frame < r, scale, stop_check, now_local.x(),
-                            now_local.y(), contact_real, speed * params_.horizon_s});
+                            now_local.y(), contact_real, speed * params_.horizon_s, own_speed});
     for (std::size_t k = 0; k < m; ++k) {
       const double t0 = piece_s_ * static_cast<double>(k);
       near_piece_x_.push_back(rel_local.x() + vel_local.x() * t0);
@@ -804,10 +806,14 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     // (The time is capped at the horizon: a sample that touches nothing within it gives the
     // horizon, which is no contact, however long stopping takes.)
     const double touch_s = time_to_collision(best, robot.pose, stop_s, false);
-    // It also stops when the sample would run into a disc that stopped now (neighbours_may_stop).
-    bool into_stopped = false;
-    for (const NearDisc& d : near_moving_) into_stopped = into_stopped || (d.stop_check && !clear_of_stopped(best, d));
-    if ((touch_s <= stop_s && touch_s < params_.horizon_s) || into_stopped) {
+    // It also stops when, within the period, the sample would come within reach of a disc that
+    // moves on at its speed in any direction (a neighbour pressed like itself may pick a
+    // fallback towards it at the same time): a stopped disc is the least of these.
+    bool within_reach = false;
+    for (const NearDisc& d : near_moving_) {
+      within_reach = within_reach || (d.stop_check && !clear_within_period(best, d, d.speed_mps * dt_s));
+    }
+    if ((touch_s <= stop_s && touch_s < params_.horizon_s) || within_reach) {
       out.command = twist_[stop_index];
       out.status = PlanStatus::braking;
       return out;

@@ -225,12 +225,15 @@ inline RolloutCheck check_against_stopped(const Pose2& pose, double robot_radius
   return result;
 }
 
-/// True when some moving disc lies within `reach_m` of contact with the robot: the only ones
-/// the stop test of neighbours_may_stop can flag (reach 2 v_max dt).
+/// True when some moving disc lies within (reach_mps + its speed) dt_s of contact with the
+/// robot: the only ones the planner's tests over one control period (neighbours_may_stop, and
+/// passive safety's "within reach of a disc moving on") can flag, reach_mps being twice the
+/// robot's fastest speed in the window.
 inline bool disc_within_reach(const Pose2& pose, double robot_radius,
-                              const std::vector<vofleet::MovingDisc>& moving, double reach_m) {
+                              const std::vector<vofleet::MovingDisc>& moving, double reach_mps, double dt_s) {
   for (const auto& d : moving) {
-    if ((pose.position() - d.position).norm() - robot_radius - d.radius_m <= reach_m) return true;
+    const double gap = (pose.position() - d.position).norm() - robot_radius - d.radius_m;
+    if (gap <= (reach_mps + d.velocity.norm()) * dt_s) return true;
   }
   return false;
 }

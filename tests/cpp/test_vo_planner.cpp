@@ -278,14 +278,14 @@ TEST(VoPlannerProperty, AdmissibleCommandsAreSafeOnTheActualArc) {
     }
     if (r.status == PlanStatus::braking) {
       // Passive safety: contact sooner than one period whatever the robot does, or the
-      // fallback would run into a disc that stopped now (only one within reach can be), so it
-      // stops.
+      // fallback would come within reach of a disc within the period (only one near enough
+      // can be), so it stops.
       ASSERT_EQ(r.command.v, 0.0);
       ASSERT_EQ(r.command.w, 0.0);
       ASSERT_GE(r.time_to_collision_s, 0.0);
-      const double reach = 2.0 * std::max(scene.drive.v_max_mps, -scene.drive.v_min_mps) * scene.dt;
+      const double reach = 2.0 * std::max(scene.drive.v_max_mps, -scene.drive.v_min_mps);
       ASSERT_TRUE(r.time_to_collision_s <= scene.dt ||
-                  disc_within_reach(scene.robot.pose, scene.robot.radius_m, scene.moving, reach))
+                  disc_within_reach(scene.robot.pose, scene.robot.radius_m, scene.moving, reach, scene.dt))
           << "time to collision " << r.time_to_collision_s;
     }
     // A fresh planner gives the same answer: nothing of an earlier call leaks into this one.
@@ -372,14 +372,14 @@ TEST(VoPlannerProperty, WithAccelerationLimitsCommandsStayExecutable) {
     if (r.status == PlanStatus::braking) {
       // The slowest command within reach, and contact sooner than stopping from here takes
       // (something is hit within the horizon: a slow drive, stopping longer than the horizon,
-      // is no reason to brake when nothing comes), or the fallback would run into a disc
-      // that stopped now, which only one within reach of the window can be.
+      // is no reason to brake when nothing comes), or the fallback would come within reach of
+      // a disc within the period, which only one near enough can be.
       ASSERT_EQ(r.command.v, std::clamp(0.0, lo_v, hi_v));
       ASSERT_EQ(r.command.w, std::clamp(0.0, lo_w, hi_w));
       const bool touches = r.time_to_collision_s <= scene.dt + std::abs(scene.robot.current.v) / d.accel_max_mps2 + 1e-12 &&
                            r.time_to_collision_s < scene.vo.horizon_s;
-      const double reach = 2.0 * std::max(std::abs(lo_v), std::abs(hi_v)) * scene.dt;
-      ASSERT_TRUE(touches || disc_within_reach(scene.robot.pose, scene.robot.radius_m, scene.moving, reach))
+      const double reach = 2.0 * std::max(std::abs(lo_v), std::abs(hi_v));
+      ASSERT_TRUE(touches || disc_within_reach(scene.robot.pose, scene.robot.radius_m, scene.moving, reach, scene.dt))
           << "time to collision " << r.time_to_collision_s;
     }
   }

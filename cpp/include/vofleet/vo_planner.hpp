@@ -70,8 +70,11 @@ struct VoParams {
   /// than the robot can stop (one control period, plus |v| / accel_max_mps2 under an
   /// acceleration limit), the command is the stop (the slowest command within reach), so that
   /// a contact the robot cannot avoid finds it at rest: it cannot outrun someone who walks into
-  /// it faster than it drives, but it must not drive into anyone. Off: it drives the fallback's
-  /// sample (status no_admissible) in every case.
+  /// it faster than it drives, but it must not drive into anyone. It also stops when, within the
+  /// period, that sample would come within contact of anywhere a disc can reach moving on at its
+  /// current speed in any direction (a neighbour pressed like the robot may pick a fallback
+  /// towards it at the same time). Off: it drives the fallback's sample (status no_admissible)
+  /// in every case.
   bool passive_safety = true;
   /// Neighbours may stop: a command must also keep out of contact (the sum of radii, without
   /// the margin) during the coming control period with every moving disc held where it is now,
@@ -243,11 +246,13 @@ class VoPlanner {
     bool inside_margin;   ///< already closer than radius_m: "gets no closer than now"
     double scale;         ///< real distance per distance in this frame: 1, or 2 for a reciprocal
                           ///< virtual disc (half-distances, see plan())
-    /// The disc could be touched within one control period if it stopped now (real frame).
+    /// The disc could be touched within one control period, standing or moving on at its speed
+    /// (real frame): the period tests apply.
     bool stop_check;
     double now_x, now_y;  ///< m, its real position now, robot frame
     double contact_real;  ///< sum of radii (m)
     double travel_m;      ///< how far it moves over the horizon, in this frame (m)
+    double speed_mps;     ///< its real speed (m/s)
   };
   struct NearStatic {
     const StaticObstacle* obstacle;
@@ -258,9 +263,11 @@ class VoPlanner {
   void build_grid(const VelocityWindow& window);
   bool admissible(std::size_t index, const Pose2& pose);
   bool statics_admissible(std::size_t index, const Pose2& pose) const;
-  /// The stop test of VoParams::neighbours_may_stop against disc d: true when the sample keeps
-  /// out of contact with d held still during the control period.
-  bool clear_of_stopped(std::size_t index, const NearDisc& d) const;
+  /// True when, during the control period, the sample keeps out of contact plus extra_m (m) with
+  /// disc d held where it is now (already closer: gets no closer). With extra_m = 0 it is the
+  /// test of VoParams::neighbours_may_stop; with the disc's speed times the period, every place
+  /// the disc can reach is kept out of (passive safety's test of the fallback).
+  bool clear_within_period(std::size_t index, const NearDisc& d, double extra_m) const;
   /// The sample's motion over one control period (dt_s): its chord velocity and the largest
   /// distance between the arc and the chord point moving with it. Recomputed for every sample
   /// when the control period changes.
