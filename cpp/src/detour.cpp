@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "vofleet/error.hpp"
@@ -99,7 +100,32 @@ Vec2 detour_target(const Vec2& position, const Vec2& target, const StaticObstacl
     if (a_right < right) { right = a_right; right_len = len; }
   };
   if (disc != nullptr) {
-    consider(disc->center, disc->radius_m + r);
+    // Standing discs that leave no gap the robot fits through (their discs grown by the detour
+    // clearance overlap) are gone round as one: the blocking disc and every one linked to it.
+    // Small (the nearest max_neighbours), so the closure is a plain fixed point.
+    std::uint32_t in_group = 0;
+    const std::size_t count = std::min<std::size_t>(disc_count, 32);
+    const auto self = static_cast<std::size_t>(disc - discs);
+    if (self < count) in_group |= 1u << self;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (std::size_t a = 0; a < count; ++a) {
+        if (in_group & (1u << a)) continue;
+        for (std::size_t b = 0; b < count; ++b) {
+          if (!(in_group & (1u << b))) continue;
+          const double gap = (discs[a].center - discs[b].center).norm() - discs[a].radius_m - discs[b].radius_m;
+          if (gap < 2.0 * r) {
+            in_group |= 1u << a;
+            grew = true;
+            break;
+          }
+        }
+      }
+    }
+    if (self >= count) consider(disc->center, disc->radius_m + r);
+    for (std::size_t a = 0; a < count; ++a) {
+      if (in_group & (1u << a)) consider(discs[a].center, discs[a].radius_m + r);
+    }
   } else {
     const StaticObstacle& o = statics[static_cast<std::size_t>(blocking)];
     if (o.kind == StaticObstacle::Kind::circle) {

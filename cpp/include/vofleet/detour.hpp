@@ -23,7 +23,8 @@ struct DetourParams {
   /// The detour point is never closer than this to the robot (m), so the turn stays smooth; > 0.
   double min_distance_m = 0.5;
   /// Robots and humans slower than this (m/s) are gone round like static obstacles: two robots
-  /// that stopped nose to nose (every safe command worse than waiting) go round each other; >= 0.
+  /// that stopped nose to nose (every safe command worse than waiting) go round each other, and
+  /// standing robots packed too close to pass between are gone round as one group; >= 0.
   double standing_speed_mps = 0.05;
 
   void validate(const std::string& prefix = "detour") const;
@@ -47,7 +48,10 @@ struct DetourState {
 
 /// Returns `target` when the segment from `position` to near it (short of it by the detour
 /// clearance, clearance_m + extra_clearance_m) keeps `clearance_m` from every static obstacle
-/// and standing disc. Otherwise returns a point on the tangent from `position` to the nearest blocking obstacle inflated by `clearance_m + extra`, on the side
+/// and standing disc. Otherwise returns a point on the tangent from `position` to the nearest
+/// blocking obstacle inflated by `clearance_m + extra`; when that is a standing disc, to the
+/// group of standing discs linked to it by gaps narrower than twice that (a robot does not fit
+/// through: a jam is gone round as a whole; at most the first 32 discs are grouped), on the side
 /// that deviates less from the target direction (the right when the two are within 0.05 rad;
 /// the side chosen before when it is the same obstacle), at the tangent's length but no closer
 /// than min_distance_m. A look-ahead point inside an obstacle is gone round like any other

@@ -1,0 +1,87 @@
+// The detour round a static obstacle or a group of standing discs in the way (detour.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "vofleet/detour.hpp"
+#include "vofleet/geometry.hpp"
+
+namespace {
+
+using vofleet::DetourDisc;
+using vofleet::DetourParams;
+using vofleet::DetourState;
+using vofleet::StaticObstacle;
+using vofleet::Vec2;
+
+constexpr double kClearance = 0.4;  // robot radius 0.3 + safety margin 0.1
+
+/// The least distance from the segment position -> p to the disc's edge.
+double segment_gap(const Vec2& position, const Vec2& p, const DetourDisc& d) {
+  return vofleet::point_segment_distance(d.center, position, p) - d.radius_m;
+}
+
+TEST(Detour, AFreeLineKeepsTheTarget) {
+  DetourState state;
+  const std::vector<DetourDisc> aside{{{3.0, 2.0}, 0.3, 0}};
+  const Vec2 out = vofleet::detour_target({0.0, 0.0}, {6.0, 0.0}, {}, aside, kClearance, DetourParams{}, state);
+  EXPECT_EQ(out, Vec2(6.0, 0.0));
+  EXPECT_EQ(state.obstacle, -1);
+}
+
+TEST(Detour, AStaticCircleInTheWayIsGoneRoundOnATangent) {
+  DetourState state;
+  const std::vector<StaticObstacle> statics{StaticObstacle::make_circle({3.0, 0.1}, 0.5)};
+  const DetourParams params;
+  const Vec2 out = vofleet::detour_target({0.0, 0.0}, {6.0, 0.0}, statics, {}, kClearance, params, state);
+  // On the tangent to the circle grown by the detour clearance: the line to it just clears.
+  const double grown = 0.5 + kClearance + params.extra_clearance_m;
+  EXPECT_NEAR(vofleet::point_segment_distance({3.0, 0.1}, {0.0, 0.0}, out), grown, 1e-9);
+  EXPECT_LT(out.y(), 0.0) << "the centre lies left of the line: it passes on the right";
+  EXPECT_EQ(state.obstacle, 0);
+  EXPECT_FALSE(state.disc);
+}
+
+// Three standing robots side by side, 0.9 m apart: no robot fits between them (a gap of 0.3 m
+// where 0.8 m plus the detour clearance are needed), so the detour goes round all three, and the
+// line to the detour point clears each of them.
+TEST(Detour, StandingDiscsWithoutAGapAreGoneRoundAsOne) {
+  const std::vector<DetourDisc> wall{{{3.0, -0.9}, 0.3, 7}, {{3.0, 0.0}, 0.3, 8}, {{3.0, 0.9}, 0.3, 9}};
+  const DetourParams params;
+  const double grown = kClearance + params.extra_clearance_m;
+  DetourState state;
+  const Vec2 out = vofleet::detour_target({0.0, 0.05}, {6.0, 0.05}, {}, wall, kClearance, params, state);
+  for (const DetourDisc& d : wall) {
+    EXPECT_GE(segment_gap({0.0, 0.05}, out, d), grown - 1e-9) << "disc " << d.id;
+  }
+  EXPECT_TRUE(state.disc);
+  EXPECT_EQ(state.obstacle, 8) << "the side is kept for the disc that blocks";
+  // Round the group: the detour point lies beyond its outermost disc.
+  EXPECT_GT(std::abs(out.y()), 0.9);
+}
+
+// The same discs 2.2 m apart leave room between them: only the one in the way is gone round,
+// and the detour point lies in the gap, not outside the row.
+TEST(Detour, StandingDiscsWithRoomBetweenAreGoneRoundOneByOne) {
+  const std::vector<DetourDisc> row{{{3.0, -2.2}, 0.3, 7}, {{3.0, 0.0}, 0.3, 8}, {{3.0, 2.2}, 0.3, 9}};
+  const DetourParams params;
+  DetourState state;
+  const Vec2 out = vofleet::detour_target({0.0, 0.05}, {6.0, 0.05}, {}, row, kClearance, params, state);
+  EXPECT_GE(segment_gap({0.0, 0.05}, out, row[1]), kClearance + params.extra_clearance_m - 1e-9);
+  EXPECT_LT(std::abs(out.y()), 2.2 - 0.3) << "through the gap";
+  EXPECT_EQ(state.obstacle, 8);
+}
+
+TEST(Detour, DisabledOrDegenerateInputKeepsTheTarget) {
+  DetourParams off;
+  off.enabled = false;
+  DetourState state;
+  const std::vector<DetourDisc> ahead{{{3.0, 0.0}, 0.3, 0}};
+  EXPECT_EQ(vofleet::detour_target({0.0, 0.0}, {6.0, 0.0}, {}, ahead, kClearance, off, state), Vec2(6.0, 0.0));
+  const double nan = std::nan("");
+  EXPECT_EQ(vofleet::detour_target({nan, 0.0}, {6.0, 0.0}, {}, ahead, kClearance, DetourParams{}, state),
+            Vec2(6.0, 0.0));
+}
+
+}  // namespace
