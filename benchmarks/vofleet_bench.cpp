@@ -7,6 +7,7 @@
 //   dt DT | time_limit S | max_neighbours K | check_collisions 0/1
 //   vo LINEAR_SAMPLES ANGULAR_SAMPLES HORIZON_S NEIGHBOUR_RANGE_M [RECIPROCITY: vo|rvo|hrvo]
 //   pursuit LOOKAHEAD_M TIME_CONSTANT_S
+//   symmetry SPEED_SPREAD SYMMETRY_SEED   (RobotConfig::speed_spread of the robots after it)
 //   robot X Y THETA GOAL_X GOAL_Y RADIUS V_MAX W_MAX
 //   human X Y VX VY RADIUS
 // Prints one JSON object on stdout: the medians over the repeats of the cost per robot-step of
@@ -54,6 +55,7 @@ vofleet::WorldConfig read_scene(const std::string& path) {
   config.record = false;
   vofleet::VoParams vo;
   vofleet::PurePursuitParams pursuit;
+  double speed_spread = 0.0;
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
@@ -84,6 +86,8 @@ vofleet::WorldConfig read_scene(const std::string& path) {
       }
     } else if (key == "pursuit") {
       ok = static_cast<bool>(words >> pursuit.lookahead_m >> pursuit.time_constant_s);
+    } else if (key == "symmetry") {
+      ok = static_cast<bool>(words >> speed_spread >> config.symmetry_seed);
     } else if (key == "robot") {
       vofleet::RobotConfig r;
       double gx = 0.0, gy = 0.0;
@@ -93,6 +97,7 @@ vofleet::WorldConfig read_scene(const std::string& path) {
       r.path = {r.start.position(), vofleet::Vec2(gx, gy)};
       r.vo = vo;
       r.pursuit = pursuit;
+      r.speed_spread = speed_spread;
       config.robots.push_back(r);
     } else if (key == "human") {
       vofleet::HumanConfig h;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vofleet/error.hpp"
+#include "vofleet/sensing.hpp"
 
 namespace vofleet {
 
@@ -33,11 +34,21 @@ void ControllerConfig::validate(const std::string& prefix) const {
   require_at_least(join_field(prefix, "max_neighbours"), static_cast<long long>(max_neighbours), 1);
   require_at_least(join_field(prefix, "max_statics"), static_cast<long long>(max_statics), 1);
   require_at_least(join_field(prefix, "max_polygon_vertices"), static_cast<long long>(max_polygon_vertices), 3);
+  require_non_negative(join_field(prefix, "speed_spread"), speed_spread);
+  if (speed_spread > 0.5) throw ConfigError(join_field(prefix, "speed_spread"), "must be <= 0.5", speed_spread);
+}
+
+double ControllerConfig::symmetry_scale() const {
+  if (speed_spread == 0.0) return 1.0;
+  // A 53-bit uniform in [0, 1) from one SplitMix64 step of the seed.
+  const double u = static_cast<double>(sensing_stream_seed(symmetry_seed, 0) >> 11) * 0x1.0p-53;
+  return 1.0 - speed_spread * u;
 }
 
 Controller::Controller(const ControllerConfig& config, std::vector<Vec2> path, bool follower,
                        const SlotOffset& slot)
-    : config_(config), follower_(follower), slot_(slot), planner_(config.vo, config.drive) {
+    : config_(config), follower_(follower), slot_(slot), planner_(config.vo, config.drive),
+      symmetry_scale_(config.symmetry_scale()) {
   config_.validate();
   if (!follower_) pursuit_.emplace(std::move(path), config_.pursuit);
   if (!std::isfinite(slot_.forward_m) || !std::isfinite(slot_.left_m)) {
@@ -226,6 +237,9 @@ ControlOutput Controller::update(const Perception& in) noexcept {
     out.preferred.v *= out.speed_scale;
     out.preferred.w *= out.speed_scale;
   }
+  // Seeded symmetry breaking (ControllerConfig::speed_spread): a factor fixed per robot.
+  out.preferred.v *= symmetry_scale_;
+  out.preferred.w *= symmetry_scale_;
 
   // 3. The VO planner keeps the command safe (a follower's samples also weigh the distance to
   //    its slot when VoParams::weight_slot > 0); 4. the drive's limits.

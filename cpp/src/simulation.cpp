@@ -70,6 +70,15 @@ const char* to_string(RobotRole role) {
   return "unknown";
 }
 
+std::uint64_t robot_symmetry_seed(std::uint64_t seed, const std::string& name) {
+  std::uint64_t hash = 0xcbf29ce484222325ull;  // FNV-1a, 64 bits
+  for (const char ch : name) {
+    hash ^= static_cast<unsigned char>(ch);
+    hash *= 0x100000001b3ull;
+  }
+  return sensing_stream_seed(seed, static_cast<std::size_t>(hash));
+}
+
 ControllerConfig controller_config(const RobotConfig& rc, const WorldConfig& world) {
   ControllerConfig cc;
   cc.radius_m = rc.radius_m;
@@ -80,6 +89,8 @@ ControllerConfig controller_config(const RobotConfig& rc, const WorldConfig& wor
   cc.detour = rc.detour;
   cc.avoidance = rc.avoidance;
   cc.leader_slowdown = rc.leader_slowdown;
+  cc.speed_spread = rc.speed_spread;
+  cc.symmetry_seed = robot_symmetry_seed(world.symmetry_seed, rc.name);
   cc.max_neighbours = static_cast<std::size_t>(std::max(1, world.max_neighbours));
   cc.max_statics = std::max<std::size_t>(1, world.statics.size());
   std::size_t vertices = 3;
@@ -109,6 +120,8 @@ void RobotConfig::validate(const std::string& prefix) const {
   vo.validate(join_field(prefix, "vo"));
   detour.validate(join_field(prefix, "detour"));
   leader_slowdown.validate(join_field(prefix, "leader_slowdown"));
+  require_non_negative(join_field(prefix, "speed_spread"), speed_spread);
+  if (speed_spread > 0.5) throw ConfigError(join_field(prefix, "speed_spread"), "must be <= 0.5", speed_spread);
   if (path.empty() && leader.empty()) {
     throw ConfigError(prefix, "needs a path or a leader", "neither");
   }

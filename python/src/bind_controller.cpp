@@ -16,7 +16,8 @@ void init_controller(py::module_& m) {
       .def(py::init([](double radius_m, const DiffDriveParams& drive, const PurePursuitParams& pursuit,
                        const SlotTrackerParams& tracker, const VoParams& vo, const DetourParams& detour,
                        bool avoidance, std::size_t max_neighbours, std::size_t max_statics,
-                       std::size_t max_polygon_vertices, const LeaderSlowdownParams& leader_slowdown) {
+                       std::size_t max_polygon_vertices, const LeaderSlowdownParams& leader_slowdown,
+                       double speed_spread, std::uint64_t symmetry_seed) {
              ControllerConfig c;
              c.radius_m = radius_m;
              c.drive = drive;
@@ -29,6 +30,8 @@ void init_controller(py::module_& m) {
              c.max_statics = max_statics;
              c.max_polygon_vertices = max_polygon_vertices;
              c.leader_slowdown = leader_slowdown;
+             c.speed_spread = speed_spread;
+             c.symmetry_seed = symmetry_seed;
              return c;
            }),
            py::arg("radius_m") = c0.radius_m, py::arg_v("drive", c0.drive, "DiffDriveParams()"),
@@ -37,7 +40,8 @@ void init_controller(py::module_& m) {
            py::arg_v("detour", c0.detour, "DetourParams()"), py::arg("avoidance") = c0.avoidance,
            py::arg("max_neighbours") = c0.max_neighbours, py::arg("max_statics") = c0.max_statics,
            py::arg("max_polygon_vertices") = c0.max_polygon_vertices,
-           py::arg_v("leader_slowdown", c0.leader_slowdown, "LeaderSlowdownParams()"))
+           py::arg_v("leader_slowdown", c0.leader_slowdown, "LeaderSlowdownParams()"),
+           py::arg("speed_spread") = c0.speed_spread, py::arg("symmetry_seed") = c0.symmetry_seed)
       .def_readwrite("radius_m", &ControllerConfig::radius_m, "Footprint radius (m); > 0")
       .def_readwrite("drive", &ControllerConfig::drive)
       .def_readwrite("pursuit", &ControllerConfig::pursuit)
@@ -54,10 +58,18 @@ void init_controller(py::module_& m) {
                      "Larger polygons become their enclosing circle when statics are truncated; >= 3")
       .def_readwrite("leader_slowdown", &ControllerConfig::leader_slowdown,
                      "Path followers that lead: slow down while the followers lag (off by default)")
+      .def_readwrite("speed_spread", &ControllerConfig::speed_spread,
+                     "Seeded symmetry breaking: the preferred command is scaled by 1 - speed_spread * u, "
+                     "u in [0, 1) drawn once from symmetry_seed; in [0, 0.5], 0 = off")
+      .def_readwrite("symmetry_seed", &ControllerConfig::symmetry_seed,
+                     "Seed of that draw: give every robot its own")
+      .def("symmetry_scale", &ControllerConfig::symmetry_scale,
+           "1 - speed_spread * u: the factor of the preferred command")
       .def("validate", &ControllerConfig::validate, py::arg("prefix") = "controller",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
   add_struct_protocols(config, {"radius_m", "drive", "pursuit", "tracker", "vo", "detour", "avoidance",
-                                "max_neighbours", "max_statics", "max_polygon_vertices", "leader_slowdown"});
+                                "max_neighbours", "max_statics", "max_polygon_vertices", "leader_slowdown",
+                                "speed_spread", "symmetry_seed"});
 
   py::enum_<ControlFlag>(m, "ControlFlag", py::arithmetic(), "Bits of ControlOutput.flags.")
       .value("neighbours_truncated", ControlFlag::neighbours_truncated)

@@ -435,7 +435,7 @@ void bind_configs(py::module_& m) {
                        const SlotOffset& slot, const PurePursuitParams& pursuit,
                        const SlotTrackerParams& tracker, const VoParams& vo,
                        const DetourParams& detour, bool avoidance,
-                       const LeaderSlowdownParams& leader_slowdown) {
+                       const LeaderSlowdownParams& leader_slowdown, double speed_spread) {
              RobotConfig r;
              r.name = std::move(name);
              r.radius_m = radius_m;
@@ -450,6 +450,7 @@ void bind_configs(py::module_& m) {
              r.detour = detour;
              r.avoidance = avoidance;
              r.leader_slowdown = leader_slowdown;
+             r.speed_spread = speed_spread;
              return r;
            }),
            py::arg("name") = r0.name, py::arg("radius_m") = r0.radius_m,
@@ -460,7 +461,8 @@ void bind_configs(py::module_& m) {
            py::arg_v("tracker", r0.tracker, "SlotTrackerParams()"),
            py::arg_v("vo", r0.vo, "VoParams()"), py::arg_v("detour", r0.detour, "DetourParams()"),
            py::arg("avoidance") = r0.avoidance,
-           py::arg_v("leader_slowdown", r0.leader_slowdown, "LeaderSlowdownParams()"))
+           py::arg_v("leader_slowdown", r0.leader_slowdown, "LeaderSlowdownParams()"),
+           py::arg("speed_spread") = r0.speed_spread)
       .def_readwrite("name", &RobotConfig::name)
       .def_readwrite("radius_m", &RobotConfig::radius_m, "Footprint radius (m); > 0")
       .def_readwrite("start", &RobotConfig::start)
@@ -483,11 +485,16 @@ void bind_configs(py::module_& m) {
                      "are off too")
       .def_readwrite("leader_slowdown", &RobotConfig::leader_slowdown,
                      "A path follower that leads: slow down while its followers lag (off by default)")
+      .def_readwrite("speed_spread", &RobotConfig::speed_spread,
+                     "Seeded symmetry breaking: the preferred command is scaled by a factor drawn "
+                     "once from [1 - speed_spread, 1] (seed: WorldConfig.symmetry_seed and the "
+                     "name); in [0, 0.5], 0 = off")
       .def("is_follower", &RobotConfig::is_follower)
       .def("validate", &RobotConfig::validate, py::arg("prefix") = "robot",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
   add_struct_protocols(robot, {"name", "radius_m", "start", "drive", "path", "leader", "slot",
-                               "pursuit", "tracker", "vo", "detour", "avoidance", "leader_slowdown"});
+                               "pursuit", "tracker", "vo", "detour", "avoidance", "leader_slowdown",
+                               "speed_spread"});
 
   py::enum_<RobotRole>(m, "RobotRole")
       .value("leader", RobotRole::leader)
@@ -590,6 +597,8 @@ void bind_configs(py::module_& m) {
           "FormationConfig of each formation that reshapes (a list of copies)")
       .def_readwrite("sensing", &WorldConfig::sensing,
                      "SensingParams: what the robots perceive of each other and the humans")
+      .def_readwrite("symmetry_seed", &WorldConfig::symmetry_seed,
+                     "Seed of the robots' symmetry breaking (RobotConfig.speed_spread)")
       .def("validate", &WorldConfig::validate,
            "Checks every field (names like robots[2].drive.v_max_mps), unique names, that each "
            "leader exists and is not the robot itself, and that leaders form no cycle; raises "
@@ -597,7 +606,8 @@ void bind_configs(py::module_& m) {
   add_struct_protocols(world, {"dt_s", "time_limit_s", "linger_s", "max_neighbours",
                                "check_collisions", "record", "clearance_range_m",
                                "moving_threshold_mps", "stall_window_s", "stall_distance_m",
-                               "threads", "robots", "humans", "statics", "formations", "sensing"});
+                               "threads", "robots", "humans", "statics", "formations", "sensing",
+                               "symmetry_seed"});
 }
 
 void bind_results(py::module_& m) {
@@ -949,6 +959,8 @@ void bind_results(py::module_& m) {
                                      "mean_samples_evaluated", "at_fault", "passive", "stalls",
                                      "reshapes", "accel_limit_violations"});
 
+  m.def("robot_symmetry_seed", &robot_symmetry_seed, py::arg("seed"), py::arg("name"),
+        "The seed of a robot's symmetry breaking: SplitMix64 of `seed` and the FNV-1a hash of its name.");
   m.def("controller_config", &controller_config, py::arg("robot"), py::arg("world"),
         "The ControllerConfig of `robot` in `world`, as the Simulation builds it (capacities "
         "that never truncate what the world holds).");

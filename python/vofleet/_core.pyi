@@ -835,6 +835,10 @@ class ControllerConfig:
     max_statics: int
     max_polygon_vertices: int
     leader_slowdown: LeaderSlowdownParams
+    speed_spread: float
+    """Symmetry breaking: the preferred command is scaled by 1 - speed_spread * u; in [0, 0.5]."""
+    symmetry_seed: int
+    """Seed of that draw (u in [0, 1)): give every robot its own."""
     def __init__(
         self,
         radius_m: _Float = 0.3,
@@ -848,7 +852,11 @@ class ControllerConfig:
         max_statics: _Int = 16,
         max_polygon_vertices: _Int = 16,
         leader_slowdown: LeaderSlowdownParams = ...,
+        speed_spread: _Float = 0.0,
+        symmetry_seed: _Int = 0,
     ) -> None: ...
+    def symmetry_scale(self) -> float:
+        """1 - speed_spread * u: the factor of the preferred command."""
     def validate(self, prefix: str = "controller") -> None: ...
     def __getstate__(self, /) -> dict[str, Any]: ...
     def __setstate__(self, state: dict[str, Any], /) -> None: ...
@@ -1132,6 +1140,8 @@ class RobotConfig:
     """False: the preferred command goes to the wheels unfiltered."""
     leader_slowdown: LeaderSlowdownParams
     """A path follower that leads: slow down while its followers lag (off by default)."""
+    speed_spread: float
+    """Symmetry breaking: the preferred command is scaled by a factor drawn from [1 - speed_spread, 1]."""
     def __init__(
         self,
         name: str = "",
@@ -1147,6 +1157,7 @@ class RobotConfig:
         detour: DetourParams = ...,
         avoidance: bool = True,
         leader_slowdown: LeaderSlowdownParams = ...,
+        speed_spread: _Float = 0.0,
     ) -> None: ...
     @property
     def path(self) -> _FloatArray:
@@ -1230,6 +1241,8 @@ class WorldConfig:
     formations: list[FormationConfig]
     sensing: SensingParams
     """What the robots perceive of each other and the humans."""
+    symmetry_seed: int
+    """Seed of the robots' symmetry breaking (RobotConfig.speed_spread)."""
     def __init__(
         self,
         dt_s: _Float = 0.1,
@@ -1543,6 +1556,9 @@ class RunState(_Enum):
     running: ClassVar[RunState]
     completed: ClassVar[RunState]
     time_limit: ClassVar[RunState]
+
+def robot_symmetry_seed(seed: _Int, name: str) -> int:
+    """SplitMix64 of seed and the FNV-1a hash of the name: a robot's symmetry-breaking seed."""
 
 def controller_config(robot: RobotConfig, world: WorldConfig) -> ControllerConfig:
     """The ControllerConfig of ``robot`` in ``world``, as the Simulation builds it."""

@@ -59,6 +59,9 @@ SCENES = ("circle", "circle-rvo", "crowd")
 GOAL_TOLERANCE_M = 0.1
 #: A robot "arrives in time" within this many times its free-flight steps (the issue's bound).
 ARRIVAL_FACTOR = 6.0
+#: vofleet's symmetry breaking in every scene: preferred commands scaled by a factor drawn once
+#: per robot from [0.95, 1] (RobotConfig.speed_spread).
+SPEED_SPREAD = 0.05
 
 
 # --------------------------------------------------------------------------------------------
@@ -89,6 +92,10 @@ class Scene:
     time_constant_s: float = 1.0
     max_steps: Optional[int] = None  # None: run until every robot arrives (or the time limit)
     reciprocity: str = "vo"  # vofleet's VoParams.reciprocity (vo, rvo, hrvo); peers ignore it
+    # vofleet's seeded symmetry breaking (RobotConfig.speed_spread, WorldConfig.symmetry_seed);
+    # free flight is measured without it. Peers ignore it.
+    speed_spread: float = SPEED_SPREAD
+    symmetry_seed: int = 0
     symmetric: bool = False  # every robot's free flight is robot 0's (a Circle)
     free_flight_steps: Optional[np.ndarray] = None  # (n,), filled by free_flight()
 
@@ -125,7 +132,7 @@ class Scene:
         if self.free_flight_steps is None:
             config = world_config(self, check_collisions=False, avoidance=False, humans=False,
                                   time_limit_s=10.0 * float(np.max(np.hypot(*(self.goals - self.starts[:, :2]).T)))
-                                  / self.v_max_mps + 60.0)
+                                  / self.v_max_mps + 60.0, symmetry_breaking=False)
             if self.symmetric:
                 config.robots = config.robots[:1]
             sim = _core.Simulation(config)
@@ -202,8 +209,9 @@ def crowd_scene(n: int = 100, humans: Optional[int] = None, seed: int = 1, dt: f
 
 
 def world_config(scene: Scene, check_collisions: bool = True, avoidance: bool = True, humans: bool = True,
-                 time_limit_s: Optional[float] = None) -> Any:
-    """The scene as a vofleet WorldConfig (record off)."""
+                 time_limit_s: Optional[float] = None, symmetry_breaking: bool = True) -> Any:
+    """The scene as a vofleet WorldConfig (record off); without symmetry_breaking every robot
+    drives its nominal preferred command (the free flight)."""
     vo = _core.VoParams(linear_samples=scene.linear_samples, angular_samples=scene.angular_samples,
                         horizon_s=scene.horizon_s, neighbour_range_m=scene.neighbour_range_m,
                         reciprocity=_core.Reciprocity.__members__[scene.reciprocity])
@@ -214,15 +222,18 @@ def world_config(scene: Scene, check_collisions: bool = True, avoidance: bool = 
         x, y, theta = (float(c) for c in scene.starts[i])
         robots.append(_core.RobotConfig(name=f"r{i}", radius_m=scene.radius_m, start=_core.Pose2(x, y, theta),
                                         drive=drive, path=[(x, y), tuple(float(c) for c in scene.goals[i])],
-                                        pursuit=pursuit, vo=vo, avoidance=avoidance))
+                                        pursuit=pursuit, vo=vo, avoidance=avoidance,
+                                        speed_spread=scene.speed_spread if symmetry_breaking else 0.0))
     human_configs = []
     if humans:
         for k in range(scene.humans):
             human_configs.append(_core.HumanConfig(name=f"h{k}", radius_m=scene.human_radius_m,
                                                    start=scene.human_starts[k], velocity=scene.human_velocities[k]))
-    return _core.WorldConfig(dt_s=scene.dt, time_limit_s=time_limit_s or scene.time_limit_s(),
-                             max_neighbours=scene.max_neighbours, check_collisions=check_collisions,
-                             record=False, robots=robots, humans=human_configs)
+    world = _core.WorldConfig(dt_s=scene.dt, time_limit_s=time_limit_s or scene.time_limit_s(),
+                              max_neighbours=scene.max_neighbours, check_collisions=check_collisions,
+                              record=False, robots=robots, humans=human_configs)
+    world.symmetry_seed = scene.symmetry_seed
+    return world
 
 
 def _num(*values: Any) -> str:
@@ -236,7 +247,8 @@ def write_scene_file(scene: Scene, path: Path, check_collisions: bool = True) ->
              f"max_neighbours {scene.max_neighbours}", f"check_collisions {int(check_collisions)}",
              f"vo {scene.linear_samples} {scene.angular_samples} {_num(scene.horizon_s, scene.neighbour_range_m)} "
              f"{scene.reciprocity}",
-             f"pursuit {_num(scene.lookahead_m, scene.time_constant_s)}"]
+             f"pursuit {_num(scene.lookahead_m, scene.time_constant_s)}",
+             f"symmetry {_num(scene.speed_spread)} {int(scene.symmetry_seed)}"]
     for (x, y, theta), (gx, gy) in zip(scene.starts, scene.goals):
         lines.append(f"robot {_num(x, y, theta, gx, gy, scene.radius_m, scene.v_max_mps, scene.w_max_radps)}")
     for (x, y), (vx, vy) in zip(scene.human_starts, scene.human_velocities):
@@ -909,7 +921,10 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
              "`trunc`). `min dist` is the least centre distance between two bodies, against the sum "
              "of radii; `overlaps` counts contact episodes. Both come from vofleet's FCL world for "
              "every implementation; vofleet's rows also say how many of them began while the robot "
-             "moved (`at fault`, once per moving robot in the contact).", "",
+             "moved (`at fault`, once per moving robot in the contact). vofleet runs with its seeded "
+             f"symmetry breaking (`speed_spread` {SPEED_SPREAD:g}, `symmetry_seed` 0: each robot's preferred "
+             "command scaled by a factor drawn once from "
+             f"[{1 - SPEED_SPREAD:g}, 1]); free flight is measured without it.", "",
              "| scene | n | impl | driver | µs/agent-step | ratio | arrived | in time | steps | completed | "
              "min dist (m) | sum radii (m) | overlaps | note |",
              "| --- | ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | --- |"]

@@ -173,6 +173,11 @@ ROBOT = Section(
         Field("name", "str", "-", "unique name (ROS namespace, legend)"),
         Field("radius_m", "float", "m", "footprint radius", "positive", default=_core.RobotConfig().radius_m),
         Field("avoidance", "bool", "-", "false: preferred commands go straight to the wheels", default=True),
+        Field("speed_spread", "float", "-",
+              "seeded symmetry breaking: the preferred command (v and w) is scaled by a factor drawn once from "
+              "[1 - speed_spread, 1] (seed: `symmetry_seed` and the robot's name), so that robots started in "
+              "perfect symmetry (a Circle swap) do not all meet at once and freeze; at most 0.5, 0 = off",
+              "non_negative", default=0.0),
     ),
 )
 
@@ -276,6 +281,9 @@ WORLD = Section(
         Field("threads", "int", "-",
               "threads for the robots' controllers (0: one per core, at most one per 64 robots); "
               "the results do not depend on it", "non_negative"),
+        Field("symmetry_seed", "int", "-",
+              "seed of the robots' symmetry breaking (`speed_spread`): robot `name` draws from SplitMix64 of the "
+              "seed and the FNV-1a hash of its name", "non_negative"),
     ),
 )
 

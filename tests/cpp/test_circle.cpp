@@ -1,11 +1,13 @@
 // The dense differential-drive Circle of the benchmark (python/vofleet/bench.py, circle_scene):
 // N robots of radius 0.3 m on a circle of radius max(4, 1.2 N 2r / pi) swap to their antipodes at
 // 1 m/s with dt = 0.1 s. Every robot must arrive within 6 times its free-flight steps, with no
-// contact between footprints (FCL), and the same run twice gives the same result.
+// contact between footprints (FCL), and the same run twice gives the same result; larger Circles
+// freeze in perfect symmetry unless it is broken (RobotConfig::speed_spread).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -45,8 +47,12 @@ WorldConfig dense_circle(int n, bool avoidance) {
   return config;
 }
 
-TEST(DenseCircle, TenRobotsSwapWithinSixTimesFreeFlightWithoutContact) {
-  const int n = 10;
+class DenseCircleSwap : public ::testing::TestWithParam<int> {};
+
+// Ten and thirty robots in perfect symmetry: the thirty meet in a jam at the centre, which the
+// detour round groups of standing robots dissolves from its edge.
+TEST_P(DenseCircleSwap, EveryRobotArrivesWithinSixTimesFreeFlightWithoutContact) {
+  const int n = GetParam();
   // Free flight: the same robots with nothing to avoid (avoidance off, collisions not counted).
   WorldConfig alone = dense_circle(n, false);
   alone.check_collisions = false;
@@ -75,16 +81,37 @@ TEST(DenseCircle, TenRobotsSwapWithinSixTimesFreeFlightWithoutContact) {
   EXPECT_EQ(again.min_clearance_m, m.min_clearance_m);
 }
 
-// Larger dense Circles jam (see BENCHMARKS.md); what must hold regardless is that nobody is
-// driven into anybody: no contact while the robots press together at the centre.
-TEST(DenseCircle, ThirtyRobotsNeverTouchEvenWhenTheyJam) {
-  WorldConfig config = dense_circle(30, true);
-  config.time_limit_s = 60.0;
-  const vofleet::RunMetrics m = Simulation(config).run();
-  std::cout << "[ circle ] n 30: completed " << m.completed << " after " << m.steps << " steps, contacts "
-            << m.collisions.total() << ", least clearance " << m.min_clearance_m << " m\n";
-  EXPECT_EQ(m.collisions.total(), 0);
-  EXPECT_GT(m.min_clearance_m, 0.0);
+INSTANTIATE_TEST_SUITE_P(Sizes, DenseCircleSwap, ::testing::Values(10, 30));
+
+int arrived(const vofleet::RunMetrics& m) {
+  return static_cast<int>(std::count_if(m.robots.begin(), m.robots.end(),
+                                        [](const auto& r) { return r.time_to_target_s.has_value(); }));
+}
+
+// Fifty robots in perfect symmetry reach the ring where their neighbours' margins touch at the
+// same instant, and every one waits for the others for ever: none arrives. Seeded symmetry
+// breaking (speed_spread) makes them meet at different times; the ring no longer forms, robots
+// do arrive (how many within the time varies with the seed: see BENCHMARKS.md), and in every
+// run nobody touches anybody.
+TEST(DenseCircle, SymmetryBreakingDissolvesThePerfectRing) {
+  const int n = 50;
+  WorldConfig config = dense_circle(n, true);
+  config.time_limit_s = 145.0;  // about 6 times the free flight (24 s)
+  const vofleet::RunMetrics ring = Simulation(config).run();
+  std::cout << "[ circle ] n 50 without symmetry breaking: arrived " << arrived(ring) << ", contacts "
+            << ring.collisions.total() << "\n";
+  EXPECT_EQ(arrived(ring), 0) << "the perfect ring is expected to freeze";
+  EXPECT_EQ(ring.collisions.total(), 0);
+  for (std::uint64_t seed : {0u, 1u}) {
+    WorldConfig spread = config;
+    spread.symmetry_seed = seed;
+    for (RobotConfig& r : spread.robots) r.speed_spread = 0.05;
+    const vofleet::RunMetrics m = Simulation(spread).run();
+    std::cout << "[ circle ] n 50, speed_spread 0.05, seed " << seed << ": arrived " << arrived(m) << " in "
+              << m.steps << " steps, contacts " << m.collisions.total() << "\n";
+    EXPECT_GT(arrived(m), 0) << "seed " << seed;
+    EXPECT_EQ(m.collisions.total(), 0) << "seed " << seed;
+  }
 }
 
 // Threads split the robots' controllers, never the results: 200 robots (so that 2 and 3

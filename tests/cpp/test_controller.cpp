@@ -376,6 +376,67 @@ TEST(ControllerLeaderSlowdown, ScalesTheLeadersPreferredCommand) {
   EXPECT_TRUE(follower.update(in).has(ControlFlag::invalid_input));
 }
 
+// Seeded symmetry breaking: a factor in [1 - speed_spread, 1], the same for the same seed, spread
+// over seeds, multiplying the preferred v and w; off (exactly 1) by default.
+TEST(ControllerSymmetryBreaking, ScalesThePreferredCommandByAFactorFixedPerSeed) {
+  ControllerConfig cfg;
+  EXPECT_EQ(cfg.symmetry_scale(), 1.0);
+  cfg.speed_spread = 0.2;
+  double lo = 1.0, hi = 0.0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    cfg.symmetry_seed = seed;
+    const double scale = cfg.symmetry_scale();
+    ASSERT_GT(scale, 0.8);
+    ASSERT_LE(scale, 1.0);
+    ASSERT_EQ(scale, cfg.symmetry_scale()) << "drawn from the seed alone";
+    lo = std::min(lo, scale);
+    hi = std::max(hi, scale);
+  }
+  EXPECT_LT(lo, 0.82) << "the draws cover the range";
+  EXPECT_GT(hi, 0.98);
+
+  cfg.symmetry_seed = 7;
+  Perception in;
+  in.pose = {0.0, 0.0, 0.3};
+  in.velocity = {0.3, 0.0};
+  in.dt_s = 0.1;
+  const ControlOutput plain = Controller::path_follower(ControllerConfig{}, {{0, 0}, {5, 3}}).update(in);
+  const ControlOutput scaled = Controller::path_follower(cfg, {{0, 0}, {5, 3}}).update(in);
+  ASSERT_NE(plain.preferred.w, 0.0);
+  EXPECT_DOUBLE_EQ(scaled.preferred.v, cfg.symmetry_scale() * plain.preferred.v);
+  EXPECT_DOUBLE_EQ(scaled.preferred.w, cfg.symmetry_scale() * plain.preferred.w);
+
+  // The simulation seeds each robot from WorldConfig::symmetry_seed and its name, not its index.
+  EXPECT_EQ(robot_symmetry_seed(3, "r1"), robot_symmetry_seed(3, "r1"));
+  EXPECT_NE(robot_symmetry_seed(3, "r1"), robot_symmetry_seed(3, "r2"));
+  EXPECT_NE(robot_symmetry_seed(3, "r1"), robot_symmetry_seed(4, "r1"));
+  WorldConfig world;
+  RobotConfig robot;
+  robot.name = "r1";
+  robot.path = {{0, 0}, {1, 0}};
+  robot.speed_spread = 0.2;
+  world.symmetry_seed = 3;
+  world.robots = {robot};
+  const ControllerConfig built = controller_config(robot, world);
+  EXPECT_EQ(built.speed_spread, 0.2);
+  EXPECT_EQ(built.symmetry_seed, robot_symmetry_seed(3, "r1"));
+
+  // Out of [0, 0.5]: a ConfigError naming the field.
+  for (double bad : {-0.1, 0.6, kNan}) {
+    ControllerConfig c;
+    c.speed_spread = bad;
+    EXPECT_THROW(c.validate(), ConfigError) << bad;
+    RobotConfig r = robot;
+    r.speed_spread = bad;
+    try {
+      r.validate();
+      ADD_FAILURE() << "speed_spread " << bad << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("speed_spread"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Controller, SameCommandsAsTheSimulationStepForStep) {
   const WorldConfig world = formation_scene();
   Simulation sim(world);

@@ -55,8 +55,19 @@ struct ControllerConfig {
   /// Path followers that lead a formation: slow down while the followers lag (formation.hpp);
   /// off by default.
   LeaderSlowdownParams leader_slowdown;
+  /// Seeded symmetry breaking (-): the preferred command (v and w, so the curvature is kept) is
+  /// scaled by 1 - speed_spread * u, u in [0, 1) drawn once from `symmetry_seed`. Robots that
+  /// start in perfect symmetry (a Circle swap) then arrive where they meet at different times
+  /// instead of freezing in a ring where each waits for the others. In [0, 0.5]; 0 (the
+  /// default) scales nothing.
+  double speed_spread = 0.0;
+  /// Seed of that draw; give every robot its own (the simulation derives it from
+  /// WorldConfig::symmetry_seed and the robot's name).
+  std::uint64_t symmetry_seed = 0;
 
   void validate(const std::string& prefix = "controller") const;
+  /// 1 - speed_spread * u, the factor of the preferred command (see speed_spread).
+  double symmetry_scale() const;
 };
 
 /// What the robot perceives at one cycle: world (odometry) frame, SI units, REP 103.
@@ -145,6 +156,7 @@ class Controller {
   SlotOffset slot_;
   std::optional<PurePursuit> pursuit_;  // path followers
   VoPlanner planner_;
+  double symmetry_scale_ = 1.0;  // ControllerConfig::symmetry_scale(), drawn once
   DetourState detour_state_;
   // Buffers sized at construction.
   std::vector<MovingDisc> neighbours_;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -41,6 +42,10 @@ struct RobotConfig {
   /// A path follower that leads: slow down while its followers lag (formation.hpp); the
   /// simulation gives it the largest formation error of its followers every step. Off by default.
   LeaderSlowdownParams leader_slowdown;
+  /// Seeded symmetry breaking: the preferred command is scaled by a factor drawn once from
+  /// [1 - speed_spread, 1] (ControllerConfig::speed_spread; the seed comes from
+  /// WorldConfig::symmetry_seed and the name). In [0, 0.5]; 0 (the default) scales nothing.
+  double speed_spread = 0.0;
 
   bool is_follower() const { return !leader.empty(); }
   void validate(const std::string& prefix = "robot") const;
@@ -96,6 +101,9 @@ struct WorldConfig {
   /// What every robot perceives of the other robots and the humans: noise, range, latency and
   /// the seed (sensing.hpp). The default perceives everything exactly.
   SensingParams sensing;
+  /// Seed of the robots' symmetry breaking (RobotConfig::speed_spread): robot `name` draws from
+  /// robot_symmetry_seed(symmetry_seed, name).
+  std::uint64_t symmetry_seed = 0;
 
   /// Checks every field (names like `robots[2].drive.v_max_mps`), unique names, that each
   /// leader exists, is not the robot itself, and that leaders form no cycle; that each
@@ -103,6 +111,10 @@ struct WorldConfig {
   /// social-force human's relaxation_time_s is at least dt_s.
   void validate() const;
 };
+
+/// The seed of a robot's symmetry breaking: SplitMix64 (sensing_stream_seed) of `seed` and the
+/// 64-bit FNV-1a hash of its name, so that it does not depend on the robot's index.
+std::uint64_t robot_symmetry_seed(std::uint64_t seed, const std::string& name);
 
 /// The state of one robot during a run.
 struct RobotState {
