@@ -7,18 +7,24 @@ only builds it as cpp/src/simulation.cpp does (``controller_config``) and turns 
 perceives into its inputs (``MovingDisc`` ids: robots by index, humans after them), so what a
 node computes is, by construction, what the Simulation computes. tests/ros/test_control.py
 checks it run for run.
+
+Formation-aware avoidance needs two inputs besides the poses, which ``Impl::control()`` of the
+Simulation passes too: a follower's ``leader_velocity`` (its leader's executed (v, w), for the
+planner's slot term ``vo.weight_slot``) and a leader's ``followers_error_m`` (the largest
+formation error its followers report, for ``leader_slowdown``; :func:`followers_error`).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
-from typing import Optional, Sequence
+from typing import Iterable, Optional, Sequence
 
 import numpy as np
 
 from vofleet import _core
 
-__all__ = ["RobotView", "HumanView", "RobotController", "controller_config", "role_of"]
+__all__ = ["RobotView", "HumanView", "RobotController", "controller_config", "followers_error", "role_of"]
 
 
 @dataclass
@@ -48,6 +54,13 @@ def role_of(world: _core.WorldConfig, index: int) -> _core.RobotRole:
     if any(r.leader == robot.name for r in world.robots):
         return _core.RobotRole.leader
     return _core.RobotRole.independent
+
+
+def followers_error(errors_m: Iterable[float]) -> float:
+    """A leader's ``followers_error_m``: the largest of its followers' formation errors (m) that
+    are known (finite), NaN when none is, as the Simulation's step() gathers it."""
+    known = [e for e in errors_m if math.isfinite(e)]
+    return max(known) if known else math.nan
 
 
 def controller_config(world: _core.WorldConfig, index: int) -> _core.ControllerConfig:
@@ -93,12 +106,20 @@ class RobotController:
 
     def step(self, pose: _core.Pose2, current: _core.Twist, dt_s: float,
              leader_pose: Optional[_core.Pose2] = None, robots: Sequence[RobotView] = (),
-             humans: Sequence[HumanView] = (), statics: Sequence[_core.StaticObstacle] = ()) -> _core.ControlOutput:
+             humans: Sequence[HumanView] = (), statics: Sequence[_core.StaticObstacle] = (),
+             leader_velocity: Optional[_core.Twist] = None,
+             followers_error_m: float = math.nan) -> _core.ControlOutput:
         """One control period from the state at one instant: ``Controller.update``.
 
         ``robots`` are the other robots (any order), ``humans`` the moving discs in a fixed order
         (their index is their identity for the detour), ``statics`` the static obstacles. A
-        follower without ``leader_pose`` brakes (flag ``no_leader``).
+        follower without ``leader_pose`` brakes (flag ``no_leader``). ``leader_velocity`` is a
+        follower's leader's current (v, w) (None: standing; the slot term of the planner then
+        predicts the slot where it is now); ``followers_error_m`` a leader's largest follower
+        error (m; NaN: unknown, no slowdown). The Simulation passes both.
         """
         return self.controller.update(pose, current, dt_s, leader_pose=leader_pose,
-                                      neighbours=self.neighbours(robots, humans), statics=list(statics))
+                                      neighbours=self.neighbours(robots, humans), statics=list(statics),
+                                      leader_velocity=leader_velocity if leader_velocity is not None
+                                      else _core.Twist(),
+                                      followers_error_m=followers_error_m)
