@@ -1,6 +1,7 @@
 # What a vofleet controller (leader or follower node) did at one control tick; published on
 # <robot>/controller_state at every tick, beside the command on <robot>/cmd_vel.
-# A follower holds its slot only while its leader's controller_state is fresh.
+# A follower holds its slot only while its leader's controller_state is fresh; a leader with
+# leader_slowdown slows down for the largest distance_to_target of its followers' fresh states.
 
 Header header                   # stamp: the tick; frame_id: the frame of `target`
 string robot

@@ -1,10 +1,20 @@
 """The ``leader`` and ``follower`` nodes: one robot's controller, on a timer at ``~rate_hz``.
 
 Inputs: its own ``odom``, every other robot's ``/<name>/odom`` of the scenario, ``/obstacles``
-(humans and static obstacles), and for a follower its leader's ``/<leader>/controller_state``.
-Outputs: ``cmd_vel`` (geometry_msgs/Twist) and ``controller_state`` (vofleet_ros/ControllerState)
-at every tick. The step itself is :class:`vofleet_ros.control.RobotController`, i.e. a
-``vofleet.Controller``: the core's per-robot controller, the one the Simulation runs.
+(humans and static obstacles), for a follower its leader's ``/<leader>/controller_state``, and
+for a leader (a path follower that others follow) each of its followers'
+``/<follower>/controller_state``. Outputs: ``cmd_vel`` (geometry_msgs/Twist) and
+``controller_state`` (vofleet_ros/ControllerState) at every tick. The step itself is
+:class:`vofleet_ros.control.RobotController`, i.e. a ``vofleet.Controller``: the core's
+per-robot controller, the one the Simulation runs.
+
+Formation-aware avoidance (the scenario's ``vo.weight_slot`` and ``leader_slowdown``): a
+follower passes its leader's odometry twist as ``leader_velocity`` (where its slot is going);
+a leader passes as ``followers_error_m`` the largest ``distance_to_target`` (the formation
+error) of its followers' controller_state that are not older than ``~odom_timeout_s`` and not
+STOPPED, or NaN (unknown: no slowdown) when there is none. With simulated time a leader's tick
+also waits (``~input_sync_s``) for its followers' states of the tick, so that it hears the
+errors of the same instant, as in the Simulation.
 
 All poses must be in one fixed frame (the world node's odometry frames coincide with ``map``;
 on real robots remap the odometry topics to poses in a shared frame). A node brakes to a stop
@@ -25,7 +35,7 @@ import rospy
 from vofleet import _core
 
 from . import convert
-from .control import RobotController, RobotView, role_of
+from .control import RobotController, RobotView, followers_error, role_of
 from .log import warn_throttled
 from .params import BadInput, Param, fail, load_scenario_or_fail, read_params
 from vofleet_ros.msg import ControllerState, ObstacleArray
@@ -40,7 +50,8 @@ def params_for(role: str) -> list[Param]:
         Param("scenario", None, "str", doc="path of a scenario file"),
         Param("robot", "", "str", doc="the robot's name in the scenario ('' = the node's namespace)"),
         Param("rate_hz", 0.0, "float", "non_negative", "control rate (Hz); 0 = 1 / the scenario's dt_s"),
-        Param("odom_timeout_s", 0.5, "float", "positive", "brake when the own odometry is older (s)"),
+        Param("odom_timeout_s", 0.5, "float", "positive",
+              "brake when the own odometry is older (s); a leader: a follower's older error is unknown"),
         Param("input_sync_s", 0.2, "float", "non_negative",
               "with /use_sim_time: wall s a tick waits for inputs stamped at its time"),
         Param("use_scenario_obstacles", False, "bool",
@@ -82,7 +93,12 @@ class ControllerNode:
         self.odom = [_Latest() for _ in self.names]
         self.obstacles = _Latest()
         self.leader_state = _Latest()
-        self._sync = set(range(len(self.names))) | {"obstacles"}  # inputs a tick waits for (sim time)
+        # A leader's followers: their controller_state (stamp, (status, distance_to_target)).
+        self.follower_indices = [] if self.config.is_follower() else [
+            j for j, r in enumerate(self.world.robots) if r.leader == self.name]
+        self.follower_states = {j: _Latest() for j in self.follower_indices}
+        # Inputs a tick waits for (sim time): odometry by index, "obstacles", ("state", j).
+        self._sync = set(range(len(self.names))) | {"obstacles"} | {("state", j) for j in self.follower_indices}
         self._stopped_because = ""
         self.cmd_pub = rospy.Publisher("cmd_vel", convert.Twist, queue_size=10)
         self.state_pub = rospy.Publisher("controller_state", ControllerState, queue_size=10)
@@ -95,6 +111,9 @@ class ControllerNode:
             leader = self.names[self.leader_index]
             self.subs.append(rospy.Subscriber(f"/{leader}/controller_state", ControllerState, self._on_leader_state,
                                               queue_size=10))
+        self.state_subs = {j: rospy.Subscriber(f"/{self.names[j]}/controller_state", ControllerState,
+                                               self._on_follower_state, j, queue_size=10)
+                           for j in self.follower_indices}
         if params["use_scenario_obstacles"]:
             self._statics = list(self.world.statics)
         else:
@@ -129,6 +148,19 @@ class ControllerNode:
         with self._cond:
             self.leader_state.stamp = msg.header.stamp
 
+    def _on_follower_state(self, msg, j: int) -> None:
+        distance = msg.distance_to_target
+        if not np.isfinite(distance) or distance < 0.0:
+            topic = self.state_subs[j].resolved_name
+            warn_throttled(topic, 2.0, f"{topic}: dropped a ControllerState: distance_to_target {distance} "
+                                       "is not a finite distance")
+            return
+        with self._cond:
+            latest = self.follower_states[j]
+            latest.stamp, latest.value = msg.header.stamp, (msg.status, distance)
+            self._sync.add(("state", j))
+            self._cond.notify_all()
+
     # ---- the tick ---------------------------------------------------------------------------
 
     def _wait_inputs(self, now: rospy.Time) -> None:
@@ -143,7 +175,12 @@ class ControllerNode:
         def missing() -> list:
             out = []
             for key in self._sync:
-                latest = self.obstacles if key == "obstacles" else self.odom[key]
+                if key == "obstacles":
+                    latest = self.obstacles
+                elif isinstance(key, tuple):
+                    latest = self.follower_states[key[1]]
+                else:
+                    latest = self.odom[key]
                 if latest.stamp is None or latest.stamp < now:
                     out.append(key)
             return out
@@ -163,6 +200,20 @@ class ControllerNode:
     def _age(self, latest: _Latest, now: rospy.Time) -> Optional[float]:
         return None if latest.stamp is None else (now - latest.stamp).to_sec()
 
+    def _followers_error(self, now: rospy.Time) -> float:
+        """The largest formation error of the followers (m) among their fresh states (not older
+        than ~odom_timeout_s, not STOPPED: a stopped follower does not know its error); NaN
+        when none is fresh. Called with self._cond held."""
+        errors = []
+        for latest in self.follower_states.values():
+            age = self._age(latest, now)
+            if age is None or age > self.p["odom_timeout_s"]:
+                continue
+            status, distance = latest.value
+            if status != ControllerState.STOPPED:
+                errors.append(distance)
+        return followers_error(errors)
+
     def tick(self, now: rospy.Time, started: rospy.Time) -> None:
         self._wait_inputs(now)
         with self._cond:
@@ -172,6 +223,7 @@ class ControllerNode:
             # Before the leader's first state the node counts from its own start.
             state_stamp = self.leader_state.stamp or started
             obstacles = self.obstacles.value
+            followers_error_m = self._followers_error(now)
         pose, current = odom[self.index]
         key, reason = "", ""
         if own_age is None or own_age > self.p["odom_timeout_s"]:
@@ -201,8 +253,10 @@ class ControllerNode:
             statics = self._statics
         robots = [RobotView(j, odom[j][0], odom[j][1], self.world.robots[j].radius_m)
                   for j in range(len(self.names)) if j != self.index and odom[j] is not None]
-        leader_pose = odom[self.leader_index][0] if self.leader_index >= 0 else None
-        out = self.controller.step(pose, current, self.dt_s, leader_pose, robots, humans, statics)
+        # A follower's leader: its pose, and its executed (v, w) for where the slot is going.
+        leader_pose, leader_velocity = odom[self.leader_index] if self.leader_index >= 0 else (None, None)
+        out = self.controller.step(pose, current, self.dt_s, leader_pose, robots, humans, statics,
+                                   leader_velocity=leader_velocity, followers_error_m=followers_error_m)
         if out.has(_core.ControlFlag.invalid_input):
             warn_throttled("invalid input", 5.0, f"{self.name}: the controller refused a non-finite or negative "
                                                  "input: stopping")
