@@ -406,7 +406,9 @@ struct Simulation::Impl {
         continue;
       }
       const Vec2 slot = slot_position(robots[static_cast<std::size_t>(leader[i])].pose, slots[i]);
-      robots[i].formation_error_m = (slot - robots[i].pose.position()).norm();
+      // As track_slot() measures it, so that the error a follower reports from its own
+      // controller (the ROS nodes) is this one to the bit.
+      robots[i].formation_error_m = std::hypot(slot.x() - robots[i].pose.x, slot.y() - robots[i].pose.y);
     }
   }
 

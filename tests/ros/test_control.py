@@ -20,20 +20,12 @@ from vofleet_ros.control import HumanView, RobotController, RobotView, followers
 from vofleet_ros.world_model import Plan, WorldModel
 
 
-def _simulations_error(world, poses, follower: int, leader: int) -> float:
-    """A follower's formation error as the Simulation computes it for its leader
-    (update_formation_errors(): the Eigen norm of slot - position)."""
-    d = _core.slot_position(poses[leader], world.robots[follower].slot) - poses[follower].position()
-    return math.sqrt(d[0] * d[0] + d[1] * d[1])
-
-
-def _lockstep_run(scenario, leader_velocity: bool = True, followers_error_m: str = "simulation") -> dict:
+def _lockstep_run(scenario, leader_velocity: bool = True, followers_error_m: bool = True) -> dict:
     """The run of the nodes' step, with what each node hears: every robot's odometry (pose and
     executed twist; a follower's leader_velocity is its leader's twist) and, for a leader, the
-    formation errors of its followers at the same tick. ``followers_error_m``: "reported", the
-    followers' own formation_error_m (what a leader node hears: distance_to_target of their
-    controller_state); "simulation", the same error computed as the Simulation does; "none", left
-    out. ``leader_velocity`` False leaves the followers' leader_velocity out."""
+    formation errors its followers report at the same tick (their own formation_error_m: what a
+    leader node hears as distance_to_target of their controller_state). ``followers_error_m`` or
+    ``leader_velocity`` False leaves that input out."""
     model = WorldModel(scenario)
     world = scenario.world
     names = [r.name for r in world.robots]
@@ -53,10 +45,8 @@ def _lockstep_run(scenario, leader_velocity: bool = True, followers_error_m: str
             error = math.nan  # also for followers: their controller does not use it
             if not controllers[i].is_follower:
                 followers = [j for j in range(len(controllers)) if leader[j] == i]
-                if followers_error_m == "reported":
+                if followers_error_m:
                     error = followers_error(outputs[j].formation_error_m for j in followers)
-                elif followers_error_m == "simulation":
-                    error = followers_error(_simulations_error(world, poses, j, i) for j in followers)
             outputs[i] = controllers[i].step(poses[i], executing[i], world.dt_s, leader_pose, others, humans,
                                              world.statics, leader_velocity=velocity, followers_error_m=error)
         commands = [outputs[i].command for i in range(len(controllers))]
@@ -64,18 +54,6 @@ def _lockstep_run(scenario, leader_velocity: bool = True, followers_error_m: str
                  for i in range(len(controllers))]
         model.step(commands, plans)
     return model.result().to_dict()
-
-
-def _numbers(data, path: str = ""):
-    """Every leaf of a result's JSON, by its path."""
-    if isinstance(data, dict):
-        for key, value in data.items():
-            yield from _numbers(value, f"{path}/{key}")
-    elif isinstance(data, list):
-        for k, value in enumerate(data):
-            yield from _numbers(value, f"{path}/{k}")
-    else:
-        yield path, data
 
 
 @pytest.mark.parametrize("name", ["paper_0deg", "paper_m45deg", "paper_m90deg"])
@@ -100,7 +78,8 @@ FORMATION_AWARE = ["paper_0deg_formation_aware", "paper_m45deg_formation_aware",
 @pytest.mark.parametrize("name", FORMATION_AWARE)
 def test_formation_aware_avoidance_matches(name: str) -> None:
     # vo.weight_slot needs the followers' leader_velocity, leader_slowdown the leader's
-    # followers_error_m: both are on in these files.
+    # followers_error_m: both are on in these files. The errors the followers report are the
+    # ones the Simulation gives the leader, to the bit.
     scenario = load_scenario(SCENARIOS / f"{name}.yaml")
     ours = _lockstep_run(scenario)
     theirs = scenario.run(record=False).to_dict()
@@ -113,25 +92,9 @@ def test_formation_aware_run_needs_both_inputs(left_out: str) -> None:
     # scenario does test that the nodes pass it.
     scenario = load_scenario(SCENARIOS / "paper_0deg_formation_aware.yaml")
     ours = _lockstep_run(scenario, **({"leader_velocity": False} if left_out == "leader_velocity"
-                                      else {"followers_error_m": "none"}))
+                                      else {"followers_error_m": False}))
     theirs = scenario.run(record=False).to_dict()
     assert json.dumps(ours, sort_keys=True) != json.dumps(theirs, sort_keys=True)
-
-
-@pytest.mark.parametrize("name", FORMATION_AWARE)
-def test_reported_errors_give_the_run_to_rounding(name: str) -> None:
-    # What a leader node hears is its followers' own formation_error_m (std::hypot in
-    # track_slot), which the Simulation computes with an Eigen norm instead: the two differ in
-    # the last bit now and then, and so do the runs, by rounding only.
-    scenario = load_scenario(SCENARIOS / f"{name}.yaml")
-    ours = dict(_numbers(_lockstep_run(scenario, followers_error_m="reported")))
-    theirs = dict(_numbers(scenario.run(record=False).to_dict()))
-    assert ours.keys() == theirs.keys()
-    for path, value in theirs.items():
-        if isinstance(value, float) and not isinstance(ours[path], bool):
-            assert ours[path] == pytest.approx(value, rel=1e-9, abs=1e-12), path
-        else:
-            assert ours[path] == value, path
 
 
 def test_followers_error_is_the_largest_known() -> None:

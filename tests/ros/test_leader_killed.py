@@ -54,7 +54,10 @@ def test_followers_stop_when_the_leader_node_dies(launch, recorder, probe_node: 
 
     leader_states = recorder.get("/robot1/controller_state")
     last = max(m.header.stamp.to_sec() for _, m in leader_states)
-    assert KILL_AT_S - 0.25 <= last < KILL_AT_S + 1.0, last  # it may die before its tick at the kill
+    # It may die before its tick at the kill, or some ticks after it: the world runs as fast as it
+    # can while the signal goes out from the recorder's clock callback (on a busy machine the
+    # leader got to 27.4 s). Before 29 s it still drives (alone it arrives at 30.9 s).
+    assert KILL_AT_S - 0.25 <= last < KILL_AT_S + 3.0, last
     for name in followers:
         states = [(m.header.stamp.to_sec(), m) for _, m in recorder.get(f"/{name}/controller_state")]
         before = [m for t, m in states if last - 1.0 <= t <= last]
