@@ -663,7 +663,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     const Vec2 now_local = scale == 1.0 ? rel_local : Vec2(2.0 * rel_local);
     near_moving_.push_back({vel_local.x(), vel_local.y(), r, r - moving_margin_m_ / scale, dist_frame,
                             dist_frame * dist_frame, dist_frame < r, scale, stop_check, now_local.x(),
-                            now_local.y(), contact_real, speed * params_.horizon_s, own_speed});
+                            now_local.y(), contact_real, speed * params_.horizon_s, own_speed, d.reciprocating});
     for (std::size_t k = 0; k < m; ++k) {
       const double t0 = piece_s_ * static_cast<double>(k);
       near_piece_x_.push_back(rel_local.x() + vel_local.x() * t0);
@@ -807,11 +807,15 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     // horizon, which is no contact, however long stopping takes.)
     const double touch_s = time_to_collision(best, robot.pose, stop_s, false);
     // It also stops when, within the period, the sample would come within reach of a disc that
-    // moves on at its speed in any direction (a neighbour pressed like itself may pick a
-    // fallback towards it at the same time): a stopped disc is the least of these.
+    // moves on at its speed in any direction (a stopped disc is the least of these), or would
+    // take more than half the gap to another robot: pressed like this one, it may pick its own
+    // fallback towards this one in the same period, and two halves of a gap never meet.
     bool within_reach = false;
     for (const NearDisc& d : near_moving_) {
-      within_reach = within_reach || (d.stop_check && !clear_within_period(best, d, d.speed_mps * dt_s));
+      if (!d.stop_check) continue;
+      double extra = d.speed_mps * dt_s;
+      if (d.reciprocating) extra = std::max(extra, 0.5 * (std::hypot(d.now_x, d.now_y) - d.contact_real));
+      within_reach = within_reach || !clear_within_period(best, d, extra);
     }
     if ((touch_s <= stop_s && touch_s < params_.horizon_s) || within_reach) {
       out.command = twist_[stop_index];

@@ -556,6 +556,35 @@ TEST(VoPlanner, ContactSoonerThanStoppingGivesBraking) {
   EXPECT_GT(r.command.v, 0.0);
 }
 
+// Pressed between a person closing in from behind (2 cm from contact) and a robot standing 6 cm
+// beyond contact ahead, every sample gets closer to one of them: the fallback flees forward, away
+// from the person. The robot ahead may be pressed too and pick its own fallback towards it in the
+// same period, so the fleeing robot keeps at least half of the gap to another robot: fleeing 5 cm
+// would leave 1 cm, so it brakes. A person standing there does not run this planner: only the
+// places it can reach at its speed (none) are kept out of, and the robot flees.
+TEST(VoPlanner, AFallbackTakesAtMostHalfTheGapToAnotherRobot) {
+  const DiffDriveParams drive;  // v_max 0.5 m/s, no reverse
+  PlannerRobot robot;
+  robot.pose = Pose2{0.0, 0.0, 0.0};
+  robot.current = Twist{0.5, 0.0};
+  const MovingDisc chaser{{-0.62, 0.0}, {0.3, 0.0}, 0.3};
+  for (bool other_robot : {true, false}) {
+    SCOPED_TRACE(other_robot ? "a robot ahead" : "a person ahead");
+    MovingDisc ahead{{0.66, 0.0}, {0.0, 0.0}, 0.3};
+    ahead.reciprocating = other_robot;
+    VoPlanner planner(VoParams{}, drive);
+    const PlanResult r = planner.plan(robot, Twist{0.5, 0.0}, Vec2{10.0, 0.0}, {chaser, ahead}, {}, 0.1);
+    if (other_robot) {
+      EXPECT_EQ(r.status, PlanStatus::braking) << vofleet::to_string(r.status) << " " << describe(r.command);
+    } else {
+      EXPECT_EQ(r.status, PlanStatus::no_admissible) << vofleet::to_string(r.status) << " " << describe(r.command);
+      EXPECT_GT(r.command.v, 0.0);
+      // It keeps out of contact with the person held still.
+      EXPECT_TRUE(check_against_stopped(robot.pose, robot.radius_m, r.command, {ahead}, 0.1, 1e-9).safe);
+    }
+  }
+}
+
 // A slow drive (stopping from 1 m/s at 0.3 m/s^2 takes longer than the horizon) is no reason to
 // brake when the best sample touches nothing: in front of a wall every sample enters the wide
 // margin, but the tightest turns never reach the wall itself, so the planner turns (no_admissible);

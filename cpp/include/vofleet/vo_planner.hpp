@@ -72,9 +72,10 @@ struct VoParams {
   /// a contact the robot cannot avoid finds it at rest: it cannot outrun someone who walks into
   /// it faster than it drives, but it must not drive into anyone. It also stops when, within the
   /// period, that sample would come within contact of anywhere a disc can reach moving on at its
-  /// current speed in any direction (a neighbour pressed like the robot may pick a fallback
-  /// towards it at the same time). Off: it drives the fallback's sample (status no_admissible)
-  /// in every case.
+  /// current speed in any direction, or, for another robot (`reciprocating`), would take more
+  /// than half of the gap to it: a robot pressed like this one may pick a fallback towards it in
+  /// the same period, and two halves never meet. Off: it drives the fallback's sample (status
+  /// no_admissible) in every case.
   bool passive_safety = true;
   /// Neighbours may stop: a command must also keep out of contact (the sum of radii, without
   /// the margin) during the coming control period with every moving disc held where it is now,
@@ -253,6 +254,7 @@ class VoPlanner {
     double contact_real;  ///< sum of radii (m)
     double travel_m;      ///< how far it moves over the horizon, in this frame (m)
     double speed_mps;     ///< its real speed (m/s)
+    bool reciprocating;   ///< MovingDisc::reciprocating: another robot that runs this planner
   };
   struct NearStatic {
     const StaticObstacle* obstacle;
