@@ -8,6 +8,7 @@
 //   vo LINEAR_SAMPLES ANGULAR_SAMPLES HORIZON_S NEIGHBOUR_RANGE_M [RECIPROCITY: vo|rvo|hrvo]
 //   pursuit LOOKAHEAD_M TIME_CONSTANT_S
 //   symmetry SPEED_SPREAD SYMMETRY_SEED   (RobotConfig::speed_spread of the robots after it)
+//   detour STANDING_SPEED_MPS             (DetourParams::standing_speed_mps of the robots after it)
 //   robot X Y THETA GOAL_X GOAL_Y RADIUS V_MAX W_MAX
 //   human X Y VX VY RADIUS
 // Prints one JSON object on stdout: the medians over the repeats of the cost per robot-step of
@@ -56,6 +57,7 @@ vofleet::WorldConfig read_scene(const std::string& path) {
   vofleet::VoParams vo;
   vofleet::PurePursuitParams pursuit;
   double speed_spread = 0.0;
+  vofleet::DetourParams detour;
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
@@ -88,6 +90,8 @@ vofleet::WorldConfig read_scene(const std::string& path) {
       ok = static_cast<bool>(words >> pursuit.lookahead_m >> pursuit.time_constant_s);
     } else if (key == "symmetry") {
       ok = static_cast<bool>(words >> speed_spread >> config.symmetry_seed);
+    } else if (key == "detour") {
+      ok = static_cast<bool>(words >> detour.standing_speed_mps);
     } else if (key == "robot") {
       vofleet::RobotConfig r;
       double gx = 0.0, gy = 0.0;
@@ -98,6 +102,7 @@ vofleet::WorldConfig read_scene(const std::string& path) {
       r.vo = vo;
       r.pursuit = pursuit;
       r.speed_spread = speed_spread;
+      r.detour = detour;
       config.robots.push_back(r);
     } else if (key == "human") {
       vofleet::HumanConfig h;

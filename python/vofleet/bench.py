@@ -62,6 +62,11 @@ ARRIVAL_FACTOR = 6.0
 #: vofleet's symmetry breaking in every scene: preferred commands scaled by a factor drawn once
 #: per robot from [0.95, 1] (RobotConfig.speed_spread).
 SPEED_SPREAD = 0.05
+#: vofleet's detour goes round robots slower than this (m/s) and groups of them too close to pass
+#: between (detour.standing_speed_mps; the default, 0.05, is for formations). In dense crowds the
+#: robots at the edge of a jam creep rather than stand: with 0.05, 6 of 10 seeds of the n = 100
+#: Circle brought every robot home within 6x free flight, with 0.1 all 10 (README, "Dense crowds").
+STANDING_SPEED_MPS = 0.1
 
 
 # --------------------------------------------------------------------------------------------
@@ -96,6 +101,7 @@ class Scene:
     # free flight is measured without it. Peers ignore it.
     speed_spread: float = SPEED_SPREAD
     symmetry_seed: int = 0
+    standing_speed_mps: float = STANDING_SPEED_MPS  # vofleet's detour.standing_speed_mps
     symmetric: bool = False  # every robot's free flight is robot 0's (a Circle)
     free_flight_steps: Optional[np.ndarray] = None  # (n,), filled by free_flight()
 
@@ -217,12 +223,13 @@ def world_config(scene: Scene, check_collisions: bool = True, avoidance: bool = 
                         reciprocity=_core.Reciprocity.__members__[scene.reciprocity])
     drive = _core.DiffDriveParams(v_max_mps=scene.v_max_mps, w_max_radps=scene.w_max_radps)
     pursuit = _core.PurePursuitParams(lookahead_m=scene.lookahead_m, time_constant_s=scene.time_constant_s)
+    detour = _core.DetourParams(standing_speed_mps=scene.standing_speed_mps)
     robots = []
     for i in range(scene.n):
         x, y, theta = (float(c) for c in scene.starts[i])
         robots.append(_core.RobotConfig(name=f"r{i}", radius_m=scene.radius_m, start=_core.Pose2(x, y, theta),
                                         drive=drive, path=[(x, y), tuple(float(c) for c in scene.goals[i])],
-                                        pursuit=pursuit, vo=vo, avoidance=avoidance,
+                                        pursuit=pursuit, vo=vo, detour=detour, avoidance=avoidance,
                                         speed_spread=scene.speed_spread if symmetry_breaking else 0.0))
     human_configs = []
     if humans:
@@ -248,7 +255,8 @@ def write_scene_file(scene: Scene, path: Path, check_collisions: bool = True) ->
              f"vo {scene.linear_samples} {scene.angular_samples} {_num(scene.horizon_s, scene.neighbour_range_m)} "
              f"{scene.reciprocity}",
              f"pursuit {_num(scene.lookahead_m, scene.time_constant_s)}",
-             f"symmetry {_num(scene.speed_spread)} {int(scene.symmetry_seed)}"]
+             f"symmetry {_num(scene.speed_spread)} {int(scene.symmetry_seed)}",
+             f"detour {_num(scene.standing_speed_mps)}"]
     for (x, y, theta), (gx, gy) in zip(scene.starts, scene.goals):
         lines.append(f"robot {_num(x, y, theta, gx, gy, scene.radius_m, scene.v_max_mps, scene.w_max_radps)}")
     for (x, y), (vx, vy) in zip(scene.human_starts, scene.human_velocities):
@@ -924,7 +932,9 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
              "moved (`at fault`, once per moving robot in the contact). vofleet runs with its seeded "
              f"symmetry breaking (`speed_spread` {SPEED_SPREAD:g}, `symmetry_seed` 0: each robot's preferred "
              "command scaled by a factor drawn once from "
-             f"[{1 - SPEED_SPREAD:g}, 1]); free flight is measured without it.", "",
+             f"[{1 - SPEED_SPREAD:g}, 1]); free flight is measured without it. Its detour goes round "
+             f"robots slower than {STANDING_SPEED_MPS:g} m/s (`detour.standing_speed_mps`; the default, "
+             "0.05, is for formations).", "",
              "| scene | n | impl | driver | µs/agent-step | ratio | arrived | in time | steps | completed | "
              "min dist (m) | sum radii (m) | overlaps | note |",
              "| --- | ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | --- |"]
