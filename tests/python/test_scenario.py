@@ -254,3 +254,24 @@ def test_without_avoidance_leaves_the_original_alone() -> None:
     assert all(not r.avoidance for r in off.world.robots)
     assert all(r.avoidance for r in s.world.robots)
     assert copy.deepcopy(s.world).robots[0].name == "lead"
+
+
+def test_symmetry_breaking_keys() -> None:
+    data = small_scene()
+    data["symmetry_seed"] = 3
+    data["defaults"] = {"speed_spread": 0.1}
+    data["robots"][1]["speed_spread"] = 0.0
+    world = load_scenario(data).world
+    assert world.symmetry_seed == 3
+    lead, wing = world.robots
+    assert lead.speed_spread == pytest.approx(0.1)
+    assert wing.speed_spread == 0.0
+    # The controller the simulation builds draws from the seed and the robot's name.
+    cc = vofleet.controller_config(robot=lead, world=world)
+    assert cc.symmetry_seed == vofleet.robot_symmetry_seed(3, "lead")
+    assert 0.9 <= cc.symmetry_scale() <= 1.0
+    data["robots"][0]["speed_spread"] = 0.7
+    assert_problem(data, "speed_spread", "0.5")
+    data = small_scene()
+    data["symmetry_seed"] = -1
+    assert_problem(data, "symmetry_seed")
