@@ -202,27 +202,10 @@ inline RolloutCheck check_rollout(const Pose2& pose, double robot_radius, const 
 /// skipped, as in check_rollout: only the chord is held to "no closer than now" there).
 inline RolloutCheck check_against_stopped(const Pose2& pose, double robot_radius, const Twist& command,
                                           const std::vector<vofleet::MovingDisc>& moving, double dt_s,
-                                          double tolerance, int steps = 100) {
-  RolloutCheck result;
-  std::ostringstream out;
-  for (std::size_t i = 0; i < moving.size(); ++i) {
-    const auto& d = moving[i];
-    const double contact = robot_radius + d.radius_m;
-    const double start = (pose.position() - d.position).norm();
-    if (start < contact) continue;
-    const double need = contact;
-    for (int k = 0; k <= steps; ++k) {
-      const double t = dt_s * k / steps;
-      const double dist = (arc_position(pose, command, t) - d.position).norm();
-      if (dist < need - tolerance) {
-        result.safe = false;
-        out << "disc " << i << " held still at t=" << t << ": distance " << dist << " < " << need << "; ";
-        break;
-      }
-    }
-  }
-  result.detail = out.str();
-  return result;
+                                          double tolerance) {
+  std::vector<vofleet::MovingDisc> held = moving;
+  for (auto& d : held) d.velocity = Vec2::Zero();
+  return check_rollout(pose, robot_radius, command, held, {}, dt_s, dt_s, 0.0, tolerance, 100);
 }
 
 /// True when some moving disc lies within (reach_mps + its speed) dt_s of contact with the
