@@ -655,8 +655,10 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
       vel_local = rotate(d.velocity, c, -sn);
     }
     // Touching is the sum of radii; a virtual disc's frame halves its margin like its radius.
-    // The stop test is needed only for a disc the robot could reach within the period (its
-    // arc strays from the chord by at most its length).
+    // The tests over one control period (neighbours_may_stop, and passive safety's within
+    // reach) concern only a disc the robot and it could close the gap to within the period:
+    // the robot's arc strays from its chord by at most its length, so 2 reach dt for the
+    // robot, its speed times dt for the disc.
     const double contact_real = robot.radius_m + d.radius_m;
     const double own_speed = d.velocity.norm();
     const bool stop_check = dist - contact_real <= (2.0 * reach + own_speed) * dt_s;
