@@ -185,20 +185,18 @@ VoPlanner::VoPlanner(VoParams params, DiffDriveParams drive)
   chord_speed_ = Eigen::ArrayXd::Zero(size);
   ahead_x_ = Eigen::ArrayXd::Zero(size);
   ahead_y_ = Eigen::ArrayXd::Zero(size);
-  bucket_of_.assign(n, 0);
+  bucket_of_ = Eigen::ArrayXi::Zero(size);
   ttc_.assign(n, 0.0);
   penalty_ = Eigen::ArrayXd::Zero(size);
-  inflation_.assign(n, 0.0);
+  motion_.assign(n, SampleMotion{});
   static_inflation_.assign(n, 0.0);
-  period_vx_.assign(n, 0.0);
-  period_vy_.assign(n, 0.0);
-  period_inflation_.assign(n, 0.0);
   pieces_.resize(n * pieces_per_sample_);
   static_pieces_.resize(n * pieces_per_sample_);
   order_.reserve(n);
   bucket_items_.resize(n);
   // About four samples a bucket: a bucket is sorted only when the search reaches it.
-  bucket_start_.resize(std::clamp<std::size_t>(n / 4, 1, 1024) + 1);
+  bucket_count_ = static_cast<int>(std::clamp<std::size_t>(n / 4, 1, 1024));
+  bucket_start_.resize(static_cast<std::size_t>(bucket_count_) + 2);  // and the one never searched
   build_grid(dynamic_window({}, 0.0, drive_));
 }
 
@@ -262,7 +260,8 @@ void VoPlanner::fill_sample(std::size_t index, const Twist& twist, bool with_sta
   const Vec2 ahead = arc_displacement(twist, params_.slot_lookahead_s);
   ahead_x_[i] = ahead.x();
   ahead_y_[i] = ahead.y();
-  fill_pieces(&pieces_[index * pieces_per_sample_], inflation_[index], twist, params_.horizon_s);
+  fill_pieces(&pieces_[index * pieces_per_sample_], motion_[index].inflation_m, twist, params_.horizon_s);
+  motion_[index].travel_m = std::abs(twist.v) * params_.horizon_s;
   fill_period(index);
   static_pieces_valid_[index] = with_static_pieces ? 1 : 0;
   if (with_static_pieces) {
@@ -277,20 +276,21 @@ void VoPlanner::fill_sample(std::size_t index, const Twist& twist, bool with_sta
 void VoPlanner::fill_period(std::size_t index) {
   const Twist& twist = twist_[index];
   if (!(period_s_ > 0.0)) {
-    period_vx_[index] = period_vy_[index] = period_inflation_[index] = 0.0;
+    motion_[index].period_vx = motion_[index].period_vy = motion_[index].period_inflation_m = 0.0;
     return;
   }
   const Vec2 chord = arc_displacement(twist, period_s_);
-  period_vx_[index] = chord.x() / period_s_;
-  period_vy_[index] = chord.y() / period_s_;
+  motion_[index].period_vx = chord.x() / period_s_;
+  motion_[index].period_vy = chord.y() / period_s_;
   const double length = std::abs(twist.v) * period_s_, turn = std::abs(twist.w) * period_s_;
-  period_inflation_[index] = turn <= 1.0 ? 0.125 * length * turn : length;
+  motion_[index].period_inflation_m = turn <= 1.0 ? 0.125 * length * turn : length;
 }
 
 bool VoPlanner::clear_within_period(std::size_t index, const NearDisc& d, double extra_m) const {
   const Vec2 P(d.now_x, d.now_y);
-  const Vec2 U(period_vx_[index], period_vy_[index]);
-  const double reach = d.contact_real + period_inflation_[index] + extra_m;
+  const SampleMotion& motion = motion_[index];
+  const Vec2 U(motion.period_vx, motion.period_vy);
+  const double reach = d.contact_real + motion.period_inflation_m + extra_m;
   const double limit = std::min(P.squaredNorm() - 1e-12, reach * reach);
   return closest_squared(P, U, period_s_) >= limit;
 }
@@ -329,10 +329,10 @@ void VoPlanner::build_grid(const VelocityWindow& window) {
 bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
   const std::size_t m = pieces_per_sample_;
   const Piece* pieces = &pieces_[index * m];
-  const double inflation = inflation_[index];
+  const double inflation = motion_[index].inflation_m;
   const bool may_stop = params_.neighbours_may_stop;
   // Every point the sample's pieces pass lies within its arc length of the start.
-  const double travel = std::abs(twist_[index].v) * params_.horizon_s;
+  const double travel = motion_[index].travel_m;
   const std::size_t count = near_moving_.size();
   for (std::size_t q = 0; q < count; ++q) {
     std::size_t j = last_blocker_ + q;
@@ -411,7 +411,7 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
   const std::size_t m = pieces_per_sample_;
   double first = params_.horizon_s;
   const Piece* pieces = &pieces_[index * m];
-  const double inflation = inflation_[index];
+  const double inflation = motion_[index].inflation_m;
   for (std::size_t j = 0; j < near_moving_.size(); ++j) {
     const NearDisc& d = near_moving_[j];
     // As in admissible(): close to contact, an arc that strays from its chord by more than
@@ -473,7 +473,7 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
 double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, double until_s) const {
   const std::size_t m = pieces_per_sample_;
   const Piece* pieces = &pieces_[index * m];
-  const double inflation = inflation_[index];
+  const double inflation = motion_[index].inflation_m;
   double least = inf;
   for (std::size_t j = 0; j < near_moving_.size(); ++j) {
     const NearDisc& d = near_moving_[j];
@@ -511,7 +511,7 @@ double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, doub
 }
 
 bool VoPlanner::next_bucket() {
-  const std::size_t buckets = bucket_start_.size() - 1;
+  const auto buckets = static_cast<std::size_t>(bucket_count_);
   while (next_bucket_ < buckets) {
     const std::size_t b = next_bucket_++;
     const int lo = bucket_start_[b], hi = bucket_start_[b + 1];
@@ -589,19 +589,8 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   Twist pref = apply_limits(preferred, robot.current, dt_s, drive_);
   pref.v = std::clamp(pref.v, window.v_lo, window.v_hi);
   pref.w = std::clamp(pref.w, window.w_lo, window.w_hi);
-  // Static pieces of the preferred and align samples are made below if a static is in range.
+  // Its static pieces are made below if a static is in range.
   fill_sample(pref_index, pref, false);
-  // Turning on the spot until the robot faces its target at mid-horizon: the grid's turn rates
-  // rarely hit that heading, and without it a robot whose way ahead is blocked weighs "stop"
-  // against turns that overshoot, stops, and waits for ever.
-  {
-    const Vec2 to = target - robot.pose.position();
-    const double bearing = to.squaredNorm() > 1e-18 ? std::atan2(to.y(), to.x()) : robot.pose.theta;
-    const double turn = wrap_angle(bearing - robot.pose.theta);
-    fill_sample(align_index, {std::clamp(0.0, window.v_lo, window.v_hi),
-                              std::clamp(2.0 * turn / params_.horizon_s, window.w_lo, window.w_hi)},
-                false);
-  }
 
   // Obstacles in range that the robot could reach within the horizon, turned into its frame.
   robot_radius_ = robot.radius_m;
@@ -680,13 +669,12 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     if (dist > params_.neighbour_range_m || dist > static_reach) continue;
     near_statics_.push_back({&o, dist});
   }
-  if (!near_statics_.empty()) {
-    for (std::size_t index : {pref_index, align_index}) {
-      fill_pieces(&static_pieces_[index * m], static_inflation_[index], twist_[index],
-                  params_.static_horizon_s);
-      static_pieces_valid_[index] = 1;
-    }
-  }
+  auto fill_static_pieces = [&](std::size_t index) {
+    if (near_statics_.empty()) return;
+    fill_pieces(&static_pieces_[index * m], static_inflation_[index], twist_[index], params_.static_horizon_s);
+    static_pieces_valid_[index] = 1;
+  };
+  fill_static_pieces(pref_index);
   out.obstacles_considered = static_cast<int>(near_moving_.size() + near_statics_.size());
 
   // The preferred command unchanged when it is admissible (no penalty is needed for that).
@@ -697,6 +685,19 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     return out;
   }
 
+  // Turning on the spot until the robot faces its target at mid-horizon: the grid's turn rates
+  // rarely hit that heading, and without it a robot whose way ahead is blocked weighs "stop"
+  // against turns that overshoot, stops, and waits for ever.
+  {
+    const Vec2 to = target - p;
+    const double bearing = to.squaredNorm() > 1e-18 ? std::atan2(to.y(), to.x()) : robot.pose.theta;
+    const double turn = wrap_angle(bearing - robot.pose.theta);
+    fill_sample(align_index, {std::clamp(0.0, window.v_lo, window.v_hi),
+                              std::clamp(2.0 * turn / params_.horizon_s, window.w_lo, window.w_hi)},
+                false);
+    fill_static_pieces(align_index);
+  }
+
   // Penalties: distance to the preferred velocity and consistency with the target direction,
   // for every sample at once.
   const Vec2 to_target = target - p;
@@ -704,25 +705,26 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   const double speed_scale = 1.0 / std::max(drive_.v_max_mps, -drive_.v_min_mps);
   const double pvx = chord_vx_[static_cast<Eigen::Index>(pref_index)];
   const double pvy = chord_vy_[static_cast<Eigen::Index>(pref_index)];
+  const double pref_speed = chord_speed_[static_cast<Eigen::Index>(pref_index)];
+  // The target direction in the robot frame; with the robot on its target the terms that use
+  // it drop out (weight 0: a term that is 0 leaves the sum's bits as they were).
+  const Vec2 local = target_dist > 1e-9 ? Vec2(rotate(to_target / target_dist, c, -sn)) : Vec2::Zero();
+  const double weight_heading = target_dist > 1e-9 ? params_.weight_heading : 0.0;
+  const double weight_keep_right = target_dist > 1e-9 ? params_.weight_keep_right : 0.0;
+  // One pass over the samples, the terms summed in this order:
+  // - the distance of the chord velocity from the preferred one;
+  // - heading: how far the sample's direction turns from the target direction;
+  // - keep right: a sample that drives left of the target direction pays for it, so that an
+  //   avoiding robot passes others on their left and robots that meet head on pick mirrored
+  //   sides instead of dancing;
+  // - going round rather than slowing: a sample slower than the preferred command pays for the
+  //   speed it loses, so that a robot does not slow down just to push a conflict beyond the
+  //   horizon (the truncated cone's way into a standstill).
   penalty_ = (params_.weight_command * ((chord_vx_ - pvx).square() + (chord_vy_ - pvy).square()).sqrt()) *
-             speed_scale;
-  if (target_dist > 1e-9) {
-    const Vec2 local = rotate(to_target / target_dist, c, -sn);  // target direction, robot frame
-    penalty_ += params_.weight_heading * (0.5 * (1.0 - (dir_x_ * local.x() + dir_y_ * local.y())));
-    // Keep right: a sample that drives left of the target direction pays for it, so that an
-    // avoiding robot passes others on their left and robots that meet head on pick mirrored
-    // sides instead of dancing.
-    if (params_.weight_keep_right > 0.0) {
-      penalty_ += params_.weight_keep_right * (local.x() * dir_y_ - local.y() * dir_x_).max(0.0);
-    }
-  }
-  // Going round rather than slowing: a sample slower than the preferred command pays for the
-  // speed it loses, so that a robot does not slow down just to push a conflict beyond the
-  // horizon (the truncated cone's way into a standstill).
-  if (params_.weight_slowdown > 0.0) {
-    const double pref_speed = chord_speed_[static_cast<Eigen::Index>(pref_index)];
-    penalty_ += (params_.weight_slowdown * speed_scale) * (pref_speed - chord_speed_).max(0.0);
-  }
+                 speed_scale +
+             weight_heading * (0.5 * (1.0 - (dir_x_ * local.x() + dir_y_ * local.y()))) +
+             weight_keep_right * (local.x() * dir_y_ - local.y() * dir_x_).max(0.0) +
+             (params_.weight_slowdown * speed_scale) * (pref_speed - chord_speed_).max(0.0);
   // Formation-aware avoidance: the distance from where the sample is at slot_lookahead_s to
   // where the slot will be then, in units of the farthest the robot drives in that time.
   if (slot_ahead != nullptr && params_.weight_slot > 0.0) {
@@ -736,23 +738,23 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   // The order is built lazily: a counting sort into buckets by penalty (monotone, so bucket
   // order never contradicts penalty order), then each bucket is sorted only when reached.
   // The range over every sample (the preferred and unusable ones too: only monotony matters).
+  // The preferred and unusable samples go to one more bucket, past the last, that the search
+  // never reaches: the passes below then have no branch.
   const double lo = penalty_.minCoeff(), hi = penalty_.maxCoeff();
-  const std::size_t buckets = bucket_start_.size() - 1;
+  const int buckets = bucket_count_;
   const double scale = hi > lo ? static_cast<double>(buckets) / (hi - lo) : 0.0;
-  std::fill(bucket_start_.begin(), bucket_start_.end(), 0);
+  bucket_of_ = ((penalty_ - lo) * scale).min(static_cast<double>(buckets - 1)).cast<int>();
   for (std::size_t i = 0; i < sample_count_; ++i) {
-    if (i == pref_index || !usable_[i]) continue;
-    const double pos = (penalty_[static_cast<Eigen::Index>(i)] - lo) * scale;
-    const std::size_t b = std::min(buckets - 1, static_cast<std::size_t>(pos));
-    bucket_of_[i] = static_cast<int>(b);
-    ++bucket_start_[b + 1];
+    const bool searched = usable_[i] && i != pref_index;
+    bucket_of_[static_cast<Eigen::Index>(i)] = searched ? bucket_of_[static_cast<Eigen::Index>(i)] : buckets;
   }
-  for (std::size_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
+  std::fill(bucket_start_.begin(), bucket_start_.end(), 0);
+  for (std::size_t i = 0; i < sample_count_; ++i) ++bucket_start_[static_cast<std::size_t>(bucket_of_[static_cast<Eigen::Index>(i)]) + 1];
+  for (std::size_t b = 0; b + 1 < bucket_start_.size(); ++b) bucket_start_[b + 1] += bucket_start_[b];
   order_.assign(bucket_start_.begin(), bucket_start_.end() - 1);  // fill positions (scratch)
   for (std::size_t i = 0; i < sample_count_; ++i) {
-    if (i != pref_index && usable_[i]) {
-      bucket_items_[static_cast<std::size_t>(order_[static_cast<std::size_t>(bucket_of_[i])]++)] = static_cast<int>(i);
-    }
+    bucket_items_[static_cast<std::size_t>(order_[static_cast<std::size_t>(bucket_of_[static_cast<Eigen::Index>(i)])]++)] =
+        static_cast<int>(i);
   }
   order_.clear();
   next_bucket_ = 0;

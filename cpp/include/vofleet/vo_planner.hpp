@@ -300,10 +300,18 @@ class VoPlanner {
   Eigen::ArrayXd chord_speed_;         // |chord| / horizon (m/s)
   Eigen::ArrayXd ahead_x_, ahead_y_;   // position at slot_lookahead_s (robot frame, m)
   Eigen::ArrayXd penalty_;
-  std::vector<int> bucket_of_;         // per sample, this call's bucket
+  Eigen::ArrayXi bucket_of_;           // per sample, this call's bucket
   std::vector<double> ttc_;            // per sample, time to collision (no admissible sample)
-  std::vector<double> inflation_, static_inflation_;  // m, per sample
-  std::vector<double> period_vx_, period_vy_, period_inflation_;  // per sample, over period_s_
+  // What the tests against moving discs read of a sample, together, as the search visits the
+  // samples out of memory order.
+  struct SampleMotion {
+    double inflation_m = 0.0;         // largest arc-to-chord deviation of its pieces (horizon_s)
+    double travel_m = 0.0;            // |v| * horizon_s: the farthest any of its points gets
+    double period_vx = 0.0, period_vy = 0.0;  // chord over period_s_ / period_s_ (m/s)
+    double period_inflation_m = 0.0;  // bound of the arc-to-chord deviation over period_s_
+  };
+  std::vector<SampleMotion> motion_;   // per sample
+  std::vector<double> static_inflation_;  // m, per sample, over static_horizon_s
   double period_s_ = 0.0;              // the control period the samples' period data are for
   std::vector<Piece> pieces_;          // arc_segments per sample, over horizon_s
   std::vector<Piece> static_pieces_;   // arc_segments per sample, over static_horizon_s
@@ -314,6 +322,7 @@ class VoPlanner {
   std::vector<int> order_;             // sorted samples so far, best first
   std::vector<int> bucket_items_;      // samples grouped by bucket
   std::vector<int> bucket_start_;      // bucket b holds bucket_items_[start[b], start[b + 1])
+  int bucket_count_ = 1;               // buckets searched (one more holds the samples left out)
   std::size_t next_bucket_ = 0;
   std::vector<NearDisc> near_moving_;
   std::vector<double> near_piece_x_, near_piece_y_;  // disc j at piece k's start: [j * m + k]
