@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 
 #include "vofleet/error.hpp"
 
@@ -172,32 +174,81 @@ VoPlanner::VoPlanner(VoParams params, DiffDriveParams drive)
   piece_s_ = params_.horizon_s / static_cast<double>(pieces_per_sample_);
   static_piece_s_ = params_.static_horizon_s / static_cast<double>(pieces_per_sample_);
   moving_margin_m_ = params_.safety_margin_m + params_.uncertainty_inflation_m();
-  const std::size_t n = static_cast<std::size_t>(params_.grid_samples()) + 3;
+  // The grid and the stop command first, then the preferred and align samples of each call.
+  grid_count_ = static_cast<std::size_t>(params_.grid_samples()) + 1;
+  const std::size_t n = grid_count_ + 2;
   sample_count_ = n;
   const auto size = static_cast<Eigen::Index>(n);
-  twist_.resize(n);
-  usable_.assign(n, 1);
-  static_pieces_valid_.assign(n, 0);
-  dir_x_ = Eigen::ArrayXd::Zero(size);
-  dir_y_ = Eigen::ArrayXd::Zero(size);
-  chord_vx_ = Eigen::ArrayXd::Zero(size);
-  chord_vy_ = Eigen::ArrayXd::Zero(size);
-  chord_speed_ = Eigen::ArrayXd::Zero(size);
-  ahead_x_ = Eigen::ArrayXd::Zero(size);
-  ahead_y_ = Eigen::ArrayXd::Zero(size);
+  extra_.resize(2, pieces_per_sample_);
+  period_.assign(n, PeriodMotion{});
   bucket_of_ = Eigen::ArrayXi::Zero(size);
   ttc_.assign(n, 0.0);
   penalty_ = Eigen::ArrayXd::Zero(size);
-  motion_.assign(n, SampleMotion{});
-  static_inflation_.assign(n, 0.0);
-  pieces_.resize(n * pieces_per_sample_);
-  static_pieces_.resize(n * pieces_per_sample_);
   order_.reserve(n);
   bucket_items_.resize(n);
   // About four samples a bucket: a bucket is sorted only when the search reaches it.
   bucket_count_ = static_cast<int>(std::clamp<std::size_t>(n / 4, 1, 1024));
   bucket_start_.resize(static_cast<std::size_t>(bucket_count_) + 2);  // and the one never searched
-  build_grid(dynamic_window({}, 0.0, drive_));
+  // Without acceleration limits the window never moves: planners of the same parameters share
+  // one grid (read only), so that a fleet's planners keep one copy in the cache, not one each.
+  // With them every planner keeps its own, rebuilt whenever its window moves.
+  const VelocityWindow window = dynamic_window({}, 0.0, drive_);
+  if (drive_.has_acceleration_limits()) {
+    own_grid_.resize(grid_count_, pieces_per_sample_);
+    build_grid(window);
+  } else {
+    grid_ = shared_grid(window);
+    grid_window_ = window;
+    grid_valid_ = true;
+  }
+}
+
+void VoPlanner::SampleSet::resize(std::size_t n, std::size_t pieces_per_sample) {
+  const auto size = static_cast<Eigen::Index>(n);
+  twist.assign(n, Twist{});
+  usable.assign(n, 1);
+  for (Eigen::ArrayXd* a : {&dir_x, &dir_y, &chord_vx, &chord_vy, &chord_speed, &ahead_x, &ahead_y}) {
+    *a = Eigen::ArrayXd::Zero(size);
+  }
+  motion.assign(n, SampleMotion{});
+  static_inflation.assign(n, 0.0);
+  pieces.resize(n * pieces_per_sample);
+  static_pieces.resize(n * pieces_per_sample);
+}
+
+// One grid for every planner whose grid would come out the same: the key holds everything the
+// grid depends on (the sampling parameters, the drive, the window). Entries are weak: a grid
+// lives as long as a planner uses it.
+std::shared_ptr<const VoPlanner::SampleSet> VoPlanner::shared_grid(const VelocityWindow& window) const {
+  static std::mutex mutex;
+  static std::map<std::vector<double>, std::weak_ptr<const SampleSet>> grids;
+  const std::vector<double> key{static_cast<double>(params_.linear_samples),
+                                static_cast<double>(params_.angular_samples),
+                                static_cast<double>(params_.arc_segments),
+                                params_.horizon_s,
+                                params_.static_horizon_s,
+                                params_.slot_lookahead_s,
+                                params_.arc_inflation ? 1.0 : 0.0,
+                                drive_.wheel_radius_m,
+                                drive_.track_width_m,
+                                drive_.v_max_mps,
+                                drive_.v_min_mps,
+                                drive_.w_max_radps,
+                                drive_.wheel_speed_max_radps,
+                                window.v_lo,
+                                window.v_hi,
+                                window.w_lo,
+                                window.w_hi};
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (auto found = grids.find(key); found != grids.end()) {
+    if (std::shared_ptr<const SampleSet> grid = found->second.lock()) return grid;
+  }
+  auto grid = std::make_shared<SampleSet>();
+  grid->resize(grid_count_, pieces_per_sample_);
+  fill_grid(*grid, window);
+  for (auto it = grids.begin(); it != grids.end();) it = it->second.expired() ? grids.erase(it) : std::next(it);
+  grids[key] = grid;
+  return grid;
 }
 
 // The pieces of one arc: piece k runs from arc(k h) to arc((k + 1) h), h = horizon / m. Its
@@ -240,11 +291,12 @@ void VoPlanner::fill_pieces(Piece* pieces, double& inflation_m, const Twist& twi
   inflation_m = worst * 1.02;
 }
 
-void VoPlanner::fill_sample(std::size_t index, const Twist& twist, bool with_static_pieces) {
-  twist_[index] = twist;
+void VoPlanner::fill_sample(SampleSet& set, std::size_t index, const Twist& twist,
+                            bool with_static_pieces) const {
+  set.twist[index] = twist;
   const WheelSpeeds wheels = inverse_kinematics(twist, drive_);
   const double wheel_limit = drive_.wheel_speed_max_radps * (1.0 + 1e-12);
-  usable_[index] = std::abs(wheels.left) <= wheel_limit && std::abs(wheels.right) <= wheel_limit;
+  set.usable[index] = std::abs(wheels.left) <= wheel_limit && std::abs(wheels.right) <= wheel_limit;
   // The direction it drives over the horizon: its chord, or its heading at mid-horizon when
   // it turns on the spot.
   const Vec2 chord = arc_displacement(twist, params_.horizon_s);
@@ -252,20 +304,18 @@ void VoPlanner::fill_sample(std::size_t index, const Twist& twist, bool with_sta
   const double mid = 0.5 * twist.w * params_.horizon_s;
   const Vec2 direction = len > 1e-12 ? Vec2(chord / len) : Vec2(std::cos(mid), std::sin(mid));
   const auto i = static_cast<Eigen::Index>(index);
-  dir_x_[i] = direction.x();
-  dir_y_[i] = direction.y();
-  chord_vx_[i] = chord.x() / params_.horizon_s;
-  chord_vy_[i] = chord.y() / params_.horizon_s;
-  chord_speed_[i] = len / params_.horizon_s;
+  set.dir_x[i] = direction.x();
+  set.dir_y[i] = direction.y();
+  set.chord_vx[i] = chord.x() / params_.horizon_s;
+  set.chord_vy[i] = chord.y() / params_.horizon_s;
+  set.chord_speed[i] = len / params_.horizon_s;
   const Vec2 ahead = arc_displacement(twist, params_.slot_lookahead_s);
-  ahead_x_[i] = ahead.x();
-  ahead_y_[i] = ahead.y();
-  fill_pieces(&pieces_[index * pieces_per_sample_], motion_[index].inflation_m, twist, params_.horizon_s);
-  motion_[index].travel_m = std::abs(twist.v) * params_.horizon_s;
-  fill_period(index);
-  static_pieces_valid_[index] = with_static_pieces ? 1 : 0;
+  set.ahead_x[i] = ahead.x();
+  set.ahead_y[i] = ahead.y();
+  fill_pieces(&set.pieces[index * pieces_per_sample_], set.motion[index].inflation_m, twist, params_.horizon_s);
+  set.motion[index].travel_m = std::abs(twist.v) * params_.horizon_s;
   if (with_static_pieces) {
-    fill_pieces(&static_pieces_[index * pieces_per_sample_], static_inflation_[index], twist,
+    fill_pieces(&set.static_pieces[index * pieces_per_sample_], set.static_inflation[index], twist,
                 params_.static_horizon_s);
   }
 }
@@ -274,28 +324,40 @@ void VoPlanner::fill_sample(std::size_t index, const Twist& twist, bool with_sta
 // |v| h |w h| / 8 while |w h| <= 1 rad (the sagitta's leading term, which bounds it there), and
 // never by more than |v| h (both points stay within |v| min(s, h - s) of the chord's ends).
 void VoPlanner::fill_period(std::size_t index) {
-  const Twist& twist = twist_[index];
+  const Twist& twist = sample_twist(index);
+  PeriodMotion& period = period_[index];
   if (!(period_s_ > 0.0)) {
-    motion_[index].period_vx = motion_[index].period_vy = motion_[index].period_inflation_m = 0.0;
+    period = PeriodMotion{};
     return;
   }
   const Vec2 chord = arc_displacement(twist, period_s_);
-  motion_[index].period_vx = chord.x() / period_s_;
-  motion_[index].period_vy = chord.y() / period_s_;
+  period.vx = chord.x() / period_s_;
+  period.vy = chord.y() / period_s_;
   const double length = std::abs(twist.v) * period_s_, turn = std::abs(twist.w) * period_s_;
-  motion_[index].period_inflation_m = turn <= 1.0 ? 0.125 * length * turn : length;
+  period.inflation_m = turn <= 1.0 ? 0.125 * length * turn : length;
 }
 
 bool VoPlanner::clear_within_period(std::size_t index, const NearDisc& d, double extra_m) const {
   const Vec2 P(d.now_x, d.now_y);
-  const SampleMotion& motion = motion_[index];
-  const Vec2 U(motion.period_vx, motion.period_vy);
-  const double reach = d.contact_real + motion.period_inflation_m + extra_m;
+  const PeriodMotion& period = period_[index];
+  const Vec2 U(period.vx, period.vy);
+  const double reach = d.contact_real + period.inflation_m + extra_m;
   const double limit = std::min(P.squaredNorm() - 1e-12, reach * reach);
   return closest_squared(P, U, period_s_) >= limit;
 }
 
 void VoPlanner::build_grid(const VelocityWindow& window) {
+  if (grid_) {
+    grid_ = shared_grid(window);  // (a window without acceleration limits never moves)
+  } else {
+    fill_grid(own_grid_, window);
+  }
+  for (std::size_t i = 0; i < grid_count_; ++i) fill_period(i);
+  grid_window_ = window;
+  grid_valid_ = true;
+}
+
+void VoPlanner::fill_grid(SampleSet& set, const VelocityWindow& window) const {
   const int nv = params_.linear_samples, nw = params_.angular_samples;
   for (int i = 0; i < nv; ++i) {
     const double v = window.v_lo + (window.v_hi - window.v_lo) * i / (nv - 1);
@@ -306,15 +368,12 @@ void VoPlanner::build_grid(const VelocityWindow& window) {
       Twist t = clamp_to_limits({v, w}, drive_);
       t.v = std::clamp(t.v, window.v_lo, window.v_hi);
       t.w = std::clamp(t.w, window.w_lo, window.w_hi);
-      fill_sample(static_cast<std::size_t>(i * nw + j), t, true);
+      fill_sample(set, static_cast<std::size_t>(i * nw + j), t, true);
     }
   }
   // The stop command depends on the window only.
-  const std::size_t stop_index = static_cast<std::size_t>(params_.grid_samples()) + 1;
-  fill_sample(stop_index, {std::clamp(0.0, window.v_lo, window.v_hi), std::clamp(0.0, window.w_lo, window.w_hi)},
-              true);
-  grid_window_ = window;
-  grid_valid_ = true;
+  fill_sample(set, grid_count_ - 1,
+              {std::clamp(0.0, window.v_lo, window.v_hi), std::clamp(0.0, window.w_lo, window.w_hi)}, true);
 }
 
 // A sample is admissible when no piece of its motion enters any obstacle's cone. For an
@@ -328,11 +387,12 @@ void VoPlanner::build_grid(const VelocityWindow& window) {
 // in penalty order are mostly rejected by the same disc. The answer does not depend on the order.
 bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
   const std::size_t m = pieces_per_sample_;
-  const Piece* pieces = &pieces_[index * m];
-  const double inflation = motion_[index].inflation_m;
+  const Piece* pieces = sample_pieces(index);
+  const SampleMotion& motion = sample_motion(index);
+  const double inflation = motion.inflation_m;
   const bool may_stop = params_.neighbours_may_stop;
   // Every point the sample's pieces pass lies within its arc length of the start.
-  const double travel = motion_[index].travel_m;
+  const double travel = motion.travel_m;
   const std::size_t count = near_moving_.size();
   for (std::size_t q = 0; q < count; ++q) {
     std::size_t j = last_blocker_ + q;
@@ -371,8 +431,8 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
 
 bool VoPlanner::statics_admissible(std::size_t index, const Pose2& pose) const {
   const std::size_t m = pieces_per_sample_;
-  const Piece* pieces = &static_pieces_[index * m];
-  const double inflation = static_inflation_[index];
+  const Piece* pieces = sample_static_pieces(index);
+  const double inflation = sample_static_inflation(index);
   const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
   const Vec2 p = pose.position();
   // The pieces in the world frame, once for all obstacles.
@@ -410,8 +470,8 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
                                      bool with_margin) const {
   const std::size_t m = pieces_per_sample_;
   double first = params_.horizon_s;
-  const Piece* pieces = &pieces_[index * m];
-  const double inflation = motion_[index].inflation_m;
+  const Piece* pieces = sample_pieces(index);
+  const double inflation = sample_motion(index).inflation_m;
   for (std::size_t j = 0; j < near_moving_.size(); ++j) {
     const NearDisc& d = near_moving_[j];
     // As in admissible(): close to contact, an arc that strays from its chord by more than
@@ -433,8 +493,8 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
     if (first <= cutoff_s) return std::max(0.0, first);
   }
   if (near_statics_.empty()) return std::max(0.0, first);
-  const Piece* spieces = &static_pieces_[index * m];
-  const double static_inflation = static_inflation_[index];
+  const Piece* spieces = sample_static_pieces(index);
+  const double static_inflation = sample_static_inflation(index);
   const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
   const Vec2 p = pose.position();
   const double clearance = robot_radius_ + params_.safety_margin_m;
@@ -472,8 +532,8 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
 
 double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, double until_s) const {
   const std::size_t m = pieces_per_sample_;
-  const Piece* pieces = &pieces_[index * m];
-  const double inflation = motion_[index].inflation_m;
+  const Piece* pieces = sample_pieces(index);
+  const double inflation = sample_motion(index).inflation_m;
   double least = inf;
   for (std::size_t j = 0; j < near_moving_.size(); ++j) {
     const NearDisc& d = near_moving_[j];
@@ -488,8 +548,8 @@ double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, doub
     }
   }
   if (near_statics_.empty()) return least;
-  const Piece* spieces = &static_pieces_[index * m];
-  const double static_inflation = static_inflation_[index];
+  const Piece* spieces = sample_static_pieces(index);
+  const double static_inflation = sample_static_inflation(index);
   const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
   const Vec2 p = pose.position();
   const double clearance = robot_radius_ + params_.safety_margin_m + static_inflation;
@@ -584,13 +644,13 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
       window.w_lo != grid_window_.w_lo || window.w_hi != grid_window_.w_hi) {
     build_grid(window);
   }
-  const std::size_t n_grid = static_cast<std::size_t>(params_.grid_samples());
-  const std::size_t pref_index = n_grid, stop_index = n_grid + 1, align_index = n_grid + 2;
+  const std::size_t stop_index = grid_count_ - 1, pref_index = grid_count_, align_index = grid_count_ + 1;
   Twist pref = apply_limits(preferred, robot.current, dt_s, drive_);
   pref.v = std::clamp(pref.v, window.v_lo, window.v_hi);
   pref.w = std::clamp(pref.w, window.w_lo, window.w_hi);
   // Its static pieces are made below if a static is in range.
-  fill_sample(pref_index, pref, false);
+  fill_sample(extra_, 0, pref, false);
+  fill_period(pref_index);
 
   // Obstacles in range that the robot could reach within the horizon, turned into its frame.
   robot_radius_ = robot.radius_m;
@@ -671,8 +731,8 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   }
   auto fill_static_pieces = [&](std::size_t index) {
     if (near_statics_.empty()) return;
-    fill_pieces(&static_pieces_[index * m], static_inflation_[index], twist_[index], params_.static_horizon_s);
-    static_pieces_valid_[index] = 1;
+    const std::size_t e = index - grid_count_;
+    fill_pieces(&extra_.static_pieces[e * m], extra_.static_inflation[e], extra_.twist[e], params_.static_horizon_s);
   };
   fill_static_pieces(pref_index);
   out.obstacles_considered = static_cast<int>(near_moving_.size() + near_statics_.size());
@@ -692,9 +752,11 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     const Vec2 to = target - p;
     const double bearing = to.squaredNorm() > 1e-18 ? std::atan2(to.y(), to.x()) : robot.pose.theta;
     const double turn = wrap_angle(bearing - robot.pose.theta);
-    fill_sample(align_index, {std::clamp(0.0, window.v_lo, window.v_hi),
-                              std::clamp(2.0 * turn / params_.horizon_s, window.w_lo, window.w_hi)},
+    fill_sample(extra_, 1,
+                {std::clamp(0.0, window.v_lo, window.v_hi),
+                 std::clamp(2.0 * turn / params_.horizon_s, window.w_lo, window.w_hi)},
                 false);
+    fill_period(align_index);
     fill_static_pieces(align_index);
   }
 
@@ -703,9 +765,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   const Vec2 to_target = target - p;
   const double target_dist = to_target.norm();
   const double speed_scale = 1.0 / std::max(drive_.v_max_mps, -drive_.v_min_mps);
-  const double pvx = chord_vx_[static_cast<Eigen::Index>(pref_index)];
-  const double pvy = chord_vy_[static_cast<Eigen::Index>(pref_index)];
-  const double pref_speed = chord_speed_[static_cast<Eigen::Index>(pref_index)];
+  const double pvx = extra_.chord_vx[0], pvy = extra_.chord_vy[0], pref_speed = extra_.chord_speed[0];
   // The target direction in the robot frame; with the robot on its target the terms that use
   // it drop out (weight 0: a term that is 0 leaves the sum's bits as they were).
   const Vec2 local = target_dist > 1e-9 ? Vec2(rotate(to_target / target_dist, c, -sn)) : Vec2::Zero();
@@ -720,18 +780,28 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   // - going round rather than slowing: a sample slower than the preferred command pays for the
   //   speed it loses, so that a robot does not slow down just to push a conflict beyond the
   //   horizon (the truncated cone's way into a standstill).
-  penalty_ = (params_.weight_command * ((chord_vx_ - pvx).square() + (chord_vy_ - pvy).square()).sqrt()) *
-                 speed_scale +
-             weight_heading * (0.5 * (1.0 - (dir_x_ * local.x() + dir_y_ * local.y()))) +
-             weight_keep_right * (local.x() * dir_y_ - local.y() * dir_x_).max(0.0) +
-             (params_.weight_slowdown * speed_scale) * (pref_speed - chord_speed_).max(0.0);
+  // (The grid's samples and this call's two, from their two sets, into one array.)
+  auto penalties = [&](const SampleSet& set, auto&& into) {
+    into = (params_.weight_command * ((set.chord_vx - pvx).square() + (set.chord_vy - pvy).square()).sqrt()) *
+               speed_scale +
+           weight_heading * (0.5 * (1.0 - (set.dir_x * local.x() + set.dir_y * local.y()))) +
+           weight_keep_right * (local.x() * set.dir_y - local.y() * set.dir_x).max(0.0) +
+           (params_.weight_slowdown * speed_scale) * (pref_speed - set.chord_speed).max(0.0);
+  };
+  const auto grid_size = static_cast<Eigen::Index>(grid_count_);
+  penalties(grid(), penalty_.head(grid_size));
+  penalties(extra_, penalty_.tail(2));
   // Formation-aware avoidance: the distance from where the sample is at slot_lookahead_s to
   // where the slot will be then, in units of the farthest the robot drives in that time.
   if (slot_ahead != nullptr && params_.weight_slot > 0.0) {
     const Vec2 slot = rotate(*slot_ahead - p, c, -sn);  // robot frame
     const double reach_scale = speed_scale / params_.slot_lookahead_s;
-    penalty_ += (params_.weight_slot * reach_scale) *
-                ((ahead_x_ - slot.x()).square() + (ahead_y_ - slot.y()).square()).sqrt();
+    auto slot_term = [&](const SampleSet& set, auto&& into) {
+      into += (params_.weight_slot * reach_scale) *
+             ((set.ahead_x - slot.x()).square() + (set.ahead_y - slot.y()).square()).sqrt();
+    };
+    slot_term(grid(), penalty_.head(grid_size));
+    slot_term(extra_, penalty_.tail(2));
   }
 
   // Best-first over the rest: the first admissible sample in penalty order is the optimum.
@@ -745,7 +815,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   const double scale = hi > lo ? static_cast<double>(buckets) / (hi - lo) : 0.0;
   bucket_of_ = ((penalty_ - lo) * scale).min(static_cast<double>(buckets - 1)).cast<int>();
   for (std::size_t i = 0; i < sample_count_; ++i) {
-    const bool searched = usable_[i] && i != pref_index;
+    const bool searched = sample_usable(i) && i != pref_index;
     bucket_of_[static_cast<Eigen::Index>(i)] = searched ? bucket_of_[static_cast<Eigen::Index>(i)] : buckets;
   }
   std::fill(bucket_start_.begin(), bucket_start_.end(), 0);
@@ -763,7 +833,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     const std::size_t index = static_cast<std::size_t>(order_[next]);
     ++out.samples_evaluated;
     if (admissible(index, robot.pose)) {
-      out.command = twist_[index];
+      out.command = sample_twist(index);
       out.status = PlanStatus::avoiding;
       return out;
     }
@@ -822,12 +892,12 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
       within_reach = within_reach || !clear_within_period(best, d, extra);
     }
     if ((touch_s <= stop_s && touch_s < params_.horizon_s) || within_reach) {
-      out.command = twist_[stop_index];
+      out.command = sample_twist(stop_index);
       out.status = PlanStatus::braking;
       return out;
     }
   }
-  out.command = twist_[best];
+  out.command = sample_twist(best);
   out.status = PlanStatus::no_admissible;
   return out;
 }

@@ -1047,4 +1047,84 @@ TEST(VoPlanner, StatusNamesAreDistinct) {
   }
 }
 
+// ---------------------------------------------------------------- the shared grid
+
+// Planners whose grid comes out the same share one (read only). Each variant below differs from
+// the first in one thing the grid depends on (the wheel's size and track width matter only with
+// a wheel-speed limit: those two differ from the limited variant instead); run together they
+// must answer exactly as each does alone (created after the last one is gone, so that nothing
+// is shared), call for call.
+TEST(VoPlannerSharedGrid, PlannersAliveTogetherAnswerAsEachAlone) {
+  VoParams base_vo;
+  base_vo.weight_slot = 1.0;  // so that slot_lookahead_s shows in the answers
+  const DiffDriveParams base_drive;
+  std::vector<std::pair<VoParams, DiffDriveParams>> variants(14, {base_vo, base_drive});
+  variants[1].first.linear_samples += 1;
+  variants[2].first.angular_samples += 2;
+  variants[3].first.arc_segments = 5;
+  variants[4].first.horizon_s = 2.0;
+  variants[5].first.static_horizon_s = 1.0;
+  variants[6].first.slot_lookahead_s = 0.5;
+  variants[7].first.arc_inflation = false;
+  for (std::size_t v : {8, 9, 13}) variants[v].second.wheel_speed_max_radps = 4.0;
+  variants[8].second.wheel_radius_m = 0.12;
+  variants[9].second.track_width_m = 0.3;
+  variants[10].second.v_max_mps = 0.8;
+  variants[11].second.v_min_mps = -0.2;
+  variants[12].second.w_max_radps = 1.5;
+  std::mt19937 rng(20261215);
+  std::vector<Scene> scenes(40);
+  for (Scene& scene : scenes) {
+    scene.vo = base_vo;
+    scene.drive = base_drive;
+    random_robot(rng, scene);
+  }
+  auto run = [&](VoPlanner& planner, const Scene& scene) {
+    const Vec2 slot = scene.target + Vec2(0.5, -0.5);
+    return planner.plan(scene.robot, scene.preferred, scene.target, scene.moving, scene.statics, scene.dt, &slot);
+  };
+  std::vector<std::vector<PlanResult>> alone(variants.size());
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    VoPlanner planner(variants[v].first, variants[v].second);
+    for (const Scene& scene : scenes) alone[v].push_back(run(planner, scene));
+  }
+  std::vector<VoPlanner> together;
+  for (const auto& [vo, drive] : variants) together.emplace_back(vo, drive);
+  int differing = 0;  // answers that differ from the first variant's: the variants do matter
+  for (std::size_t k = 0; k < scenes.size(); ++k) {
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      const PlanResult result = run(together[v], scenes[k]);
+      EXPECT_TRUE(same_result(result, alone[v][k])) << "variant " << v << ", " << describe(scenes[k]);
+      if (!same_result(alone[v][k], alone[0][k])) ++differing;
+    }
+  }
+  EXPECT_GT(differing, 0);
+}
+
+// With acceleration limits each planner keeps its own grid, rebuilt as its window moves: a copy
+// that plans from another speed leaves the original's grid alone.
+TEST(VoPlannerSharedGrid, ACopyWithAccelerationLimitsHasItsOwnGrid) {
+  DiffDriveParams drive;
+  drive.accel_max_mps2 = 0.5;
+  drive.angular_accel_max_radps2 = 2.0;
+  std::mt19937 rng(7);
+  Scene scene;
+  scene.drive = drive;
+  random_robot(rng, scene);
+  scene.robot.current = Twist{0.1, 0.0};
+  VoPlanner original(scene.vo, drive);
+  const PlanResult first = original.plan(scene.robot, scene.preferred, scene.target, scene.moving, scene.statics,
+                                         scene.dt);
+  VoPlanner copy = original;
+  PlannerRobot fast = scene.robot;
+  fast.current = Twist{0.45, 0.5};  // another window
+  copy.plan(fast, scene.preferred, scene.target, scene.moving, scene.statics, scene.dt);
+  const PlanResult again = original.plan(scene.robot, scene.preferred, scene.target, scene.moving, scene.statics,
+                                         scene.dt);
+  EXPECT_TRUE(same_result(first, again));
+  VoPlanner fresh(scene.vo, drive);
+  EXPECT_TRUE(same_result(first, fresh.plan(scene.robot, scene.preferred, scene.target, scene.moving,
+                                            scene.statics, scene.dt)));
+}
+
 }  // namespace

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -202,7 +203,11 @@ Vec2 reciprocal_apex(Reciprocity reciprocity, const Vec2& rel_position, const Ve
 /// in penalty order is the optimum, so most calls stop early.
 ///
 /// The planner owns its buffers: after construction a call to `plan` allocates only when the
-/// number of obstacles in range exceeds what an earlier call needed.
+/// number of obstacles in range exceeds what an earlier call needed. Its grid of samples is
+/// read only and shared by every planner of the same sampling parameters and drive (a fleet's
+/// planners keep one copy in the cache, not one each), except with acceleration limits, where
+/// each planner keeps its own, rebuilt as its window moves. Planners may be copied and used
+/// from different threads (one thread per planner).
 class VoPlanner {
  public:
   /// Throws ConfigError when a parameter is out of range.
@@ -260,7 +265,47 @@ class VoPlanner {
     const StaticObstacle* obstacle;
     double distance_m;  ///< from the robot's centre to the obstacle now
   };
-  void fill_sample(std::size_t index, const Twist& twist, bool with_static_pieces);
+  // What the tests against moving discs read of a sample, together, as the search visits the
+  // samples out of memory order.
+  struct SampleMotion {
+    double inflation_m = 0.0;  // largest arc-to-chord deviation of its pieces (horizon_s)
+    double travel_m = 0.0;     // |v| * horizon_s: the farthest any of its points gets
+  };
+  // Its motion over the control period (period_s_), for the period tests.
+  struct PeriodMotion {
+    double vx = 0.0, vy = 0.0;  // chord / period_s_ (m/s, robot frame)
+    double inflation_m = 0.0;   // bound of the arc-to-chord deviation
+  };
+  /// Everything about a set of samples that depends on the parameters and the window alone
+  /// (structure of arrays, for the penalty pass).
+  struct SampleSet {
+    std::vector<Twist> twist;
+    std::vector<char> usable;            // within the window and the wheel limits
+    Eigen::ArrayXd dir_x, dir_y;         // unit direction it drives over the horizon (robot frame)
+    Eigen::ArrayXd chord_vx, chord_vy;   // chord over the horizon / horizon (robot frame, m/s)
+    Eigen::ArrayXd chord_speed;          // |chord| / horizon (m/s)
+    Eigen::ArrayXd ahead_x, ahead_y;     // position at slot_lookahead_s (robot frame, m)
+    std::vector<SampleMotion> motion;
+    std::vector<double> static_inflation;  // m, over static_horizon_s
+    std::vector<Piece> pieces;           // arc_segments per sample, over horizon_s
+    std::vector<Piece> static_pieces;    // arc_segments per sample, over static_horizon_s
+    void resize(std::size_t n, std::size_t pieces_per_sample);
+  };
+  void fill_sample(SampleSet& set, std::size_t index, const Twist& twist, bool with_static_pieces) const;
+  void fill_grid(SampleSet& set, const VelocityWindow& window) const;
+  std::shared_ptr<const SampleSet> shared_grid(const VelocityWindow& window) const;
+  // Sample i of this planner: the grid's for i < grid_count_, else this call's (extra_).
+  const SampleSet& grid() const { return grid_ ? *grid_ : own_grid_; }
+  const SampleSet& set_of(std::size_t i) const { return i < grid_count_ ? grid() : extra_; }
+  std::size_t in_set(std::size_t i) const { return i < grid_count_ ? i : i - grid_count_; }
+  const Twist& sample_twist(std::size_t i) const { return set_of(i).twist[in_set(i)]; }
+  bool sample_usable(std::size_t i) const { return set_of(i).usable[in_set(i)] != 0; }
+  const SampleMotion& sample_motion(std::size_t i) const { return set_of(i).motion[in_set(i)]; }
+  const Piece* sample_pieces(std::size_t i) const { return &set_of(i).pieces[in_set(i) * pieces_per_sample_]; }
+  const Piece* sample_static_pieces(std::size_t i) const {
+    return &set_of(i).static_pieces[in_set(i) * pieces_per_sample_];
+  }
+  double sample_static_inflation(std::size_t i) const { return set_of(i).static_inflation[in_set(i)]; }
   void fill_pieces(Piece* pieces, double& inflation_m, const Twist& twist, double horizon_s) const;
   void build_grid(const VelocityWindow& window);
   bool admissible(std::size_t index, const Pose2& pose);
@@ -289,32 +334,17 @@ class VoPlanner {
   VoParams params_;
   DiffDriveParams drive_;
   std::size_t pieces_per_sample_ = 1;
-  std::size_t sample_count_ = 0;       // linear_samples * angular_samples, preferred, stop, align
+  std::size_t sample_count_ = 0;       // grid_count_ + 2: the preferred and align samples
+  std::size_t grid_count_ = 0;         // linear_samples * angular_samples, then stop
   double piece_s_ = 0.0, static_piece_s_ = 0.0;
-  // Per sample (structure of arrays, for the penalty pass).
-  std::vector<Twist> twist_;
-  std::vector<char> usable_;           // within the window and the wheel limits
-  std::vector<char> static_pieces_valid_;
-  Eigen::ArrayXd dir_x_, dir_y_;       // unit direction it drives over the horizon (robot frame)
-  Eigen::ArrayXd chord_vx_, chord_vy_; // chord over the horizon / horizon (robot frame, m/s)
-  Eigen::ArrayXd chord_speed_;         // |chord| / horizon (m/s)
-  Eigen::ArrayXd ahead_x_, ahead_y_;   // position at slot_lookahead_s (robot frame, m)
+  std::shared_ptr<const SampleSet> grid_;  // shared by planners of the same grid, or null:
+  SampleSet own_grid_;                 // this planner's own (acceleration limits)
+  SampleSet extra_;                    // this call's preferred and align samples
+  std::vector<PeriodMotion> period_;   // per sample
   Eigen::ArrayXd penalty_;
   Eigen::ArrayXi bucket_of_;           // per sample, this call's bucket
   std::vector<double> ttc_;            // per sample, time to collision (no admissible sample)
-  // What the tests against moving discs read of a sample, together, as the search visits the
-  // samples out of memory order.
-  struct SampleMotion {
-    double inflation_m = 0.0;         // largest arc-to-chord deviation of its pieces (horizon_s)
-    double travel_m = 0.0;            // |v| * horizon_s: the farthest any of its points gets
-    double period_vx = 0.0, period_vy = 0.0;  // chord over period_s_ / period_s_ (m/s)
-    double period_inflation_m = 0.0;  // bound of the arc-to-chord deviation over period_s_
-  };
-  std::vector<SampleMotion> motion_;   // per sample
-  std::vector<double> static_inflation_;  // m, per sample, over static_horizon_s
   double period_s_ = 0.0;              // the control period the samples' period data are for
-  std::vector<Piece> pieces_;          // arc_segments per sample, over horizon_s
-  std::vector<Piece> static_pieces_;   // arc_segments per sample, over static_horizon_s
   VelocityWindow grid_window_{};       // the window the grid was built for
   bool grid_valid_ = false;
   // Best-first order, built lazily: samples scattered into penalty buckets (monotone in the
