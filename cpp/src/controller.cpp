@@ -34,8 +34,12 @@ void ControllerConfig::validate(const std::string& prefix) const {
   require_at_least(join_field(prefix, "max_neighbours"), static_cast<long long>(max_neighbours), 1);
   require_at_least(join_field(prefix, "max_statics"), static_cast<long long>(max_statics), 1);
   require_at_least(join_field(prefix, "max_polygon_vertices"), static_cast<long long>(max_polygon_vertices), 3);
-  require_non_negative(join_field(prefix, "speed_spread"), speed_spread);
-  if (speed_spread > 0.5) throw ConfigError(join_field(prefix, "speed_spread"), "must be <= 0.5", speed_spread);
+  validate_speed_spread(join_field(prefix, "speed_spread"), speed_spread);
+}
+
+void ControllerConfig::validate_speed_spread(const std::string& field, double value) {
+  require_non_negative(field, value);
+  if (value > 0.5) throw ConfigError(field, "must be <= 0.5", value);
 }
 
 double ControllerConfig::symmetry_scale() const {

@@ -120,8 +120,7 @@ void RobotConfig::validate(const std::string& prefix) const {
   vo.validate(join_field(prefix, "vo"));
   detour.validate(join_field(prefix, "detour"));
   leader_slowdown.validate(join_field(prefix, "leader_slowdown"));
-  require_non_negative(join_field(prefix, "speed_spread"), speed_spread);
-  if (speed_spread > 0.5) throw ConfigError(join_field(prefix, "speed_spread"), "must be <= 0.5", speed_spread);
+  ControllerConfig::validate_speed_spread(join_field(prefix, "speed_spread"), speed_spread);
   if (path.empty() && leader.empty()) {
     throw ConfigError(prefix, "needs a path or a leader", "neither");
   }

@@ -68,6 +68,9 @@ struct ControllerConfig {
   void validate(const std::string& prefix = "controller") const;
   /// 1 - speed_spread * u, the factor of the preferred command (see speed_spread).
   double symmetry_scale() const;
+  /// Throws ConfigError naming `field` unless 0 <= value <= 0.5 (speed_spread's range, here
+  /// and in RobotConfig).
+  static void validate_speed_spread(const std::string& field, double value);
 };
 
 /// What the robot perceives at one cycle: world (odometry) frame, SI units, REP 103.
