@@ -1,6 +1,6 @@
 // Pure C++ timing of a vofleet world: the whole step and the planner alone, per robot-step.
 //
-//   vofleet_bench SCENE_FILE [--repeats R] [--max-steps S] [--budget-s B]
+//   vofleet_bench SCENE_FILE [--repeats R] [--max-steps S] [--budget-s B] [--by-status]
 //
 // SCENE_FILE is the plain-text scene `vofleet bench` writes (python/vofleet/bench.py,
 // write_scene_file): one keyword a line,
@@ -22,6 +22,9 @@
 // the preferred command and steer target the step chose, the same K nearest discs from
 // NeighbourIndex), in one tight timed loop. The replayed commands are compared with the ones
 // the step executed; `replay_mismatches` counts those that differ (0 expected).
+// `planner_by_status` counts the replayed calls by PlanStatus with their mean samples tested;
+// with --by-status each call is made once more, timed alone (outside the timed loop above, so
+// that the clock reads cost it nothing), for each status's mean cost per call in us.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -44,7 +47,16 @@ struct Options {
   int repeats = 3;
   long max_steps = -1;  // -1: run to the end
   double budget_s = 1e300;
+  bool by_status = false;
 };
+
+/// The replayed planner calls of one PlanStatus.
+struct StatusTally {
+  long calls = 0;
+  long samples = 0;  // PlanResult::samples_evaluated, summed
+  double seconds = 0.0;  // --by-status only
+};
+constexpr int kStatuses = 5;  // PlanStatus free .. invalid_input
 
 vofleet::WorldConfig read_scene(const std::string& path) {
   std::ifstream in(path);
@@ -160,7 +172,7 @@ class PlannerReplay {
 
   /// After the step: gathers every robot's inputs, then times the planner calls alone.
   /// Returns the seconds spent planning; counts commands that differ from the executed ones.
-  double replay(const vofleet::Simulation& sim, long& mismatches) {
+  double replay(const vofleet::Simulation& sim, long& mismatches, bool by_status) {
     const auto& robots = sim.robots();
     index_.build(centers_, radii_);
     flat_.clear();
@@ -188,6 +200,17 @@ class PlannerReplay {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (std::size_t i = 0; i < robots.size(); ++i) {
       if (!config_.robots[i].avoidance) continue;
+      StatusTally& tally = tallies_[static_cast<int>(results_[i].status)];
+      ++tally.calls;
+      tally.samples += results_[i].samples_evaluated;
+      if (by_status) {
+        // The same call again (a planner keeps nothing between calls that changes its answer).
+        const auto c0 = std::chrono::steady_clock::now();
+        planners_[i].plan({poses_[i], commands_[i], config_.robots[i].radius_m}, robots[i].preferred,
+                          robots[i].steer_target, flat_.data() + offsets_[i], offsets_[i + 1] - offsets_[i],
+                          config_.statics.data(), config_.statics.size(), dt);
+        tally.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+      }
       const vofleet::Twist executed = robots[i].command;
       const vofleet::Twist limited = vofleet::apply_limits(results_[i].command, commands_[i], dt,
                                                            config_.robots[i].drive);
@@ -196,7 +219,29 @@ class PlannerReplay {
     return seconds;
   }
 
+  /// {"free": {"calls": .., "samples": .., "us_per_call": ..}, ...} over every replayed step.
+  std::string tallies_json(bool by_status) const {
+    std::string json = "{";
+    for (int k = 0; k < kStatuses; ++k) {
+      const StatusTally& t = tallies_[k];
+      char item[160];
+      const double calls = static_cast<double>(std::max(1L, t.calls));
+      if (by_status) {
+        std::snprintf(item, sizeof item, "%s\"%s\": {\"calls\": %ld, \"samples\": %.1f, \"us_per_call\": %.3f}",
+                      k ? ", " : "", vofleet::to_string(static_cast<vofleet::PlanStatus>(k)), t.calls,
+                      static_cast<double>(t.samples) / calls, t.seconds / calls * 1e6);
+      } else {
+        std::snprintf(item, sizeof item, "%s\"%s\": {\"calls\": %ld, \"samples\": %.1f}", k ? ", " : "",
+                      vofleet::to_string(static_cast<vofleet::PlanStatus>(k)), t.calls,
+                      static_cast<double>(t.samples) / calls);
+      }
+      json += item;
+    }
+    return json + "}";
+  }
+
  private:
+  StatusTally tallies_[kStatuses];
   const vofleet::WorldConfig& config_;
   std::vector<vofleet::VoPlanner> planners_;
   std::vector<vofleet::PlanResult> results_;
@@ -229,15 +274,17 @@ int main(int argc, char** argv) {
       opt.max_steps = std::atol(argv[++i]);
     } else if (a == "--budget-s" && i + 1 < argc) {
       opt.budget_s = std::atof(argv[++i]);
+    } else if (a == "--by-status") {
+      opt.by_status = true;
     } else if (opt.scene.empty() && a[0] != '-') {
       opt.scene = a;
     } else {
-      std::cerr << "usage: vofleet_bench SCENE_FILE [--repeats R] [--max-steps S] [--budget-s B]\n";
+      std::cerr << "usage: vofleet_bench SCENE_FILE [--repeats R] [--max-steps S] [--budget-s B] [--by-status]\n";
       return 2;
     }
   }
   if (opt.scene.empty()) {
-    std::cerr << "usage: vofleet_bench SCENE_FILE [--repeats R] [--max-steps S] [--budget-s B]\n";
+    std::cerr << "usage: vofleet_bench SCENE_FILE [--repeats R] [--max-steps S] [--budget-s B] [--by-status]\n";
     return 2;
   }
   vofleet::WorldConfig config;
@@ -283,6 +330,7 @@ int main(int argc, char** argv) {
     }
   }
   // The planner alone, by replay (see the file comment), over the same steps.
+  std::string by_status;
   {
     vofleet::Simulation sim(config);
     PlannerReplay replay(config);
@@ -291,10 +339,11 @@ int main(int argc, char** argv) {
     while (sim.state() == vofleet::RunState::running && steps < steps_run) {
       replay.snapshot(sim);
       sim.step();
-      plan_seconds += replay.replay(sim, mismatches);
+      plan_seconds += replay.replay(sim, mismatches, opt.by_status);
       ++steps;
     }
     plan_us.push_back(plan_seconds / (n * static_cast<double>(std::max(1L, steps))) * 1e6);
+    by_status = replay.tallies_json(opt.by_status);
   }
   std::size_t arrived = 0;
   for (long a : arrival) arrived += a >= 0 ? 1 : 0;
@@ -312,12 +361,12 @@ int main(int argc, char** argv) {
       "\"overlaps_robot_human\": %d, \"overlaps_at_fault\": %d, \"check_collisions\": %s, "
       "\"replay_mismatches\": %ld, "
       "\"phase_us_per_agent_step\": {\"index\": %.4f, \"control\": %.4f, \"move\": %.4f, "
-      "\"collisions\": %.4f, \"record\": %.4f}, \"arrival_steps\": %s}\n",
+      "\"collisions\": %.4f, \"record\": %.4f}, \"planner_by_status\": %s, \"arrival_steps\": %s}\n",
       config.robots.size(), config.humans.size(), step_us.size(), median(step_us), median(plan_us), metrics.steps,
       metrics.completed ? "true" : "false", arrived, config.check_collisions ? min_distance : -1.0, sum_radii,
       config.check_collisions ? metrics.collisions.total() : -1, metrics.collisions.robot_robot,
       metrics.collisions.robot_human, metrics.at_fault.total(), config.check_collisions ? "true" : "false",
       mismatches, per(phases.index_s),
-      per(phases.control_s), per(phases.move_s), per(phases.collisions_s), per(phases.record_s), arrivals.c_str());
+      per(phases.control_s), per(phases.move_s), per(phases.collisions_s), per(phases.record_s), by_status.c_str(), arrivals.c_str());
   return 0;
 }

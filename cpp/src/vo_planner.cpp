@@ -813,19 +813,26 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   const double lo = penalty_.minCoeff(), hi = penalty_.maxCoeff();
   const int buckets = bucket_count_;
   const double scale = hi > lo ? static_cast<double>(buckets) / (hi - lo) : 0.0;
+  // (Raw pointers: the passes over every sample are a large share of a call that avoids.)
   bucket_of_ = ((penalty_ - lo) * scale).min(static_cast<double>(buckets - 1)).cast<int>();
-  for (std::size_t i = 0; i < sample_count_; ++i) {
-    const bool searched = sample_usable(i) && i != pref_index;
-    bucket_of_[static_cast<Eigen::Index>(i)] = searched ? bucket_of_[static_cast<Eigen::Index>(i)] : buckets;
-  }
+  int* bucket_of = bucket_of_.data();
+  int* start = bucket_start_.data();
   std::fill(bucket_start_.begin(), bucket_start_.end(), 0);
-  for (std::size_t i = 0; i < sample_count_; ++i) ++bucket_start_[static_cast<std::size_t>(bucket_of_[static_cast<Eigen::Index>(i)]) + 1];
-  for (std::size_t b = 0; b + 1 < bucket_start_.size(); ++b) bucket_start_[b + 1] += bucket_start_[b];
-  order_.assign(bucket_start_.begin(), bucket_start_.end() - 1);  // fill positions (scratch)
-  for (std::size_t i = 0; i < sample_count_; ++i) {
-    bucket_items_[static_cast<std::size_t>(order_[static_cast<std::size_t>(bucket_of_[static_cast<Eigen::Index>(i)])]++)] =
-        static_cast<int>(i);
+  const char* grid_usable = grid().usable.data();
+  for (std::size_t i = 0; i < grid_count_; ++i) {
+    const int b = grid_usable[i] != 0 ? bucket_of[i] : buckets;
+    bucket_of[i] = b;
+    ++start[b + 1];
   }
+  bucket_of[pref_index] = buckets;
+  if (extra_.usable[align_index - grid_count_] == 0) bucket_of[align_index] = buckets;
+  ++start[buckets + 1];
+  ++start[bucket_of[align_index] + 1];
+  for (std::size_t b = 0; b + 1 < bucket_start_.size(); ++b) start[b + 1] += start[b];
+  order_.assign(bucket_start_.begin(), bucket_start_.end() - 1);  // fill positions (scratch)
+  int* fill = order_.data();
+  int* items = bucket_items_.data();
+  for (std::size_t i = 0; i < sample_count_; ++i) items[fill[bucket_of[i]]++] = static_cast<int>(i);
   order_.clear();
   next_bucket_ = 0;
   for (std::size_t next = 0;; ++next) {
