@@ -33,7 +33,7 @@ install: venv
 	$(VPY) -m pip install --quiet --no-build-isolation --config-settings=build-dir=$(PY_BUILD) ".[test]"
 
 cpp-build: deps
-	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOFLEET_WARNINGS_AS_ERRORS=ON
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOFLEET_WARNINGS_AS_ERRORS=ON -DVOFLEET_BUILD_BENCHMARKS=ON
 	cmake --build $(BUILD) -j $(JOBS)
 
 cpp-test: cpp-build

@@ -392,7 +392,7 @@ def run_vofleet_cpp(scene: Scene, exe: Path, budget_s: float, repeats: int) -> l
     """vofleet-planner and vofleet-step (cpp) from benchmarks/vofleet_bench."""
     with tempfile.TemporaryDirectory(prefix="vofleet-bench-") as tmp:
         path = write_scene_file(scene, Path(tmp) / "scene.txt")
-        args = [str(exe), str(path), "--repeats", str(repeats), "--budget-s", repr(float(budget_s))]
+        args = [str(exe), str(path), "--repeats", str(repeats), "--budget-s", repr(float(budget_s)), "--by-status"]
         if scene.max_steps is not None:
             args += ["--max-steps", str(scene.max_steps)]
         print(f"  {scene.label} vofleet (C++ loop) ...", file=sys.stderr, flush=True)
@@ -413,7 +413,8 @@ def run_vofleet_cpp(scene: Scene, exe: Path, budget_s: float, repeats: int) -> l
                 "phases_us": phases,
                 "ms_per_step": out["us_per_agent_step_step"] * scene.n * 1e-3,
                 "ms_per_step_without_fcl": (out["us_per_agent_step_step"] - phases["collisions"]) * scene.n * 1e-3}
-    plan_row = {**common, "impl": "vofleet-planner", "driver": "cpp", "us_per_agent_step": out["us_per_agent_step_planner"]}
+    plan_row = {**common, "impl": "vofleet-planner", "driver": "cpp", "us_per_agent_step": out["us_per_agent_step_planner"],
+                "planner_by_status": out.get("planner_by_status")}
     return [plan_row, step_row]
 
 
@@ -980,6 +981,26 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
             p = r["phases_us"]
             lines.append(f"| {r['scene']} | {r['n']} | {p['index']:.3f} | {p['control']:.3f} | {p['move']:.3f} | "
                          f"{p['collisions']:.3f} | {r['ms_per_step']:.1f} | {r['ms_per_step_without_fcl']:.1f} |")
+    status_rows = [r for r in rows if r.get("planner_by_status")]
+    if status_rows:
+        lines += ["", "## Where the planner's time goes (C++ replay, by the status of the call)", "",
+                  "Every replayed planner call by its `PlanStatus`: `free` (the preferred command is admissible), "
+                  "`avoiding` (the first admissible sample in penalty order), `no_admissible` (every sample "
+                  "tested, then ranked by time to contact), `braking` (that fallback touches too soon: stop). "
+                  "`calls` is the share of calls, `samples` the mean number tested, `µs/call` the mean cost "
+                  "of a call (each call made once more and timed alone), `time` the share of the planner's "
+                  "time.", "",
+                  "| scene | n | status | calls | samples | µs/call | time |",
+                  "| --- | ---: | --- | ---: | ---: | ---: | ---: |"]
+        for r in status_rows:
+            by = {k: v for k, v in r["planner_by_status"].items() if v.get("calls")}
+            calls = sum(v["calls"] for v in by.values()) or 1
+            total = sum(v["calls"] * v.get("us_per_call", 0.0) for v in by.values()) or 1.0
+            n_label = f"{r['n']}" + (f"+{r['humans']}h" if r.get("humans") else "")
+            for status, v in by.items():
+                lines.append(f"| {r['scene']} | {n_label} | {status} | {100.0 * v['calls'] / calls:.1f} % | "
+                             f"{v['samples']:.1f} | {_fmt(v.get('us_per_call'), 2)} | "
+                             f"{100.0 * v['calls'] * v.get('us_per_call', 0.0) / total:.1f} % |")
     return "\n".join(lines) + "\n"
 
 

@@ -88,3 +88,25 @@ def test_overlaps_column_says_how_many_were_at_fault() -> None:
 def test_bad_bench_arguments_exit_2(capsys: pytest.CaptureFixture) -> None:
     assert main(["bench", "--impls", "orca9000"]) == 2
     assert "orca9000" in capsys.readouterr().err
+
+
+def test_the_cpp_smoke_scene_is_the_one_bench_writes(tmp_path: Path) -> None:
+    """benchmarks/smoke_circle4.txt (the C++ bench's smoke test, ctest) is circle n=4 as written now."""
+    checked_in = Path(__file__).resolve().parents[2] / "benchmarks" / "smoke_circle4.txt"
+    written = bench.write_scene_file(bench.circle_scene(4), tmp_path / "scene.txt")
+    assert checked_in.read_text() == written.read_text(), "regenerate with bench.write_scene_file(circle_scene(4), ...)"
+
+
+def test_report_breaks_the_planner_down_by_status() -> None:
+    row = {"scene": "circle", "n": 10, "impl": "vofleet-planner", "driver": "cpp", "us_per_agent_step": 5.0,
+           "planner_by_status": {"free": {"calls": 60, "samples": 1.0, "us_per_call": 1.0},
+                                 "avoiding": {"calls": 30, "samples": 90.0, "us_per_call": 10.0},
+                                 "no_admissible": {"calls": 10, "samples": 403.0, "us_per_call": 50.0},
+                                 "invalid_input": {"calls": 0, "samples": 0.0, "us_per_call": 0.0}}}
+    machine = {"cpu": "test", "nproc": 1, "platform": "test", "versions": {}}
+    text = bench.markdown([row], machine, "vofleet bench", 1.0)
+    table = text.split("## Where the planner's time goes")[1]
+    # Time shares: 60 * 1 + 30 * 10 + 10 * 50 = 860 us in all; statuses never met are left out.
+    assert "| circle | 10 | avoiding | 30.0 % | 90.0 | 10.00 | 34.9 % |" in table
+    assert "| circle | 10 | no_admissible | 10.0 % | 403.0 | 50.00 | 58.1 % |" in table
+    assert "invalid_input" not in table
