@@ -99,6 +99,7 @@ Vec2 detour_target(const Vec2& position, const Vec2& target, const StaticObstacl
     const double a_right = tangent_angle(centre - position, radius, reference, -1, len);
     if (a_right < right) { right = a_right; right_len = len; }
   };
+  int members = 0;  // of the group of standing discs gone round
   if (disc != nullptr) {
     // Standing discs that leave no gap the robot fits through (their discs grown by the detour
     // clearance overlap) are gone round as one: the blocking disc and every one linked to it.
@@ -122,9 +123,14 @@ Vec2 detour_target(const Vec2& position, const Vec2& target, const StaticObstacl
         }
       }
     }
-    if (self >= count) consider(disc->center, disc->radius_m + r);
+    if (self >= count) {
+      consider(disc->center, disc->radius_m + r);
+      ++members;
+    }
     for (std::size_t a = 0; a < count; ++a) {
-      if (in_group & (1u << a)) consider(discs[a].center, discs[a].radius_m + r);
+      if (!(in_group & (1u << a))) continue;
+      consider(discs[a].center, discs[a].radius_m + r);
+      ++members;
     }
   } else {
     const StaticObstacle& o = statics[static_cast<std::size_t>(blocking)];
@@ -138,9 +144,10 @@ Vec2 detour_target(const Vec2& position, const Vec2& target, const StaticObstacl
   right = std::max(right, -2.0 * half_pi);
   // The side that deviates less; within a few degrees, keep right (pass with the obstacle on
   // the left), so that two robots facing each other in mirror image choose consistent sides
-  // rather than sides decided by rounding.
+  // rather than sides decided by rounding. Round a jam, always right (keep_right_round_groups).
   constexpr double tie_rad = 0.05;
-  int side = std::abs(left) + tie_rad < std::abs(right) ? +1 : -1;
+  const bool roundabout = params.keep_right_round_groups && members >= 2;
+  int side = !roundabout && std::abs(left) + tie_rad < std::abs(right) ? +1 : -1;
   if (state.obstacle == blocking && state.disc == blocking_disc && state.side != 0) side = state.side;
   state = DetourState{blocking, blocking_disc, side};
   const double angle = reference + (side > 0 ? left : right);

@@ -98,17 +98,19 @@ void init_control(py::module_& m) {
                                   "line to the target.");
   detour
       .def(py::init([](bool enabled, double extra_clearance_m, double min_distance_m,
-                       double standing_speed_mps) {
+                       double standing_speed_mps, bool keep_right_round_groups) {
              DetourParams p;
              p.enabled = enabled;
              p.extra_clearance_m = extra_clearance_m;
              p.min_distance_m = min_distance_m;
              p.standing_speed_mps = standing_speed_mps;
+             p.keep_right_round_groups = keep_right_round_groups;
              return p;
            }),
            py::arg("enabled") = dp0.enabled, py::arg("extra_clearance_m") = dp0.extra_clearance_m,
            py::arg("min_distance_m") = dp0.min_distance_m,
-           py::arg("standing_speed_mps") = dp0.standing_speed_mps)
+           py::arg("standing_speed_mps") = dp0.standing_speed_mps,
+           py::arg("keep_right_round_groups") = dp0.keep_right_round_groups)
       .def_readwrite("enabled", &DetourParams::enabled)
       .def_readwrite("extra_clearance_m", &DetourParams::extra_clearance_m,
                      "The line is blocked when it passes closer than radius + safety margin + "
@@ -118,10 +120,13 @@ void init_control(py::module_& m) {
       .def_readwrite("standing_speed_mps", &DetourParams::standing_speed_mps,
                      "Robots and humans slower than this (m/s) are gone round like static "
                      "obstacles; >= 0")
+      .def_readwrite("keep_right_round_groups", &DetourParams::keep_right_round_groups,
+                     "A group of two or more standing discs (a jam) is gone round keeping "
+                     "right, whichever side deviates less; off: the side that deviates less")
       .def("validate", &DetourParams::validate, py::arg("prefix") = "detour",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
   add_struct_protocols(detour, {"enabled", "extra_clearance_m", "min_distance_m",
-                                "standing_speed_mps"});
+                                "standing_speed_mps", "keep_right_round_groups"});
 
   const DetourDisc dd0{};
   py::class_<DetourDisc> detour_disc(m, "DetourDisc",

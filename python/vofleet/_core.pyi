@@ -454,12 +454,15 @@ class DetourParams:
     """The detour point is never closer than this (m); > 0."""
     standing_speed_mps: float
     """Robots and humans slower than this (m/s) are gone round; >= 0."""
+    keep_right_round_groups: bool
+    """A group of two or more standing discs (a jam) is gone round keeping right."""
     def __init__(
         self,
         enabled: bool = True,
         extra_clearance_m: _Float = 0.2,
         min_distance_m: _Float = 0.5,
         standing_speed_mps: _Float = 0.05,
+        keep_right_round_groups: bool = True,
     ) -> None: ...
     def validate(self, prefix: str = "detour") -> None: ...
     def __getstate__(self, /) -> dict[str, Any]: ...

@@ -145,6 +145,9 @@ DETOUR = Section(
         Field("min_distance_m", "float", "m", "the detour point is at least this far ahead", "positive"),
         Field("standing_speed_mps", "float", "m/s", "robots and humans slower than this are gone round too",
               "non_negative"),
+        Field("keep_right_round_groups", "bool", "-",
+              "a group of two or more standing robots and humans (a jam) is gone round keeping right, whichever "
+              "side deviates less (a roundabout); off: the side that deviates less"),
     ),
 )
 

@@ -73,6 +73,36 @@ TEST(Detour, StandingDiscsWithRoomBetweenAreGoneRoundOneByOne) {
   EXPECT_EQ(state.obstacle, 8);
 }
 
+// A jam that reaches further to the right than to the left of the line: the left is the
+// shorter way round, but every robot going round a jam keeps right (keep_right_round_groups),
+// so that they stream past it one way. Without the rule, or for a single standing disc, the
+// side that deviates less.
+TEST(Detour, AJamIsGoneRoundKeepingRightASingleDiscTheShorterWay) {
+  const std::vector<DetourDisc> jam{{{3.0, 0.3}, 0.3, 7}, {{3.0, -0.6}, 0.3, 8}, {{3.0, -1.5}, 0.3, 9}};
+  const Vec2 from(0.0, 0.0), to(6.0, 0.0);
+  DetourParams params;
+  ASSERT_TRUE(params.keep_right_round_groups) << "on by default";
+  DetourState state;
+  const Vec2 round = vofleet::detour_target(from, to, {}, jam, kClearance, params, state);
+  EXPECT_LT(round.y(), -1.5) << "right of the whole jam";
+  EXPECT_EQ(state.side, -1);
+  for (const DetourDisc& d : jam) {
+    EXPECT_GE(segment_gap(from, round, d), kClearance + params.extra_clearance_m - 1e-9) << "disc " << d.id;
+  }
+
+  params.keep_right_round_groups = false;
+  DetourState shorter;
+  const Vec2 left = vofleet::detour_target(from, to, {}, jam, kClearance, params, shorter);
+  EXPECT_GT(left.y(), 0.3) << "left of the jam: the shorter way";
+  EXPECT_EQ(shorter.side, +1);
+
+  const std::vector<DetourDisc> single{{{3.0, -0.2}, 0.3, 4}};
+  DetourState alone;
+  const Vec2 by = vofleet::detour_target(from, to, {}, single, kClearance, DetourParams{}, alone);
+  EXPECT_GT(by.y(), 0.0) << "a single standing disc below the line is passed above it";
+  EXPECT_EQ(alone.side, +1);
+}
+
 TEST(Detour, DisabledOrDegenerateInputKeepsTheTarget) {
   DetourParams off;
   off.enabled = false;

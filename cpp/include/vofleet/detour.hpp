@@ -26,6 +26,12 @@ struct DetourParams {
   /// that stopped nose to nose (every safe command worse than waiting) go round each other, and
   /// standing robots packed too close to pass between are gone round as one group; >= 0.
   double standing_speed_mps = 0.05;
+  /// A group of standing discs (two or more, linked by gaps a robot does not fit through: a
+  /// jam) is gone round keeping right, with the group on the robot's left, whichever side
+  /// deviates less: robots that all go round a jam the same way stream past each other instead
+  /// of meeting head on at its edge, and the jam unwinds like a roundabout. Off: the side that
+  /// deviates less, as for a single obstacle.
+  bool keep_right_round_groups = true;
 
   void validate(const std::string& prefix = "detour") const;
 };
@@ -52,8 +58,9 @@ struct DetourState {
 /// blocking obstacle inflated by `clearance_m + extra`; when that is a standing disc, to the
 /// group of standing discs linked to it by gaps narrower than twice that (a robot does not fit
 /// through: a jam is gone round as a whole; at most the first 32 discs are grouped), on the side
-/// that deviates less from the target direction (the right when the two are within 0.05 rad;
-/// the side chosen before when it is the same obstacle), at the tangent's length but no closer
+/// that deviates less from the target direction (the right when the two are within 0.05 rad,
+/// and always the right round a group of two or more with keep_right_round_groups; the side
+/// chosen before when it is the same obstacle), at the tangent's length but no closer
 /// than min_distance_m. A look-ahead point inside an obstacle is gone round like any other
 /// target; a caller whose real goal lies inside one (a slot inside a box) should not call it.
 /// Never throws.
