@@ -73,6 +73,10 @@ Vec2 detour_target(const Vec2& position, const Vec2& target, const StaticObstacl
     const DetourDisc& dd = discs[k];
     // A look-ahead point inside a standing robot does not excuse it: it is in the way.
     if (point_segment_distance(dd.center, position, stop_short) - dd.radius_m >= clearance_m) continue;
+    // Nor is a disc behind or beside the robot, however close: the way leads away from it. (Else
+    // robots pressed together in a jam each see the others block every way, also the way out,
+    // and each steers across the press.)
+    if ((dd.center - position).dot(to_target) <= 0.0) continue;
     const double d = (position - dd.center).norm() - dd.radius_m;
     if (d < nearest) {
       nearest = d;

@@ -103,6 +103,24 @@ TEST(Detour, AJamIsGoneRoundKeepingRightASingleDiscTheShorterWay) {
   EXPECT_EQ(alone.side, +1);
 }
 
+// Pressed against a standing robot (0.01 m apart, well inside the detour clearance), a robot
+// whose way leads away from it or past its side keeps its target; one whose way leads into it
+// goes round.
+TEST(Detour, AStandingDiscBehindOrBesideDoesNotBlock) {
+  const std::vector<DetourDisc> neighbour{{{0.0, 0.61}, 0.3, 3}};
+  const Vec2 from(0.0, 0.0);
+  for (const Vec2& to : {Vec2(0.0, -6.0), Vec2(6.0, 0.0), Vec2(-6.0, 0.0)}) {
+    DetourState state;
+    EXPECT_EQ(vofleet::detour_target(from, to, {}, neighbour, kClearance, DetourParams{}, state), to)
+        << "towards " << to.transpose();
+    EXPECT_EQ(state.obstacle, -1);
+  }
+  DetourState state;
+  const Vec2 into = vofleet::detour_target(from, {0.5, 6.0}, {}, neighbour, kClearance, DetourParams{}, state);
+  EXPECT_NE(into, Vec2(0.5, 6.0)) << "the way into it is blocked";
+  EXPECT_EQ(state.obstacle, 3);
+}
+
 TEST(Detour, DisabledOrDegenerateInputKeepsTheTarget) {
   DetourParams off;
   off.enabled = false;
