@@ -64,8 +64,9 @@ ARRIVAL_FACTOR = 6.0
 SPEED_SPREAD = 0.05
 #: vofleet's detour goes round robots slower than this (m/s) and groups of them too close to pass
 #: between (detour.standing_speed_mps; the default, 0.05, is for formations). In dense crowds the
-#: robots at the edge of a jam creep rather than stand: with 0.05, 6 of 10 seeds of the n = 100
-#: Circle brought every robot home within 6x free flight, with 0.1 all 10 (README, "Dense crowds").
+#: robots at the edge of a jam creep rather than stand, and 0.1 counts more of them: in the crowd
+#: scene 0.05 takes 699 steps with 19 contacts (people walking into robots), 0.1 532 steps with 5;
+#: the Circle comes home with both (README, "Dense crowds").
 STANDING_SPEED_MPS = 0.1
 
 
