@@ -56,7 +56,8 @@ struct StatusTally {
   long samples = 0;  // PlanResult::samples_evaluated, summed
   double seconds = 0.0;  // --by-status only
 };
-constexpr int kStatuses = 5;  // PlanStatus free .. invalid_input
+constexpr int kStatuses = 5;  // PlanStatus free .. braking
+static_assert(static_cast<int>(vofleet::PlanStatus::braking) == kStatuses - 1, "a PlanStatus without a tally");
 
 vofleet::WorldConfig read_scene(const std::string& path) {
   std::ifstream in(path);
@@ -241,7 +242,6 @@ class PlannerReplay {
   }
 
  private:
-  StatusTally tallies_[kStatuses];
   const vofleet::WorldConfig& config_;
   std::vector<vofleet::VoPlanner> planners_;
   std::vector<vofleet::PlanResult> results_;
@@ -254,6 +254,7 @@ class PlannerReplay {
   std::vector<vofleet::Neighbour> hits_;
   std::vector<vofleet::MovingDisc> flat_;
   std::vector<std::size_t> offsets_;
+  StatusTally tallies_[kStatuses];
 };
 
 double median(std::vector<double> v) {
