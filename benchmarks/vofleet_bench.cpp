@@ -227,16 +227,15 @@ class PlannerReplay {
       const StatusTally& t = tallies_[k];
       char item[160];
       const double calls = static_cast<double>(std::max(1L, t.calls));
-      if (by_status) {
-        std::snprintf(item, sizeof item, "%s\"%s\": {\"calls\": %ld, \"samples\": %.1f, \"us_per_call\": %.3f}",
-                      k ? ", " : "", vofleet::to_string(static_cast<vofleet::PlanStatus>(k)), t.calls,
-                      static_cast<double>(t.samples) / calls, t.seconds / calls * 1e6);
-      } else {
-        std::snprintf(item, sizeof item, "%s\"%s\": {\"calls\": %ld, \"samples\": %.1f}", k ? ", " : "",
-                      vofleet::to_string(static_cast<vofleet::PlanStatus>(k)), t.calls,
-                      static_cast<double>(t.samples) / calls);
-      }
+      std::snprintf(item, sizeof item, "%s\"%s\": {\"calls\": %ld, \"samples\": %.1f", k ? ", " : "",
+                    vofleet::to_string(static_cast<vofleet::PlanStatus>(k)), t.calls,
+                    static_cast<double>(t.samples) / calls);
       json += item;
+      if (by_status) {
+        std::snprintf(item, sizeof item, ", \"us_per_call\": %.3f", t.seconds / calls * 1e6);
+        json += item;
+      }
+      json += "}";
     }
     return json + "}";
   }

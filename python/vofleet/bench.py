@@ -996,12 +996,13 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
         for r in status_rows:
             by = {k: v for k, v in r["planner_by_status"].items() if v.get("calls")}
             calls = sum(v["calls"] for v in by.values()) or 1
-            total = sum(v["calls"] * v.get("us_per_call", 0.0) for v in by.values()) or 1.0
+            timed = all("us_per_call" in v for v in by.values())  # vofleet_bench --by-status
+            total = sum(v["calls"] * v["us_per_call"] for v in by.values()) if timed else 0.0
             n_label = f"{r['n']}" + (f"+{r['humans']}h" if r.get("humans") else "")
             for status, v in by.items():
+                share = f"{100.0 * v['calls'] * v['us_per_call'] / total:.1f} %" if timed and total > 0 else "-"
                 lines.append(f"| {r['scene']} | {n_label} | {status} | {100.0 * v['calls'] / calls:.1f} % | "
-                             f"{v['samples']:.1f} | {_fmt(v.get('us_per_call'), 2)} | "
-                             f"{100.0 * v['calls'] * v.get('us_per_call', 0.0) / total:.1f} % |")
+                             f"{v['samples']:.1f} | {_fmt(v.get('us_per_call'), 2)} | {share} |")
     return "\n".join(lines) + "\n"
 
 

@@ -55,8 +55,9 @@ struct DetourState {
 /// Returns `target` when the segment from `position` to near it (short of it by the detour
 /// clearance, clearance_m + extra_clearance_m) keeps `clearance_m` from every static obstacle
 /// and every standing disc ahead of the robot (a disc behind or beside it, (centre - position) .
-/// (target - position) <= 0, never blocks: the way leads away from it). Otherwise returns a point on the tangent from `position` to the nearest
-/// blocking obstacle inflated by `clearance_m + extra`; when that is a standing disc, to the
+/// (target - position) <= 0, never blocks: the way leads away from it). Otherwise returns a
+/// point on the tangent from `position` to the nearest blocking obstacle inflated by
+/// `clearance_m + extra`; when that is a standing disc, to the
 /// group of standing discs linked to it by gaps narrower than twice that (a robot does not fit
 /// through: a jam is gone round as a whole; at most the first 32 discs are grouped), on the side
 /// that deviates less from the target direction (the right when the two are within 0.05 rad,

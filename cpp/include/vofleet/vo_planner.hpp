@@ -299,7 +299,6 @@ class VoPlanner {
   const SampleSet& set_of(std::size_t i) const { return i < grid_count_ ? grid() : extra_; }
   std::size_t in_set(std::size_t i) const { return i < grid_count_ ? i : i - grid_count_; }
   const Twist& sample_twist(std::size_t i) const { return set_of(i).twist[in_set(i)]; }
-  bool sample_usable(std::size_t i) const { return set_of(i).usable[in_set(i)] != 0; }
   const SampleMotion& sample_motion(std::size_t i) const { return set_of(i).motion[in_set(i)]; }
   const Piece* sample_pieces(std::size_t i) const { return &set_of(i).pieces[in_set(i) * pieces_per_sample_]; }
   const Piece* sample_static_pieces(std::size_t i) const {
