@@ -60,6 +60,12 @@ target_include_directories(vofleet_control PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vofleet_control PUBLIC Eigen3::Eigen)
+# The planner's pass over every sample at once (VoPlanner::cone_filter) vectorises only when
+# GCC may evaluate a comparison whether or not its branch is taken. Nothing here reads the
+# floating-point exception flags, and no computed value changes (Clang assumes this already).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(vofleet_control PRIVATE -fno-trapping-math)
+endif()
 
 # vofleet::vofleet: the controllers plus the simulation and the FCL collision world. The
 # public headers need Eigen only; FCL is private to the collision world.

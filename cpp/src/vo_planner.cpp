@@ -24,15 +24,23 @@ double closest_squared(const Vec2& P, const Vec2& U, double T) {
   return (P - U * s).squaredNorm();
 }
 
-/// closest_squared(P, U, T) < limit, without its division: between the ends the closest squared
-/// distance is |P|^2 - b^2 / a (b = P.U, a = |U|^2 > 0), compared after multiplying by a.
-bool comes_within(const Vec2& P, const Vec2& U, double T, double limit) {
-  const double pp = P.squaredNorm();
-  const double b = P.dot(U);
-  if (b <= 0.0) return pp < limit;
-  const double a = U.squaredNorm();
-  if (b >= a * T) return pp - 2.0 * T * b + T * T * a < limit;
-  return pp * a - b * b < limit * a;
+/// closest_squared(P, U, T) < limit for P = (px - sx, py - sy), U = (vx - dvx, vy - dvy), without
+/// its division: between the ends the closest squared distance is |P|^2 - b^2 / a (b = P.U,
+/// a = |U|^2 > 0), compared after multiplying by a. Written without branches, so that the
+/// loops over many samples at once (cone_filter) vectorise, and used by the test of one sample
+/// too: both give the same bits.
+inline bool comes_within(double px, double py, double sx, double sy, double vx, double vy, double dvx,
+                         double dvy, double T, double limit) {
+  const double Px = px - sx, Py = py - sy, Ux = vx - dvx, Uy = vy - dvy;
+  const double pp = Px * Px + Py * Py;
+  const double b = Px * Ux + Py * Uy;
+  const double a = Ux * Ux + Uy * Uy;
+  const double lhs_end = pp - 2.0 * T * b + T * T * a, lhs_mid = pp * a - b * b, rhs_mid = limit * a;
+  // The closest point is now (b <= 0), at the end (b >= a T) or between.
+  const bool before = b <= 0.0, after = b >= a * T;
+  const double lhs = before ? pp : (after ? lhs_end : lhs_mid);
+  const double rhs = before ? limit : (after ? limit : rhs_mid);
+  return lhs < rhs;
 }
 
 /// A pointer and a count as a range for `for`.
@@ -57,6 +65,20 @@ double disc_contact_time(const Vec2& p, const Vec2& u, double r, double horizon_
   if (disc < 0.0 || b <= 0.0) return inf;
   const double t = (b - std::sqrt(disc)) / a;
   return t <= horizon_s ? t : inf;
+}
+
+// The passes over many samples at once: piece k of every sample (structure of arrays: its
+// start sx, sy and velocity vx, vy) against one disc (at px, py at the piece's start, moving at
+// dvx, dvy). The arrays do not overlap, so that GCC vectorises the loops (see CMakeLists.txt).
+
+/// hit[i] = 1 where the piece comes within sqrt(limit[i]) of the disc (comes_within); else kept.
+void cone_pass(std::size_t n, double px, double py, const double* __restrict sx, const double* __restrict sy,
+               const double* __restrict vx, const double* __restrict vy, double dvx, double dvy,
+               double piece_s, const double* __restrict limit, double* __restrict hit) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double hit_i = hit[i];
+    hit[i] = comes_within(px, py, sx[i], sy[i], vx[i], vy[i], dvx, dvy, piece_s, limit[i]) ? 1.0 : hit_i;
+  }
 }
 
 }  // namespace
@@ -183,6 +205,8 @@ VoPlanner::VoPlanner(VoParams params, DiffDriveParams drive)
   period_.assign(n, PeriodMotion{});
   bucket_of_ = Eigen::ArrayXi::Zero(size);
   ttc_.assign(n, 0.0);
+  limit_.assign(grid_count_, 0.0);
+  hit_.assign(grid_count_, 0.0);
   penalty_ = Eigen::ArrayXd::Zero(size);
   order_.reserve(n);
   bucket_items_.resize(n);
@@ -374,6 +398,22 @@ void VoPlanner::fill_grid(SampleSet& set, const VelocityWindow& window) const {
   // The stop command depends on the window only.
   fill_sample(set, grid_count_ - 1,
               {std::clamp(0.0, window.v_lo, window.v_hi), std::clamp(0.0, window.w_lo, window.w_hi)}, true);
+  // The same pieces as structure of arrays, for cone_filter.
+  const std::size_t n = grid_count_, m = pieces_per_sample_;
+  set.lanes.resize(4 * m * n);
+  set.inflation_lane.resize(n);
+  set.travel_lane.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < m; ++k) {
+      const Piece& pc = set.pieces[i * m + k];
+      set.lanes[(4 * k + 0) * n + i] = pc.start_x;
+      set.lanes[(4 * k + 1) * n + i] = pc.start_y;
+      set.lanes[(4 * k + 2) * n + i] = pc.vel_x;
+      set.lanes[(4 * k + 3) * n + i] = pc.vel_y;
+    }
+    set.inflation_lane[i] = set.motion[i].inflation_m;
+    set.travel_lane[i] = set.motion[i].travel_m;
+  }
 }
 
 // A sample is admissible when no piece of its motion enters any obstacle's cone. For an
@@ -398,25 +438,13 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
     std::size_t j = last_blocker_ + q;
     if (j >= count) j -= count;
     const NearDisc& d = near_moving_[j];
-    const double r = d.radius_m + inflation;
-    // Out of reach of this sample over the horizon (and of the stop test, which looks at less):
-    // nothing to test.
-    if (!d.inside_margin && d.distance_m - r > travel + d.travel_m && !(d.stop_check && may_stop)) continue;
-    // Inside the margin the chord may come no closer than now, and its arc, which strays from
-    // the chord by up to the inflation, must not reach contact (the sum of radii) either: close
-    // to contact only arcs that stray less (straight lines, turns on the spot) remain.
-    const double contact = d.contact_m;
-    const double limit = !d.inside_margin ? r * r
-                         : d.distance_m < contact
-                             ? d.distance_sq - 1e-12
-                             : std::max(d.distance_sq - 1e-12, (contact + inflation) * (contact + inflation));
+    if (d.may_skip(may_stop) && d.beyond_reach(inflation, travel)) continue;
+    const double limit = d.limit_sq(inflation);
     const double* px = &near_piece_x_[j * m];
     const double* py = &near_piece_y_[j * m];
     for (std::size_t k = 0; k < m; ++k) {
       const Piece& pc = pieces[k];
-      const Vec2 P(px[k] - pc.start_x, py[k] - pc.start_y);
-      const Vec2 U(pc.vel_x - d.vel_x, pc.vel_y - d.vel_y);
-      if (comes_within(P, U, piece_s_, limit)) {
+      if (comes_within(px[k], py[k], pc.start_x, pc.start_y, pc.vel_x, pc.vel_y, d.vel_x, d.vel_y, piece_s_, limit)) {
         last_blocker_ = j;
         return false;
       }
@@ -427,6 +455,34 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
     }
   }
   return near_statics_.empty() || statics_admissible(index, pose);
+}
+
+// The first test of admissible() for disc j (its cone over the horizon) on every grid sample
+// at once, in the same arithmetic: hit_[i] is 1 when the disc's cone alone rules sample i out.
+void VoPlanner::cone_filter(std::size_t j) {
+  const SampleSet& g = grid();
+  const std::size_t n = grid_count_, m = pieces_per_sample_;
+  const NearDisc d = near_moving_[j];  // (a copy: the stores below cannot change it)
+  const bool may_skip = d.may_skip(params_.neighbours_may_stop);
+  const double piece_s = piece_s_;
+  const double* inflation = g.inflation_lane.data();
+  const double* travel = g.travel_lane.data();
+  double* limit = limit_.data();
+  double* hit = hit_.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    limit[i] = d.limit_sq(inflation[i]);
+    hit[i] = 0.0;
+  }
+  for (std::size_t k = 0; k < m; ++k) {
+    const double px = near_piece_x_[j * m + k], py = near_piece_y_[j * m + k];
+    const double* sx = &g.lanes[(4 * k + 0) * n];
+    const double* sy = &g.lanes[(4 * k + 1) * n];
+    const double* vx = &g.lanes[(4 * k + 2) * n];
+    const double* vy = &g.lanes[(4 * k + 3) * n];
+    cone_pass(n, px, py, sx, sy, vx, vy, d.vel_x, d.vel_y, piece_s, limit, hit);
+  }
+  if (!may_skip) return;
+  for (std::size_t i = 0; i < n; ++i) hit[i] = d.beyond_reach(inflation[i], travel[i]) ? 0.0 : hit[i];
 }
 
 bool VoPlanner::statics_admissible(std::size_t index, const Pose2& pose) const {
@@ -490,7 +546,7 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
         break;
       }
     }
-    if (first <= cutoff_s) return std::max(0.0, first);
+    if (first <= cutoff_s || first <= 0.0) return std::max(0.0, first);  // (0 is exact)
   }
   if (near_statics_.empty()) return std::max(0.0, first);
   const Piece* spieces = sample_static_pieces(index);
@@ -742,6 +798,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   if (admissible(pref_index, robot.pose)) {
     out.command = pref;
     out.status = PlanStatus::free;
+    last_evaluated_ = out.samples_evaluated;
     return out;
   }
 
@@ -835,37 +892,56 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   for (std::size_t i = 0; i < sample_count_; ++i) items[fill[bucket_of[i]]++] = static_cast<int>(i);
   order_.clear();
   next_bucket_ = 0;
+  // A robot whose last search tested many samples (or found none admissible: it tested all)
+  // is likely to again: for it the nearest disc's cone first rules out its samples for the
+  // whole grid at once (cone_filter), and the search skips those without a test. The answer
+  // and samples_evaluated stay the search's. (On the dense Circle, n = 100, thresholds from 30
+  // to 403 samples of the default grid's 403 cost the same within 1 %, 4 % less than none.)
+  constexpr int filter_from = 100;
+  const bool filtered = !near_moving_.empty() && last_evaluated_ >= filter_from;
+  if (filtered) cone_filter(0);
   for (std::size_t next = 0;; ++next) {
     if (next == order_.size() && !next_bucket()) break;
     const std::size_t index = static_cast<std::size_t>(order_[next]);
     ++out.samples_evaluated;
+    if (filtered && index < grid_count_ && hit_[index] != 0.0) continue;
     if (admissible(index, robot.pose)) {
       out.command = sample_twist(index);
       out.status = PlanStatus::avoiding;
+      last_evaluated_ = out.samples_evaluated;
       return out;
     }
   }
-  // Nothing is admissible: take the sample that stays clear longest. A sample is dropped as
-  // soon as it is known to come no later than the best so far.
-  // ttc_ keeps each sample's value: exact, or (when dropped early) an upper bound of it.
-  double best_ttc = ttc_[pref_index] = time_to_collision(pref_index, robot.pose, -inf);
+  // Nothing is admissible: take the sample that stays clear longest (the longest time to
+  // contact, best_ttc), or rather, of those that stay clear within 1e-9 s of that long, the
+  // one that keeps farthest from the obstacles' margins during the next control period, then
+  // over the horizon, then the least penalty. In a crowd that already presses on the robot
+  // every sample "touches" at once (time 0); the clearances then tell backing off from driving
+  // on into the press, which least penalty alone would choose.
+  //
+  // Which samples those are does not depend on the order they are visited in, so the search
+  // starts where the last call's fallback was (a robot stuck in a press stays stuck for a
+  // while, and its best sample moves little) and so sets a high bar early: a sample is dropped
+  // as soon as one disc brings its contact 2e-9 s below the best so far, which puts it out of
+  // the running for good. ttc_ then holds the exact time of every sample not dropped and, for
+  // those dropped, a value below best_ttc - 1e-9.
+  double best_ttc = -inf;
+  auto visit = [&](std::size_t index) {
+    const double ttc = ttc_[index] = time_to_collision(index, robot.pose, best_ttc - 2e-9);
+    best_ttc = std::max(best_ttc, ttc);
+  };
+  const std::size_t hint = fallback_hint_;
+  const bool hinted = hint < sample_count_ && hint != pref_index && bucket_of[hint] < buckets;
+  if (hinted) visit(hint);
+  visit(pref_index);
   for (int index : order_) {
-    const auto i = static_cast<std::size_t>(index);
-    const double ttc = ttc_[i] = time_to_collision(i, robot.pose, best_ttc + 1e-9);
-    if (ttc > best_ttc + 1e-9) best_ttc = ttc;
+    if (!hinted || static_cast<std::size_t>(index) != hint) visit(static_cast<std::size_t>(index));
   }
-  // Among those that stay clear that long (within 1e-9 s), the one that keeps farthest from
-  // the obstacles' margins during the next control period, then over the horizon, then the
-  // least penalty. In a crowd that already presses on the robot every sample "touches" at
-  // once (time 0); the clearances then tell backing off from driving on into the press, which
-  // least penalty alone would choose.
   std::size_t best = pref_index;
   double best_near = -inf, best_clearance = -inf;
   const double near_s = std::min(dt_s, piece_s_);
   auto consider = [&](std::size_t index) {
-    if (ttc_[index] < best_ttc - 1e-9) return;  // an upper bound already falls short
-    const double ttc = time_to_collision(index, robot.pose, best_ttc - 2e-9);
-    if (ttc < best_ttc - 1e-9) return;
+    if (ttc_[index] < best_ttc - 1e-9) return;
     const double near = std::min(0.0, predicted_clearance(index, robot.pose, near_s));
     if (near < best_near - 1e-12) return;
     const double clearance = predicted_clearance(index, robot.pose, params_.horizon_s);
@@ -877,6 +953,8 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   };
   consider(pref_index);
   for (int index : order_) consider(static_cast<std::size_t>(index));
+  fallback_hint_ = best;
+  last_evaluated_ = out.samples_evaluated;
   out.time_to_collision_s = best_ttc;
   // Passive safety: if even that sample touches (the sum of radii, without the margin) sooner
   // than the robot can stop, it stops (the slowest command within reach), so that the contact

@@ -1101,6 +1101,53 @@ TEST(VoPlannerSharedGrid, PlannersAliveTogetherAnswerAsEachAlone) {
   EXPECT_GT(differing, 0);
 }
 
+// A planner's answer depends on its inputs alone. What its last call saw only decides how it
+// searches: after a call that tested many samples (100 or more) it first rules out the nearest
+// disc's cone for the whole grid at once, and a search for the fallback starts where the last
+// one ended. A planner that has planned a crowd before answers every call as a new one does.
+TEST(VoPlannerHistory, TheAnswerDoesNotDependOnTheLastCall) {
+  std::mt19937 rng(20261217);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int after_long = 0, avoiding_after_long = 0, none_after_long = 0;
+  for (int block = 0; block < 30; ++block) {
+    Scene base;
+    random_params(rng, base);
+    VoPlanner primed(base.vo, base.drive);
+    int last_evaluated = 0;
+    for (int k = 0; k < 20; ++k) {
+      Scene s = base;
+      random_robot(rng, s);
+      // A crowd round the robot, from loose to pressed: no admissible sample in some calls,
+      // a long search in others.
+      const int discs = 3 + static_cast<int>(rng() % 10);
+      for (int i = 0; i < discs; ++i) {
+        MovingDisc d;
+        d.radius_m = 0.2 + 0.2 * unit(rng);
+        const double need = s.robot.radius_m + d.radius_m + s.vo.safety_margin_m;
+        const double bearing = 2.0 * kPi * unit(rng);
+        d.position = s.robot.pose.position() + (need + 0.02 + 1.5 * unit(rng)) * Vec2{std::cos(bearing), std::sin(bearing)};
+        const double heading = 2.0 * kPi * unit(rng);
+        d.velocity = unit(rng) * Vec2{std::cos(heading), std::sin(heading)};
+        s.moving.push_back(d);
+      }
+      VoPlanner fresh(s.vo, s.drive);
+      const PlanResult expected = fresh.plan(s.robot, s.preferred, s.target, s.moving, s.statics, s.dt);
+      const PlanResult got = primed.plan(s.robot, s.preferred, s.target, s.moving, s.statics, s.dt);
+      EXPECT_TRUE(same_result(got, expected)) << "block " << block << " call " << k << ": " << describe(s);
+      EXPECT_EQ(got.time_to_collision_s, expected.time_to_collision_s) << describe(s);
+      if (last_evaluated >= 100) {
+        ++after_long;
+        avoiding_after_long += got.status == PlanStatus::avoiding ? 1 : 0;
+        none_after_long += got.status == PlanStatus::no_admissible || got.status == PlanStatus::braking ? 1 : 0;
+      }
+      last_evaluated = got.samples_evaluated;
+    }
+  }
+  // The cases that matter occurred: calls after a long search that avoid and that find nothing.
+  EXPECT_GT(avoiding_after_long, 10) << after_long;
+  EXPECT_GT(none_after_long, 10) << after_long;
+}
+
 // With acceleration limits each planner keeps its own grid, rebuilt as its window moves: a copy
 // that plans from another speed leaves the original's grid alone.
 TEST(VoPlannerSharedGrid, ACopyWithAccelerationLimitsHasItsOwnGrid) {

@@ -260,6 +260,23 @@ class VoPlanner {
     double travel_m;      ///< how far it moves over the horizon, in this frame (m)
     double speed_mps;     ///< its real speed (m/s)
     bool reciprocating;   ///< MovingDisc::reciprocating: another robot that runs this planner
+    /// A sample beyond_reach() of the disc needs no test: true unless the disc is inside the
+    /// margin or the stop test (neighbours_may_stop) applies to it.
+    bool may_skip(bool may_stop) const { return !inside_margin && !(stop_check && may_stop); }
+    /// Out of reach over the horizon of a sample that strays `inflation` (m) from its chords
+    /// and travels `travel` (m) (the stop test looks at less).
+    bool beyond_reach(double inflation, double travel) const {
+      return distance_m - (radius_m + inflation) > travel + travel_m;
+    }
+    /// The squared distance a sample's chords must keep from the disc's centre: the sum of
+    /// radii, margin and inflation; inside the margin the chord may come no closer than now,
+    /// and its arc, which strays from the chord by up to the inflation, must not reach contact
+    /// (the sum of radii) either: close to contact only arcs that stray less (straight lines,
+    /// turns on the spot) remain.
+    double limit_sq(double inflation) const {
+      const double r = radius_m + inflation, c = contact_m + inflation, now = distance_sq - 1e-12;
+      return !inside_margin ? r * r : distance_m < contact_m ? now : (now < c * c ? c * c : now);
+    }
   };
   struct NearStatic {
     const StaticObstacle* obstacle;
@@ -289,6 +306,10 @@ class VoPlanner {
     std::vector<double> static_inflation;  // m, over static_horizon_s
     std::vector<Piece> pieces;           // arc_segments per sample, over horizon_s
     std::vector<Piece> static_pieces;    // arc_segments per sample, over static_horizon_s
+    // The grid's pieces again as structure of arrays, for cone_filter: lanes[(4 k + f) n + i]
+    // is field f (start_x, start_y, vel_x, vel_y) of piece k of sample i; and each sample's
+    // inflation_m and travel_m (SampleMotion). Filled for grids only.
+    std::vector<double> lanes, inflation_lane, travel_lane;
     void resize(std::size_t n, std::size_t pieces_per_sample);
   };
   void fill_sample(SampleSet& set, std::size_t index, const Twist& twist, bool with_static_pieces) const;
@@ -309,6 +330,7 @@ class VoPlanner {
   void build_grid(const VelocityWindow& window);
   bool admissible(std::size_t index, const Pose2& pose);
   bool statics_admissible(std::size_t index, const Pose2& pose) const;
+  void cone_filter(std::size_t disc);
   /// True when, during the control period, the sample keeps out of contact plus extra_m (m) with
   /// disc d held where it is now (already closer: gets no closer). With extra_m = 0 it is the
   /// test of VoParams::neighbours_may_stop; with the disc's speed times the period, every place
@@ -343,6 +365,10 @@ class VoPlanner {
   Eigen::ArrayXd penalty_;
   Eigen::ArrayXi bucket_of_;           // per sample, this call's bucket
   std::vector<double> ttc_;            // per sample, time to collision (no admissible sample)
+  std::vector<double> limit_;          // per grid sample, cone_filter's scratch
+  std::vector<double> hit_;            // per grid sample, cone_filter's answer (0 or 1)
+  std::size_t fallback_hint_ = static_cast<std::size_t>(-1);  // the last call's fallback sample
+  int last_evaluated_ = 0;             // samples_evaluated of the last call
   double period_s_ = 0.0;              // the control period the samples' period data are for
   VelocityWindow grid_window_{};       // the window the grid was built for
   bool grid_valid_ = false;
