@@ -24,7 +24,9 @@
 // the step executed; `replay_mismatches` counts those that differ (0 expected).
 // `planner_by_status` counts the replayed calls by PlanStatus with their mean samples tested;
 // with --by-status each call is made once more, timed alone (outside the timed loop above, so
-// that the clock reads cost it nothing), for each status's mean cost per call in us.
+// that the clock reads cost it nothing), for each status's mean cost per call in us. That call
+// goes to a second planner per robot that gets the same calls in the same order: a planner's
+// answer depends on its inputs alone, but how fast it finds it on what its last call saw.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -175,6 +177,7 @@ class PlannerReplay {
   /// Returns the seconds spent planning; counts commands that differ from the executed ones.
   double replay(const vofleet::Simulation& sim, long& mismatches, bool by_status) {
     const auto& robots = sim.robots();
+    if (by_status && timed_.empty()) timed_ = planners_;  // (before any call: both fresh)
     index_.build(centers_, radii_);
     flat_.clear();
     for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -205,9 +208,9 @@ class PlannerReplay {
       ++tally.calls;
       tally.samples += results_[i].samples_evaluated;
       if (by_status) {
-        // The same call again (a planner keeps nothing between calls that changes its answer).
+        // The same call again, on the planner with the same history.
         const auto c0 = std::chrono::steady_clock::now();
-        planners_[i].plan({poses_[i], commands_[i], config_.robots[i].radius_m}, robots[i].preferred,
+        timed_[i].plan({poses_[i], commands_[i], config_.robots[i].radius_m}, robots[i].preferred,
                           robots[i].steer_target, flat_.data() + offsets_[i], offsets_[i + 1] - offsets_[i],
                           config_.statics.data(), config_.statics.size(), dt);
         tally.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
@@ -243,6 +246,7 @@ class PlannerReplay {
  private:
   const vofleet::WorldConfig& config_;
   std::vector<vofleet::VoPlanner> planners_;
+  std::vector<vofleet::VoPlanner> timed_;  // --by-status: the same calls, each timed alone
   std::vector<vofleet::PlanResult> results_;
   std::vector<vofleet::Pose2> poses_;
   std::vector<vofleet::Twist> commands_;
