@@ -90,11 +90,19 @@ bool Controller::set_slot(const SlotOffset& slot) noexcept {
 bool Controller::reached() const { return pursuit_ && pursuit_->reached(); }
 
 // The nearest max_neighbours discs within range (edge to edge), with a bounded max-heap on
-// (distance, index): O(n log k) and no allocation.
+// (distance, index) when more than that are given: O(n log k) and no allocation.
 void Controller::select_neighbours(const Perception& in, ControlOutput& out) {
   const Vec2 p = in.pose.position();
   const std::size_t k = config_.max_neighbours;
   const double range = config_.vo.neighbour_range_m;
+  if (in.neighbour_count <= k) {  // no more than k given: every one within range, in input order
+    neighbours_.clear();
+    for (std::size_t i = 0; i < in.neighbour_count; ++i) {
+      const MovingDisc& d = in.neighbours[i];
+      if ((d.position - p).norm() - d.radius_m <= range) neighbours_.push_back(d);
+    }
+    return;
+  }
   heap_.clear();
   for (std::size_t i = 0; i < in.neighbour_count; ++i) {
     const MovingDisc& d = in.neighbours[i];

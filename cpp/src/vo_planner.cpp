@@ -308,19 +308,35 @@ void VoPlanner::fill_pieces(Piece* pieces, double& inflation_m, const Twist& twi
     sin_j = sin_next;
     const double s = piece_s * j / deviation_points;
     const double dx = radius * sin_j - vx * s, dy = radius * vers_j - vy * s;
-    worst = std::max(worst, std::sqrt(dx * dx + dy * dy));
+    worst = std::max(worst, dx * dx + dy * dy);  // (squared: the root of the largest is the largest root)
   }
   // The sampled maximum of this smooth function falls short of the true one by O(h^2):
   // 2% more covers it for any turn up to a full circle within one piece.
-  inflation_m = worst * 1.02;
+  inflation_m = std::sqrt(worst) * 1.02;
 }
 
 void VoPlanner::fill_sample(SampleSet& set, std::size_t index, const Twist& twist,
+                            bool with_static_pieces) const {
+  fill_motion(set, index, twist, with_static_pieces);
+  fill_heading(set, index);
+}
+
+void VoPlanner::fill_motion(SampleSet& set, std::size_t index, const Twist& twist,
                             bool with_static_pieces) const {
   set.twist[index] = twist;
   const WheelSpeeds wheels = inverse_kinematics(twist, drive_);
   const double wheel_limit = drive_.wheel_speed_max_radps * (1.0 + 1e-12);
   set.usable[index] = std::abs(wheels.left) <= wheel_limit && std::abs(wheels.right) <= wheel_limit;
+  fill_pieces(&set.pieces[index * pieces_per_sample_], set.motion[index].inflation_m, twist, params_.horizon_s);
+  set.motion[index].travel_m = std::abs(twist.v) * params_.horizon_s;
+  if (with_static_pieces) {
+    fill_pieces(&set.static_pieces[index * pieces_per_sample_], set.static_inflation[index], twist,
+                params_.static_horizon_s);
+  }
+}
+
+void VoPlanner::fill_heading(SampleSet& set, std::size_t index) const {
+  const Twist& twist = set.twist[index];
   // The direction it drives over the horizon: its chord, or its heading at mid-horizon when
   // it turns on the spot.
   const Vec2 chord = arc_displacement(twist, params_.horizon_s);
@@ -336,12 +352,6 @@ void VoPlanner::fill_sample(SampleSet& set, std::size_t index, const Twist& twis
   const Vec2 ahead = arc_displacement(twist, params_.slot_lookahead_s);
   set.ahead_x[i] = ahead.x();
   set.ahead_y[i] = ahead.y();
-  fill_pieces(&set.pieces[index * pieces_per_sample_], set.motion[index].inflation_m, twist, params_.horizon_s);
-  set.motion[index].travel_m = std::abs(twist.v) * params_.horizon_s;
-  if (with_static_pieces) {
-    fill_pieces(&set.static_pieces[index * pieces_per_sample_], set.static_inflation[index], twist,
-                params_.static_horizon_s);
-  }
 }
 
 // Over a control period h the arc deviates from the chord point moving with it by at most
@@ -704,8 +714,8 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   Twist pref = apply_limits(preferred, robot.current, dt_s, drive_);
   pref.v = std::clamp(pref.v, window.v_lo, window.v_hi);
   pref.w = std::clamp(pref.w, window.w_lo, window.w_hi);
-  // Its static pieces are made below if a static is in range.
-  fill_sample(extra_, 0, pref, false);
+  // Its static pieces are made below if a static is in range, its heading only if it is not free.
+  fill_motion(extra_, 0, pref, false);
   fill_period(pref_index);
 
   // Obstacles in range that the robot could reach within the horizon, turned into its frame.
@@ -715,8 +725,9 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   const double reach = std::max(std::abs(window.v_lo), std::abs(window.v_hi));
   const std::size_t m = pieces_per_sample_;
   near_moving_.clear();
-  near_piece_x_.clear();
-  near_piece_y_.clear();
+  // Sized for every disc given, cut to those kept below (no call per element).
+  near_piece_x_.resize(moving_count * m);
+  near_piece_y_.resize(moving_count * m);
   last_blocker_ = 0;
   // Reciprocal modes as a virtual disc. Let x(t) be the sample's arc (robot frame), p, v_B the
   // other robot's position and velocity, v_A the robot's own velocity now and R the sum of radii
@@ -771,12 +782,15 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     near_moving_.push_back({vel_local.x(), vel_local.y(), r, r - moving_margin_m_ / scale, dist_frame,
                             dist_frame * dist_frame, dist_frame < r, scale, stop_check, now_local.x(),
                             now_local.y(), contact_real, speed * params_.horizon_s, own_speed, d.reciprocating});
+    const std::size_t at = (near_moving_.size() - 1) * m;
     for (std::size_t k = 0; k < m; ++k) {
       const double t0 = piece_s_ * static_cast<double>(k);
-      near_piece_x_.push_back(rel_local.x() + vel_local.x() * t0);
-      near_piece_y_.push_back(rel_local.y() + vel_local.y() * t0);
+      near_piece_x_[at + k] = rel_local.x() + vel_local.x() * t0;
+      near_piece_y_[at + k] = rel_local.y() + vel_local.y() * t0;
     }
   }
+  near_piece_x_.resize(near_moving_.size() * m);
+  near_piece_y_.resize(near_moving_.size() * m);
   near_statics_.clear();
   const double static_reach = 2.0 * reach * params_.static_horizon_s + robot.radius_m +
                               params_.safety_margin_m;
@@ -801,6 +815,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     last_evaluated_ = out.samples_evaluated;
     return out;
   }
+  fill_heading(extra_, 0);
 
   // Turning on the spot until the robot faces its target at mid-horizon: the grid's turn rates
   // rarely hit that heading, and without it a robot whose way ahead is blocked weighs "stop"

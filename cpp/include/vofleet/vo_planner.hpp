@@ -313,6 +313,9 @@ class VoPlanner {
     void resize(std::size_t n, std::size_t pieces_per_sample);
   };
   void fill_sample(SampleSet& set, std::size_t index, const Twist& twist, bool with_static_pieces) const;
+  // fill_sample's two parts: what the cone tests read, and what the penalty reads.
+  void fill_motion(SampleSet& set, std::size_t index, const Twist& twist, bool with_static_pieces) const;
+  void fill_heading(SampleSet& set, std::size_t index) const;
   void fill_grid(SampleSet& set, const VelocityWindow& window) const;
   std::shared_ptr<const SampleSet> shared_grid(const VelocityWindow& window) const;
   // Sample i of this planner: the grid's for i < grid_count_, else this call's (extra_).
