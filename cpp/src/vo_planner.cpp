@@ -28,7 +28,9 @@ double closest_squared(const Vec2& P, const Vec2& U, double T) {
 /// its division: between the ends the closest squared distance is |P|^2 - b^2 / a (b = P.U,
 /// a = |U|^2 > 0), compared after multiplying by a. Written without branches, so that the
 /// loops over many samples at once (cone_filter) vectorise, and used by the test of one sample
-/// too: both give the same bits.
+/// too: both give the same bits. With Now false, a motion that does not approach (b <= 0) never
+/// counts, even when it starts within: contact_filter's test of "touches within T".
+template <bool Now = true>
 inline bool comes_within(double px, double py, double sx, double sy, double vx, double vy, double dvx,
                          double dvy, double T, double limit) {
   const double Px = px - sx, Py = py - sy, Ux = vx - dvx, Uy = vy - dvy;
@@ -38,7 +40,7 @@ inline bool comes_within(double px, double py, double sx, double sy, double vx, 
   const double lhs_end = pp - 2.0 * T * b + T * T * a, lhs_mid = pp * a - b * b, rhs_mid = limit * a;
   // The closest point is now (b <= 0), at the end (b >= a T) or between.
   const bool before = b <= 0.0, after = b >= a * T;
-  const double lhs = before ? pp : (after ? lhs_end : lhs_mid);
+  const double lhs = before ? (Now ? pp : inf) : (after ? lhs_end : lhs_mid);
   const double rhs = before ? limit : (after ? limit : rhs_mid);
   return lhs < rhs;
 }
@@ -71,13 +73,15 @@ double disc_contact_time(const Vec2& p, const Vec2& u, double r, double horizon_
 // start sx, sy and velocity vx, vy) against one disc (at px, py at the piece's start, moving at
 // dvx, dvy). The arrays do not overlap, so that GCC vectorises the loops (see CMakeLists.txt).
 
-/// hit[i] = 1 where the piece comes within sqrt(limit[i]) of the disc (comes_within); else kept.
+/// hit[i] = 1 where the piece comes within sqrt(limit[i]) of the disc within `span` (s) of its
+/// start (comes_within<Now>); else kept.
+template <bool Now>
 void cone_pass(std::size_t n, double px, double py, const double* __restrict sx, const double* __restrict sy,
                const double* __restrict vx, const double* __restrict vy, double dvx, double dvy,
-               double piece_s, const double* __restrict limit, double* __restrict hit) {
+               double span, const double* __restrict limit, double* __restrict hit) {
   for (std::size_t i = 0; i < n; ++i) {
     const double hit_i = hit[i];
-    hit[i] = comes_within(px, py, sx[i], sy[i], vx[i], vy[i], dvx, dvy, piece_s, limit[i]) ? 1.0 : hit_i;
+    hit[i] = comes_within<Now>(px, py, sx[i], sy[i], vx[i], vy[i], dvx, dvy, span, limit[i]) ? 1.0 : hit_i;
   }
 }
 
@@ -489,10 +493,40 @@ void VoPlanner::cone_filter(std::size_t j) {
     const double* sy = &g.lanes[(4 * k + 1) * n];
     const double* vx = &g.lanes[(4 * k + 2) * n];
     const double* vy = &g.lanes[(4 * k + 3) * n];
-    cone_pass(n, px, py, sx, sy, vx, vy, d.vel_x, d.vel_y, piece_s, limit, hit);
+    cone_pass<true>(n, px, py, sx, sy, vx, vy, d.vel_x, d.vel_y, piece_s, limit, hit);
   }
   if (!may_skip) return;
   for (std::size_t i = 0; i < n; ++i) hit[i] = d.beyond_reach(inflation[i], travel[i]) ? 0.0 : hit[i];
+}
+
+// For the fallback's search: hit_[i] is 1 when grid sample i surely touches disc j (with the
+// margins, as time_to_collision counts) before until_s, so that its time to contact is below
+// that. Surely: its path must enter the disc shrunk by a part in 1e9, which no rounding of the
+// contact time's square root can undo; a sample that only grazes the disc is left to
+// time_to_collision. Division- and root-free like cone_filter, and vectorised the same way.
+void VoPlanner::contact_filter(std::size_t j, double until_s) {
+  const SampleSet& g = grid();
+  const std::size_t n = grid_count_, m = pieces_per_sample_;
+  const NearDisc d = near_moving_[j];  // (a copy: the stores below cannot change it)
+  const double reach = std::min(d.radius_m, d.distance_m) * (1.0 - 1e-9);
+  const double* inflation = g.inflation_lane.data();
+  double* limit = limit_.data();
+  double* hit = hit_.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = reach + inflation[i] * (1.0 - 1e-9);
+    limit[i] = r * r;
+    hit[i] = 0.0;
+  }
+  for (std::size_t k = 0; k < m; ++k) {
+    const double start_s = piece_s_ * static_cast<double>(k);
+    if (start_s >= until_s) break;
+    const double px = near_piece_x_[j * m + k], py = near_piece_y_[j * m + k];
+    const double* sx = &g.lanes[(4 * k + 0) * n];
+    const double* sy = &g.lanes[(4 * k + 1) * n];
+    const double* vx = &g.lanes[(4 * k + 2) * n];
+    const double* vy = &g.lanes[(4 * k + 3) * n];
+    cone_pass<false>(n, px, py, sx, sy, vx, vy, d.vel_x, d.vel_y, std::min(piece_s_, until_s - start_s), limit, hit);
+  }
 }
 
 bool VoPlanner::statics_admissible(std::size_t index, const Pose2& pose) const {
@@ -939,7 +973,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   // while, and its best sample moves little) and so sets a high bar early: a sample is dropped
   // as soon as one disc brings its contact 2e-9 s below the best so far, which puts it out of
   // the running for good. ttc_ then holds the exact time of every sample not dropped and, for
-  // those dropped, a value below best_ttc - 1e-9.
+  // those dropped, a value below best_ttc - 1e-9 (-inf for those contact_filter drops).
   double best_ttc = -inf;
   auto visit = [&](std::size_t index) {
     const double ttc = ttc_[index] = time_to_collision(index, robot.pose, best_ttc - 2e-9);
@@ -949,8 +983,18 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   const bool hinted = hint < sample_count_ && hint != pref_index && bucket_of[hint] < buckets;
   if (hinted) visit(hint);
   visit(pref_index);
+  // With that bar set, the nearest disc rules out at once every grid sample that surely
+  // touches it before the bar (contact_filter): those are out of the running.
+  const bool bounded = !near_moving_.empty() && best_ttc > 2e-9;
+  if (bounded) contact_filter(0, best_ttc - 2e-9);
   for (int index : order_) {
-    if (!hinted || static_cast<std::size_t>(index) != hint) visit(static_cast<std::size_t>(index));
+    const auto i = static_cast<std::size_t>(index);
+    if (hinted && i == hint) continue;
+    if (bounded && i < grid_count_ && hit_[i] != 0.0) {
+      ttc_[i] = -inf;
+      continue;
+    }
+    visit(i);
   }
   std::size_t best = pref_index;
   double best_near = -inf, best_clearance = -inf;

@@ -334,6 +334,7 @@ class VoPlanner {
   bool admissible(std::size_t index, const Pose2& pose);
   bool statics_admissible(std::size_t index, const Pose2& pose) const;
   void cone_filter(std::size_t disc);
+  void contact_filter(std::size_t disc, double until_s);
   /// True when, during the control period, the sample keeps out of contact plus extra_m (m) with
   /// disc d held where it is now (already closer: gets no closer). With extra_m = 0 it is the
   /// test of VoParams::neighbours_may_stop; with the disc's speed times the period, every place
@@ -368,8 +369,8 @@ class VoPlanner {
   Eigen::ArrayXd penalty_;
   Eigen::ArrayXi bucket_of_;           // per sample, this call's bucket
   std::vector<double> ttc_;            // per sample, time to collision (no admissible sample)
-  std::vector<double> limit_;          // per grid sample, cone_filter's scratch
-  std::vector<double> hit_;            // per grid sample, cone_filter's answer (0 or 1)
+  std::vector<double> limit_;          // per grid sample, the filters' scratch
+  std::vector<double> hit_;            // per grid sample, the filters' answer (0 or 1)
   std::size_t fallback_hint_ = static_cast<std::size_t>(-1);  // the last call's fallback sample
   int last_evaluated_ = 0;             // samples_evaluated of the last call
   double period_s_ = 0.0;              // the control period the samples' period data are for
