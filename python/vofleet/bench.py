@@ -16,7 +16,7 @@ Implementations (rows of the table, column ``impl``):
 - ``vofleet-step``: the whole world step (neighbour search, Pure Pursuit, detours, planner,
   integration, FCL collision check) driven three ways (column ``driver``): ``cpp`` a plain C++
   loop (the executable), ``python-step`` one Python call per step, ``python-run`` one Python
-  call for the whole run. The difference is the binding's overhead;
+  call for the whole run; the binding's own cost of a call is measured apart (``step(0)``);
 - ``pyrvo-orca``: RVO2's ORCA (PyPI pyrvo), holonomic agents, do_step timed alone;
 - ``navground-orca``, ``navground-hrvo``: navground's behaviours with two-wheeled
   differential-drive agents, world.update timed alone;
@@ -365,8 +365,23 @@ def run_vofleet_python(scene: Scene, budget_s: float, repeats: int, steps: Optio
         if sum(run_costs) * scene.n * steps * 1e-6 > budget_s:
             break
     rows.append({**outcome_row, "impl": "vofleet-step", "driver": "python-run",
-                 "us_per_agent_step": statistics.median(run_costs), "repeats": len(run_costs)})
+                 "us_per_agent_step": statistics.median(run_costs), "repeats": len(run_costs),
+                 "binding_us_per_call": binding_cost_us(sim)})
     return rows
+
+
+def binding_cost_us(sim: Any, calls: int = 20000, blocks: int = 5) -> float:
+    """The binding's own cost of one `Simulation.step` call (µs), measured directly: `step(0)` makes
+    the same call (argument conversion, GIL release and re-acquire, the result's conversion) and
+    steps nothing. Median over `blocks` blocks of `calls` calls. Subtracting two whole runs
+    instead would leave the run-to-run noise of the steps themselves, far larger than this."""
+    costs = []
+    for _ in range(blocks):
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            sim.step(0)
+        costs.append((time.perf_counter() - t0) / calls * 1e6)
+    return statistics.median(costs)
 
 
 def _vofleet_outcome(scene: Scene, sim: Any, steps: int) -> dict:
@@ -961,18 +976,24 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
     lines += ["", "## Binding overhead", "",
               "The same vofleet step (µs per agent-step) driven by a plain C++ loop (`cpp`, its own process), "
               "from Python in one call for the whole run (`python-run`) and one call per step "
-              "(`python-step`), the two Python ones back to back in one process. The overhead of a call is "
-              "(python-step - python-run) x n; on a shared machine differences of a few percent are noise.", "",
-              "| scene | n | cpp (µs) | python-run (µs) | python-step (µs) | overhead per call (µs) |",
-              "| --- | ---: | ---: | ---: | ---: | ---: |"]
+              "(`python-step`), the two Python ones back to back in one process; on a shared machine "
+              "differences of a few percent between these runs are noise. `per call` is the binding's own "
+              "cost of one call, measured directly (`Simulation.step(0)`: the same conversion, GIL release "
+              "and return, no step); `share` is that cost against one step of the fleet (python-run x n).", "",
+              "| scene | n | cpp (µs) | python-run (µs) | python-step (µs) | per call (µs) | share |",
+              "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
     by_key: dict = {}
     for r in rows:
         if r.get("impl") == "vofleet-step" and r.get("us_per_agent_step") is not None:
-            by_key.setdefault((r["scene"], r["n"]), {})[r["driver"]] = r["us_per_agent_step"]
+            d = by_key.setdefault((r["scene"], r["n"]), {})
+            d[r["driver"]] = r["us_per_agent_step"]
+            if r.get("binding_us_per_call") is not None:
+                d["per_call"] = r["binding_us_per_call"]
     for (scene, n), d in by_key.items():
-        per_call = ((d["python-step"] - d["python-run"]) * n) if ("python-step" in d and "python-run" in d) else None
+        per_call = d.get("per_call")
+        share = f"{100 * per_call / (d['python-run'] * n):.2g} %" if per_call is not None and d.get("python-run") else "-"
         lines.append(f"| {scene} | {n} | {_fmt(d.get('cpp'), 3)} | {_fmt(d.get('python-run'), 3)} | "
-                     f"{_fmt(d.get('python-step'), 3)} | {_fmt(per_call, 1)} |")
+                     f"{_fmt(d.get('python-step'), 3)} | {_fmt(per_call, 2)} | {share} |")
     phase_rows = [r for r in rows if r.get("phases_us")]
     if phase_rows:
         lines += ["", "## Where the step's time goes (µs per agent-step, C++ loop)", "",

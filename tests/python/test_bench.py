@@ -39,7 +39,10 @@ def test_bench_smoke_run_writes_report_json_and_plot(tmp_path: Path, capsys: pyt
             assert r["overlaps"] == 0, r  # four robots on a circle of 4 m swap without contact
             assert r["overlaps_at_fault"] == 0, r
             assert r["completed"], r
+        if r.get("driver") == "python-run":
+            assert r["binding_us_per_call"] > 0 and math.isfinite(r["binding_us_per_call"]), r
     text = md.read_text()
+    assert "| per call (µs) | share |" in text
     assert "| scene | n | impl |" in text and "nproc" in text and "vofleet bench" in text
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
