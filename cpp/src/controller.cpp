@@ -95,18 +95,17 @@ void Controller::select_neighbours(const Perception& in, ControlOutput& out) {
   const Vec2 p = in.pose.position();
   const std::size_t k = config_.max_neighbours;
   const double range = config_.vo.neighbour_range_m;
+  const auto gap_of = [&](const MovingDisc& d) { return (d.position - p).norm() - d.radius_m; };
   if (in.neighbour_count <= k) {  // no more than k given: every one within range, in input order
     neighbours_.clear();
     for (std::size_t i = 0; i < in.neighbour_count; ++i) {
-      const MovingDisc& d = in.neighbours[i];
-      if ((d.position - p).norm() - d.radius_m <= range) neighbours_.push_back(d);
+      if (gap_of(in.neighbours[i]) <= range) neighbours_.push_back(in.neighbours[i]);
     }
     return;
   }
   heap_.clear();
   for (std::size_t i = 0; i < in.neighbour_count; ++i) {
-    const MovingDisc& d = in.neighbours[i];
-    const double gap = (d.position - p).norm() - d.radius_m;
+    const double gap = gap_of(in.neighbours[i]);
     if (gap > range) continue;
     if (heap_.size() < k) {
       heap_.emplace_back(gap, i);

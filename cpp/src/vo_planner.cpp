@@ -415,6 +415,7 @@ void VoPlanner::fill_grid(SampleSet& set, const VelocityWindow& window) const {
   // The same pieces as structure of arrays, for cone_filter.
   const std::size_t n = grid_count_, m = pieces_per_sample_;
   set.lanes.resize(4 * m * n);
+  set.lane_n = n;
   set.inflation_lane.resize(n);
   set.travel_lane.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -489,11 +490,8 @@ void VoPlanner::cone_filter(std::size_t j) {
   }
   for (std::size_t k = 0; k < m; ++k) {
     const double px = near_piece_x_[j * m + k], py = near_piece_y_[j * m + k];
-    const double* sx = &g.lanes[(4 * k + 0) * n];
-    const double* sy = &g.lanes[(4 * k + 1) * n];
-    const double* vx = &g.lanes[(4 * k + 2) * n];
-    const double* vy = &g.lanes[(4 * k + 3) * n];
-    cone_pass<true>(n, px, py, sx, sy, vx, vy, d.vel_x, d.vel_y, piece_s, limit, hit);
+    const SampleSet::PieceLanes l = g.piece_lanes(k);
+    cone_pass<true>(n, px, py, l.start_x, l.start_y, l.vel_x, l.vel_y, d.vel_x, d.vel_y, piece_s, limit, hit);
   }
   if (!may_skip) return;
   for (std::size_t i = 0; i < n; ++i) hit[i] = d.beyond_reach(inflation[i], travel[i]) ? 0.0 : hit[i];
@@ -521,11 +519,9 @@ void VoPlanner::contact_filter(std::size_t j, double until_s) {
     const double start_s = piece_s_ * static_cast<double>(k);
     if (start_s >= until_s) break;
     const double px = near_piece_x_[j * m + k], py = near_piece_y_[j * m + k];
-    const double* sx = &g.lanes[(4 * k + 0) * n];
-    const double* sy = &g.lanes[(4 * k + 1) * n];
-    const double* vx = &g.lanes[(4 * k + 2) * n];
-    const double* vy = &g.lanes[(4 * k + 3) * n];
-    cone_pass<false>(n, px, py, sx, sy, vx, vy, d.vel_x, d.vel_y, std::min(piece_s_, until_s - start_s), limit, hit);
+    const SampleSet::PieceLanes l = g.piece_lanes(k);
+    cone_pass<false>(n, px, py, l.start_x, l.start_y, l.vel_x, l.vel_y, d.vel_x, d.vel_y,
+                     std::min(piece_s_, until_s - start_s), limit, hit);
   }
 }
 

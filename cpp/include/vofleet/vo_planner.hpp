@@ -310,6 +310,14 @@ class VoPlanner {
     // is field f (start_x, start_y, vel_x, vel_y) of piece k of sample i; and each sample's
     // inflation_m and travel_m (SampleMotion). Filled for grids only.
     std::vector<double> lanes, inflation_lane, travel_lane;
+    std::size_t lane_n = 0;  // samples per lane
+    struct PieceLanes {
+      const double *start_x, *start_y, *vel_x, *vel_y;
+    };
+    PieceLanes piece_lanes(std::size_t k) const {
+      const double* f = &lanes[4 * k * lane_n];
+      return {f, f + lane_n, f + 2 * lane_n, f + 3 * lane_n};
+    }
     void resize(std::size_t n, std::size_t pieces_per_sample);
   };
   void fill_sample(SampleSet& set, std::size_t index, const Twist& twist, bool with_static_pieces) const;
