@@ -11,8 +11,19 @@ namespace {
 constexpr std::size_t leaf_size = 8;
 
 /// Order of the max-heap: the worst hit (farthest, then higher index) on top.
-bool better(const Neighbour& a, const Neighbour& b) {
-  return a.distance_m < b.distance_m || (a.distance_m == b.distance_m && a.index < b.index);
+struct Better {
+  bool operator()(const Neighbour& a, const Neighbour& b) const {
+    return a.distance_m < b.distance_m || (a.distance_m == b.distance_m && a.index < b.index);
+  }
+};
+constexpr Better better{};
+
+/// True when something at distance sqrt(d_sq) minus `slack_m` from the query cannot be within
+/// `reach_m` of it (sqrt(d_sq) > reach_m + 1e-9), without the root. The 1e-9 m keeps every
+/// rounding of the squares on the safe side: this only prunes, the exact test decides.
+bool surely_beyond(double d_sq, double reach_m) {
+  const double r = reach_m + 1e-9;
+  return r < 0.0 || d_sq > r * r;
 }
 
 }  // namespace
@@ -32,6 +43,14 @@ void NeighbourIndex::build(const Vec2* centers, const double* radii, std::size_t
   nodes_.clear();
   // Node 0 is the root, so 0 also serves as "no child".
   if (!order_.empty()) build_node(0, order_.size());
+  leaf_x_.resize(order_.size());
+  leaf_y_.resize(order_.size());
+  leaf_r_.resize(order_.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    leaf_x_[i] = centers_[order_[i]].x();
+    leaf_y_[i] = centers_[order_[i]].y();
+    leaf_r_[i] = radii_[order_[i]];
+  }
 }
 
 std::size_t NeighbourIndex::build_node(std::size_t begin, std::size_t end) {
@@ -76,24 +95,33 @@ void NeighbourIndex::nearest(const Vec2& point, double range_m, std::size_t k, s
   // one index at once, each with its own `out`.
   out.clear();
   if (k == 0 || nodes_.empty() || !is_finite(point) || std::isnan(range_m)) return;
-  search(0, point, range_m, k, exclude, out);
+  search(0, box_squared(nodes_[0], point), point, range_m, k, exclude, out);
   std::sort_heap(out.begin(), out.end(), better);
 }
 
-void NeighbourIndex::search(std::size_t id, const Vec2& point, double range_m, std::size_t k,
+double NeighbourIndex::box_squared(const Node& n, const Vec2& point) const {
+  const double ex = std::max({n.min_x - point.x(), 0.0, point.x() - n.max_x});
+  const double ey = std::max({n.min_y - point.y(), 0.0, point.y() - n.max_y});
+  return ex * ex + ey * ey;
+}
+
+void NeighbourIndex::search(std::size_t id, double box_sq, const Vec2& point, double range_m, std::size_t k,
                             std::size_t exclude, std::vector<Neighbour>& heap) const {
   const Node& node = nodes_[id];
-  // The least edge distance any disc below can have (a little less, so that rounding never
-  // prunes a disc the brute force would keep).
-  const double dx = std::max({node.min_x - point.x(), 0.0, point.x() - node.max_x});
-  const double dy = std::max({node.min_y - point.y(), 0.0, point.y() - node.max_y});
-  const double bound = std::sqrt(dx * dx + dy * dy) - node.max_radius - 1e-9;
-  if (bound > range_m) return;
-  if (heap.size() == k && bound > heap.front().distance_m) return;
+  // No disc below is within range, or nearer than the worst of k already found: every one is
+  // farther from the point than the box, less its radius.
+  if (surely_beyond(box_sq, range_m + node.max_radius)) return;
+  if (heap.size() == k && surely_beyond(box_sq, heap.front().distance_m + node.max_radius)) return;
   if (node.left == 0) {
+    const double px = point.x(), py = point.y();
     for (std::size_t i = node.begin; i < node.end; ++i) {
+      const double dx = leaf_x_[i] - px, dy = leaf_y_[i] - py;
+      const double d_sq = dx * dx + dy * dy;
+      if (surely_beyond(d_sq, range_m + leaf_r_[i])) continue;
+      if (heap.size() == k && surely_beyond(d_sq, heap.front().distance_m + leaf_r_[i])) continue;
       const std::size_t j = order_[i];
       if (j == exclude) continue;
+      // The same arithmetic as (centre - point).norm() - radius.
       const Neighbour hit{j, (centers_[j] - point).norm() - radii_[j]};
       if (!(hit.distance_m <= range_m)) continue;
       if (heap.size() < k) {
@@ -108,19 +136,14 @@ void NeighbourIndex::search(std::size_t id, const Vec2& point, double range_m, s
     return;
   }
   // The nearer child first, so that the farther one is pruned more often.
-  const Node& l = nodes_[node.left];
-  const Node& r = nodes_[node.right];
-  const auto box_distance = [&](const Node& n) {
-    const double ex = std::max({n.min_x - point.x(), 0.0, point.x() - n.max_x});
-    const double ey = std::max({n.min_y - point.y(), 0.0, point.y() - n.max_y});
-    return ex * ex + ey * ey;
-  };
-  if (box_distance(l) <= box_distance(r)) {
-    search(node.left, point, range_m, k, exclude, heap);
-    search(node.right, point, range_m, k, exclude, heap);
+  const double left_sq = box_squared(nodes_[node.left], point);
+  const double right_sq = box_squared(nodes_[node.right], point);
+  if (left_sq <= right_sq) {
+    search(node.left, left_sq, point, range_m, k, exclude, heap);
+    search(node.right, right_sq, point, range_m, k, exclude, heap);
   } else {
-    search(node.right, point, range_m, k, exclude, heap);
-    search(node.left, point, range_m, k, exclude, heap);
+    search(node.right, right_sq, point, range_m, k, exclude, heap);
+    search(node.left, left_sq, point, range_m, k, exclude, heap);
   }
 }
 

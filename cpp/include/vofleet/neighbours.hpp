@@ -45,14 +45,18 @@ class NeighbourIndex {
     std::size_t left, right;            ///< children (0 = none: a leaf)
   };
   std::size_t build_node(std::size_t begin, std::size_t end);
-  /// Keeps the k best of (distance, index) in `heap` (a max-heap on that pair).
-  void search(std::size_t node, const Vec2& point, double range_m, std::size_t k,
+  /// Keeps the k best of (distance, index) in `heap` (a max-heap on that pair). `box_sq` is
+  /// the squared distance from `point` to the node's box.
+  void search(std::size_t node, double box_sq, const Vec2& point, double range_m, std::size_t k,
               std::size_t exclude, std::vector<Neighbour>& heap) const;
+  double box_squared(const Node& node, const Vec2& point) const;
 
   std::size_t count_ = 0;
   std::vector<Vec2> centers_;
   std::vector<double> radii_;
   std::vector<std::size_t> order_;  // disc indices, grouped by leaf
+  // The discs' centres and radii again in order_'s order, so that a leaf reads them in a row.
+  std::vector<double> leaf_x_, leaf_y_, leaf_r_;
   std::vector<Node> nodes_;
 };
 
