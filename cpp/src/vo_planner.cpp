@@ -90,8 +90,10 @@ inline __attribute__((always_inline)) void cone_pass(std::size_t n, double px, d
 // baseline (two), and the loader picks the one the CPU runs (cone_pass and comes_within are
 // always inlined, so that each clone has its own). AVX2 without FMA rounds every operation as
 // SSE2 does, so the answers do not depend on the machine (a build with -mfma or -march=native
-// contracts products into FMAs everywhere: its answers are its own anyway). The jam passes take
-// 6-8 % less of the planner's time at n = 10 and 100 than two wide, 5 % in the crowd.
+// contracts products into FMAs everywhere: its answers are its own anyway). With the AVX2 clone
+// the planner took 6-8 % less time at n = 10 and 100 and 5 % less in the crowd (the same calls
+// on two planner sets in one process). GCC 12 vectorises these loops at -O3 only (Release, the
+// default build type); at -O2 (RelWithDebInfo) its cheap cost model leaves both clones scalar.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__)
 #define VOFLEET_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
 #else
