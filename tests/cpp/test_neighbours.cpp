@@ -74,8 +74,8 @@ TEST(NeighbourIndex, MatchesBruteForceOnRandomAndClusteredDiscs) {
       const Vec2 p = q % 4 == 0 && std::isfinite(centers[exclude % n].x())
                          ? centers[exclude % n]
                          : Vec2(-10.0 + 120.0 * unit(rng), -10.0 + 120.0 * unit(rng));
-      const double ranges[] = {0.5, 3.0, 10.0, 1e9};
-      const double range = ranges[rng() % 4];
+      const double ranges[] = {0.5, 3.0, 10.0, 1e9, std::numeric_limits<double>::infinity()};
+      const double range = ranges[rng() % 5];
       const std::size_t k = 1 + rng() % 16;
       index.nearest(p, range, k, exclude, got);
       const auto want = brute_force(centers, radii, p, range, k, exclude);

@@ -29,8 +29,9 @@ class NeighbourIndex {
 
   /// The at most `k` discs whose edge distance from `point` is <= range_m, nearest first
   /// (ties: lower index first), leaving out the disc `exclude` (pass a value >= size() to
-  /// exclude none). `out` is cleared first. Non-finite `point` or range gives nothing. A query
-  /// changes nothing in the index: threads may query one index at once (each its own `out`).
+  /// exclude none). `out` is cleared first. A non-finite `point` or a NaN range gives nothing;
+  /// a range of +inf limits nothing (the k nearest of all). A query changes nothing in the
+  /// index: threads may query one index at once (each its own `out`).
   void nearest(const Vec2& point, double range_m, std::size_t k, std::size_t exclude,
                std::vector<Neighbour>& out) const;
 
