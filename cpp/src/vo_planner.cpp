@@ -502,10 +502,9 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
 // at once, in the same arithmetic: hit_[i] is 1 when the disc's cone alone rules sample i out.
 void VoPlanner::cone_filter(std::size_t j) {
   const SampleSet& g = grid();
-  const std::size_t n = grid_count_, m = pieces_per_sample_;
+  const std::size_t n = grid_count_;
   const NearDisc d = near_moving_[j];  // (a copy: the stores below cannot change it)
   const bool may_skip = d.may_skip(params_.neighbours_may_stop);
-  const double piece_s = piece_s_;
   const double* inflation = g.inflation_lane.data();
   const double* travel = g.travel_lane.data();
   double* limit = limit_.data();
@@ -514,11 +513,7 @@ void VoPlanner::cone_filter(std::size_t j) {
     limit[i] = d.limit_sq(inflation[i]);
     hit[i] = 0.0;
   }
-  for (std::size_t k = 0; k < m; ++k) {
-    const double px = near_piece_x_[j * m + k], py = near_piece_y_[j * m + k];
-    const SampleSet::PieceLanes l = g.piece_lanes(k);
-    grid_pass(true, n, px, py, l.start_x, l.start_y, l.vel_x, l.vel_y, d.vel_x, d.vel_y, piece_s, limit, hit);
-  }
+  sweep_pieces(j, true, inf);
   if (!may_skip) return;
   for (std::size_t i = 0; i < n; ++i) hit[i] = d.beyond_reach(inflation[i], travel[i]) ? 0.0 : hit[i];
 }
@@ -530,7 +525,7 @@ void VoPlanner::cone_filter(std::size_t j) {
 // time_to_collision. Division- and root-free like cone_filter, and vectorised the same way.
 void VoPlanner::contact_filter(std::size_t j, double until_s) {
   const SampleSet& g = grid();
-  const std::size_t n = grid_count_, m = pieces_per_sample_;
+  const std::size_t n = grid_count_;
   const NearDisc d = near_moving_[j];  // (a copy: the stores below cannot change it)
   const double reach = std::min(d.radius_m, d.distance_m) * (1.0 - 1e-9);
   const double* inflation = g.inflation_lane.data();
@@ -541,13 +536,22 @@ void VoPlanner::contact_filter(std::size_t j, double until_s) {
     limit[i] = r * r;
     hit[i] = 0.0;
   }
+  sweep_pieces(j, false, until_s);
+}
+
+// grid_pass of disc j against every grid sample's pieces that start before until_s, each over
+// its part before until_s (all of every piece for until_s = +inf), with limit_ and into hit_.
+void VoPlanner::sweep_pieces(std::size_t j, bool now, double until_s) {
+  const SampleSet& g = grid();
+  const std::size_t n = grid_count_, m = pieces_per_sample_;
+  const NearDisc& d = near_moving_[j];
   for (std::size_t k = 0; k < m; ++k) {
     const double start_s = piece_s_ * static_cast<double>(k);
     if (start_s >= until_s) break;
     const double px = near_piece_x_[j * m + k], py = near_piece_y_[j * m + k];
     const SampleSet::PieceLanes l = g.piece_lanes(k);
-    grid_pass(false, n, px, py, l.start_x, l.start_y, l.vel_x, l.vel_y, d.vel_x, d.vel_y,
-              std::min(piece_s_, until_s - start_s), limit, hit);
+    grid_pass(now, n, px, py, l.start_x, l.start_y, l.vel_x, l.vel_y, d.vel_x, d.vel_y,
+              std::min(piece_s_, until_s - start_s), limit_.data(), hit_.data());
   }
 }
 

@@ -343,6 +343,7 @@ class VoPlanner {
   bool statics_admissible(std::size_t index, const Pose2& pose) const;
   void cone_filter(std::size_t disc);
   void contact_filter(std::size_t disc, double until_s);
+  void sweep_pieces(std::size_t disc, bool now, double until_s);
   /// True when, during the control period, the sample keeps out of contact plus extra_m (m) with
   /// disc d held where it is now (already closer: gets no closer). With extra_m = 0 it is the
   /// test of VoParams::neighbours_may_stop; with the disc's speed times the period, every place
