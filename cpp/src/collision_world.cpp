@@ -158,6 +158,7 @@ struct CollisionWorld::Impl {
   // filled once; the objects' user data point into `tags`, the manager at the objects.
   std::vector<BodyTag> tags;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  std::vector<fcl::CollisionObjectd*> all_objects;  // the same, as the manager takes them
   /// Per disc (robots, then humans): placed at a finite position by the last update.
   std::vector<char> disc_active;
   fcl::DynamicAABBTreeCollisionManagerd manager;
@@ -168,7 +169,6 @@ struct CollisionWorld::Impl {
   fcl::DistanceRequestd distance_request;  // unsigned distance, for the clearances
 
   // Scratch reused across updates.
-  std::vector<fcl::CollisionObjectd*> all_objects;  // objects' pointers, for the rebuild
   std::vector<std::uint64_t> previous_pairs;  // sorted keys of the last update's contacts
   std::vector<std::uint64_t> current_pairs;
   std::vector<char> robot_touched;

@@ -18,9 +18,9 @@ struct Better {
 };
 constexpr Better better{};
 
-/// True when something at distance sqrt(d_sq) minus `slack_m` from the query cannot be within
-/// `reach_m` of it (sqrt(d_sq) > reach_m + 1e-9), without the root. The 1e-9 m keeps every
-/// rounding of the squares on the safe side: this only prunes, the exact test decides.
+/// True when a point at distance sqrt(d_sq) from the query surely lies beyond `reach_m` of it
+/// (sqrt(d_sq) > reach_m + 1e-9), told without the root. The 1e-9 m keeps every rounding of the
+/// squares on the safe side: this only prunes, the exact test decides.
 bool surely_beyond(double d_sq, double reach_m) {
   const double r = reach_m + 1e-9;
   return r < 0.0 || d_sq > r * r;
