@@ -776,7 +776,6 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   pref.w = std::clamp(pref.w, window.w_lo, window.w_hi);
   // Its static pieces are made below if a static is in range, its heading only if it is not free.
   fill_motion(extra_, 0, pref, false);
-  fill_period(pref_index);
 
   // Obstacles in range that the robot could reach within the horizon, turned into its frame.
   robot_radius_ = robot.radius_m;
@@ -784,8 +783,10 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   const double c = std::cos(robot.pose.theta), sn = std::sin(robot.pose.theta);
   const double reach = std::max(std::abs(window.v_lo), std::abs(window.v_hi));
   const std::size_t m = pieces_per_sample_;
-  near_moving_.clear();
   // Sized for every disc given, cut to those kept below (no call per element).
+  near_moving_.resize(moving_count);
+  std::size_t kept = 0;
+  bool any_stop_check = false;  // some disc's period tests apply (NearDisc::stop_check)
   near_piece_x_.resize(moving_count * m);
   near_piece_y_.resize(moving_count * m);
   last_blocker_ = 0;
@@ -839,18 +840,26 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     const double own_speed = d.velocity.norm();
     const bool stop_check = dist - contact_real <= (2.0 * reach + own_speed) * dt_s;
     const Vec2 now_local = scale == 1.0 ? rel_local : Vec2(2.0 * rel_local);
-    near_moving_.push_back({vel_local.x(), vel_local.y(), r, r - moving_margin_m_ / scale, dist_frame,
-                            dist_frame * dist_frame, dist_frame < r, scale, stop_check, now_local.x(),
-                            now_local.y(), contact_real, speed * params_.horizon_s, own_speed, d.reciprocating});
-    const std::size_t at = (near_moving_.size() - 1) * m;
+    // Assigned in place: GCC compiled push_back of this braced temporary to a `rep movs` copy,
+    // slow for 120 bytes; without it the planner took 0.80 of its time at n = 10,000 (0.96-0.98
+    // at n = 100 and in the crowd; the same calls on two planner sets in one process).
+    near_moving_[kept] = {vel_local.x(), vel_local.y(), r, r - moving_margin_m_ / scale, dist_frame,
+                          dist_frame * dist_frame, dist_frame < r, scale, stop_check, now_local.x(),
+                          now_local.y(), contact_real, speed * params_.horizon_s, own_speed, d.reciprocating};
+    any_stop_check = any_stop_check || stop_check;
+    const std::size_t at = kept++ * m;
     for (std::size_t k = 0; k < m; ++k) {
       const double t0 = piece_s_ * static_cast<double>(k);
       near_piece_x_[at + k] = rel_local.x() + vel_local.x() * t0;
       near_piece_y_[at + k] = rel_local.y() + vel_local.y() * t0;
     }
   }
-  near_piece_x_.resize(near_moving_.size() * m);
-  near_piece_y_.resize(near_moving_.size() * m);
+  near_moving_.resize(kept);
+  // The period tests (clear_within_period) read this call's samples' period motion only for
+  // a disc with stop_check: without one it is not made (two sines and a store fewer).
+  if (any_stop_check) fill_period(pref_index);
+  near_piece_x_.resize(kept * m);
+  near_piece_y_.resize(kept * m);
   near_statics_.clear();
   const double static_reach = 2.0 * reach * params_.static_horizon_s + robot.radius_m +
                               params_.safety_margin_m;
@@ -888,7 +897,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
                 {std::clamp(0.0, window.v_lo, window.v_hi),
                  std::clamp(2.0 * turn / params_.horizon_s, window.w_lo, window.w_hi)},
                 false);
-    fill_period(align_index);
+    if (any_stop_check) fill_period(align_index);
     fill_static_pieces(align_index);
   }
 
