@@ -90,18 +90,27 @@ bool Controller::set_slot(const SlotOffset& slot) noexcept {
 bool Controller::reached() const { return pursuit_ && pursuit_->reached(); }
 
 // The nearest max_neighbours discs within range (edge to edge), with a bounded max-heap on
-// (distance, index) when more than that are given: O(n log k) and no allocation.
-void Controller::select_neighbours(const Perception& in, ControlOutput& out) {
+// (distance, index) when more than that are given: O(n log k) and no allocation. The discs as
+// given when they fit (no more than max_neighbours, all within range); otherwise those kept,
+// copied into the buffer.
+const MovingDisc* Controller::select_neighbours(const Perception& in, std::size_t& count, ControlOutput& out) {
   const Vec2 p = in.pose.position();
   const std::size_t k = config_.max_neighbours;
   const double range = config_.vo.neighbour_range_m;
   const auto gap_of = [&](const MovingDisc& d) { return (d.position - p).norm() - d.radius_m; };
   if (in.neighbour_count <= k) {  // no more than k given: every one within range, in input order
-    neighbours_.clear();
-    for (std::size_t i = 0; i < in.neighbour_count; ++i) {
+    std::size_t i = 0;
+    while (i < in.neighbour_count && gap_of(in.neighbours[i]) <= range) ++i;
+    if (i == in.neighbour_count) {
+      count = in.neighbour_count;
+      return in.neighbours;
+    }
+    neighbours_.assign(in.neighbours, in.neighbours + i);
+    for (++i; i < in.neighbour_count; ++i) {
       if (gap_of(in.neighbours[i]) <= range) neighbours_.push_back(in.neighbours[i]);
     }
-    return;
+    count = neighbours_.size();
+    return neighbours_.data();
   }
   heap_.clear();
   for (std::size_t i = 0; i < in.neighbour_count; ++i) {
@@ -123,6 +132,8 @@ void Controller::select_neighbours(const Perception& in, ControlOutput& out) {
   std::sort(heap_.begin(), heap_.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
   neighbours_.clear();
   for (const auto& entry : heap_) neighbours_.push_back(in.neighbours[entry.second]);
+  count = neighbours_.size();
+  return neighbours_.data();
 }
 
 // The statics as given when they fit; otherwise the nearest max_statics, copied into the
@@ -221,7 +232,8 @@ ControlOutput Controller::update(const Perception& in) noexcept {
     target_distance = pc.reached ? 0.0 : (pc.target - position).norm();
     if (pc.reached) out.raise(ControlFlag::reached);
   }
-  select_neighbours(in, out);
+  std::size_t neighbour_count = 0;
+  const MovingDisc* neighbours = select_neighbours(in, neighbour_count, out);
 
   // 2. Round a static obstacle or a standing robot or human in the way. A slot inside a
   //    static obstacle can not be reached round it: the follower waits beside it instead.
@@ -229,8 +241,8 @@ ControlOutput Controller::update(const Perception& in) noexcept {
   const bool reachable = !follower_ || !inside_any(statics, static_count, out.target);
   if (config_.avoidance && config_.detour.enabled && target_distance > 0.0 && reachable) {
     standing_.clear();
-    for (std::size_t j = 0; j < neighbours_.size(); ++j) {
-      const MovingDisc& d = neighbours_[j];
+    for (std::size_t j = 0; j < neighbour_count; ++j) {
+      const MovingDisc& d = neighbours[j];
       if (d.velocity.norm() > config_.detour.standing_speed_mps) continue;
       standing_.push_back({d.position, d.radius_m, d.id >= 0 ? d.id : static_cast<int>(j)});
     }
@@ -257,7 +269,7 @@ ControlOutput Controller::update(const Perception& in) noexcept {
   Twist command = out.preferred;
   if (config_.avoidance) {
     const PlanResult plan = planner_.plan({in.pose, in.velocity, config_.radius_m}, out.preferred,
-                                          out.steer_target, neighbours_.data(), neighbours_.size(),
+                                          out.steer_target, neighbours, neighbour_count,
                                           statics, static_count, in.dt_s,
                                           follower_ ? &slot_ahead : nullptr);
     command = plan.command;

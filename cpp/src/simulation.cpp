@@ -250,7 +250,6 @@ struct Simulation::Impl {
   double all_reached_at = -1.0;
   // Scratch buffers reused every step; one ControlScratch per thread of the control phase.
   struct ControlScratch {
-    std::vector<MovingDisc> neighbours;
     std::vector<Neighbour> hits;
   };
   std::vector<ControlScratch> scratch{1};
@@ -265,6 +264,7 @@ struct Simulation::Impl {
   std::vector<Vec2> disc_centers;
   std::vector<double> disc_radii;
   std::vector<Vec2> disc_velocities;
+  std::vector<char> disc_reciprocates;  // a robot that avoids (runs the same planner)
   // Sensing (WorldConfig::sensing). With latency, the discs of the last latency + 1 steps as a
   // ring (allocated once): step s in slot s % (latency + 1). seen_centers and seen_velocities
   // point at what the robots perceive this step (the current discs without latency).
@@ -498,15 +498,19 @@ struct Simulation::Impl {
     disc_centers.resize(count);
     disc_radii.resize(count);
     disc_velocities.resize(count);
+    disc_reciprocates.resize(count);
     for (std::size_t h = 0; h < h_count; ++h) {
       disc_centers[h_count - 1 - h] = humans[h].position();
       disc_radii[h_count - 1 - h] = humans[h].radius_m();
       disc_velocities[h_count - 1 - h] = humans[h].velocity();
+      disc_reciprocates[h_count - 1 - h] = 0;  // humans never reciprocate
     }
     for (std::size_t j = 0; j < robots.size(); ++j) {
       disc_centers[h_count + j] = robots[j].pose.position();
       disc_radii[h_count + j] = config.robots[j].radius_m;
       disc_velocities[h_count + j] = velocity_vector(robots[j].pose, robots[j].command);
+      // A robot that avoids runs the same planner: it takes its share under rvo and hrvo.
+      disc_reciprocates[h_count + j] = config.robots[j].avoidance ? 1 : 0;
     }
     seen_centers = disc_centers.data();
     seen_velocities = disc_velocities.data();
@@ -523,32 +527,25 @@ struct Simulation::Impl {
 
   /// The nearest moving discs (other robots, humans) within range of robot i, edge to edge,
   /// at most K, nearest first (ties to humans, then to the lower index), as robot i perceives
-  /// them: where index_discs() put them, within the sensing range, with its noise.
+  /// them: where index_discs() put them, within the sensing range, with its noise; into
+  /// perceived[i] (read from the index's compact arrays, not from each disc's state).
   void gather_neighbours(std::size_t i, ControlScratch& s) {
     const std::size_t h_count = humans.size();
     const double range = std::min(config.robots[i].vo.neighbour_range_m, config.sensing.range_m);
     index.nearest(robots[i].pose.position(), range, static_cast<std::size_t>(config.max_neighbours),
                   h_count + i, s.hits);
-    std::vector<MovingDisc>& neighbours = s.neighbours;
+    std::vector<MovingDisc>& neighbours = perceived[i];
     neighbours.clear();
     for (const Neighbour& hit : s.hits) {
-      const Vec2& position = seen_centers[hit.index];
-      const Vec2& velocity = seen_velocities[hit.index];
-      if (hit.index >= h_count) {
-        const std::size_t j = hit.index - h_count;
-        // A robot that avoids runs the same planner: it takes its share under rvo and hrvo.
-        neighbours.push_back({position, velocity, config.robots[j].radius_m, static_cast<int>(j),
-                              config.robots[j].avoidance});
-      } else {
-        const std::size_t h = h_count - 1 - hit.index;
-        neighbours.push_back({position, velocity, humans[h].radius_m(),
-                              static_cast<int>(robots.size() + h), false});  // humans never reciprocate
-      }
+      // Ids: robot j is j, human h is robots.size() + h (index h_count - 1 - h).
+      const int id = hit.index >= h_count ? static_cast<int>(hit.index - h_count)
+                                          : static_cast<int>(robots.size() + h_count - 1 - hit.index);
+      neighbours.push_back({seen_centers[hit.index], seen_velocities[hit.index], disc_radii[hit.index], id,
+                            disc_reciprocates[hit.index] != 0});
     }
     if (!noise.empty()) {
       for (MovingDisc& d : neighbours) noise[i].perturb(d, config.sensing);
     }
-    perceived[i].assign(neighbours.begin(), neighbours.end());
   }
 
   /// Every human and robot (position, velocity, radius) at time t, for the social force.
@@ -638,8 +635,8 @@ struct Simulation::Impl {
     }
     in.followers_error_m = followers_error[i];
     gather_neighbours(i, s);
-    in.neighbours = s.neighbours.data();
-    in.neighbour_count = s.neighbours.size();
+    in.neighbours = perceived[i].data();
+    in.neighbour_count = perceived[i].size();
     in.statics = config.statics.data();
     in.static_count = config.statics.size();
     const ControlOutput out = controllers[i].update(in);

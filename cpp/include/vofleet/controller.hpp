@@ -151,7 +151,7 @@ class Controller {
  private:
   Controller(const ControllerConfig& config, std::vector<Vec2> path, bool follower,
              const SlotOffset& slot);
-  void select_neighbours(const Perception& in, ControlOutput& out);
+  const MovingDisc* select_neighbours(const Perception& in, std::size_t& count, ControlOutput& out);
   const StaticObstacle* select_statics(const Perception& in, std::size_t& count, ControlOutput& out);
 
   ControllerConfig config_;
