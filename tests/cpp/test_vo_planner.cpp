@@ -644,6 +644,52 @@ TEST(VoPlanner, AFollowerKeepsAGapItCanStopIn) {
   EXPECT_FALSE(check_against_stopped(robot.pose, robot.radius_m, r.command, ahead, dt, 1e-9).safe);
 }
 
+// The period tests follow the control period of each call: planners whose period changes from
+// call to call (two of one grid, out of step) answer as fresh planners of those periods do.
+TEST(VoPlanner, ThePeriodTestsFollowEachCallsControlPeriod) {
+  // Followers of a disc that drives away: the cones let them follow, the period tests (the
+  // disc may stop) decide how closely, and that depends on the period.
+  DiffDriveParams drive;
+  drive.v_max_mps = 1.5;
+  drive.wheel_speed_max_radps = 40.0;
+  const VoParams vo;
+  const double short_dt = 0.1, long_dt = 0.4;
+  const Twist pref{1.3, 0.0};
+  const Vec2 target{10.0, 0.0};
+  PlannerRobot robot;
+  robot.current = Twist{1.3, 0.0};
+  std::mt19937 rng(2718u);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::vector<MovingDisc>> scenes;
+  for (int scene = 0; scene < 200; ++scene) {
+    const double bearing = 1.2 * (unit(rng) - 0.5), distance = 0.7 + 0.5 * unit(rng);
+    scenes.push_back({MovingDisc{{distance * std::cos(bearing), distance * std::sin(bearing)},
+                                 {0.5 + 0.8 * unit(rng), 0.0}, 0.3}});
+  }
+  auto same = [](const PlanResult& x, const PlanResult& y) {
+    return x.status == y.status && x.command.v == y.command.v && x.command.w == y.command.w;
+  };
+  // Each fresh planner alone (none other of its grid alive): the answers to compare with.
+  std::vector<PlanResult> fresh_short, fresh_long;
+  int told_apart = 0;
+  for (const std::vector<MovingDisc>& discs : scenes) {
+    fresh_short.push_back(VoPlanner(vo, drive).plan(robot, pref, target, discs, {}, short_dt));
+    fresh_long.push_back(VoPlanner(vo, drive).plan(robot, pref, target, discs, {}, long_dt));
+    told_apart += same(fresh_short.back(), fresh_long.back()) ? 0 : 1;
+  }
+  // The scenes tell the periods apart: otherwise the checks below could not fail.
+  EXPECT_GT(told_apart, 20);
+  // Two planners of one grid, alternating the periods out of step with each other.
+  VoPlanner a(vo, drive), b(vo, drive);
+  for (std::size_t s = 0; s < scenes.size(); ++s) {
+    const bool flip = s % 2 == 0;
+    const PlanResult from_a = a.plan(robot, pref, target, scenes[s], {}, flip ? short_dt : long_dt);
+    const PlanResult from_b = b.plan(robot, pref, target, scenes[s], {}, flip ? long_dt : short_dt);
+    EXPECT_TRUE(same(from_a, flip ? fresh_short[s] : fresh_long[s])) << "scene " << s << ": " << describe(from_a.command);
+    EXPECT_TRUE(same(from_b, flip ? fresh_long[s] : fresh_short[s])) << "scene " << s << ": " << describe(from_b.command);
+  }
+}
+
 // Inside the margin and a hair from contact, a sharp turn whose chord moves away can still
 // swing its footprint into the disc: only arcs that stray from their chord less than the gap
 // are admissible there, and none touches.
