@@ -592,18 +592,25 @@ bool VoPlanner::statics_admissible(std::size_t index, const Pose2& pose) const {
   return true;
 }
 
-double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double cutoff_s,
-                                     bool with_margin) const {
+double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double cutoff_s, bool with_margin,
+                                     std::size_t* first_disc) const {
   const std::size_t m = pieces_per_sample_;
   double first = params_.horizon_s;
   const Piece* pieces = sample_pieces(index);
   const double inflation = sample_motion(index).inflation_m;
-  for (std::size_t j = 0; j < near_moving_.size(); ++j) {
+  const std::size_t count = near_moving_.size();
+  const std::size_t from = first_disc != nullptr && *first_disc < count ? *first_disc : 0;
+  for (std::size_t q = 0; q < count; ++q) {
+    std::size_t j = from + q;
+    if (j >= count) j -= count;
     const NearDisc& d = near_moving_[j];
     // As in admissible(): close to contact, an arc that strays from its chord by more than
     // the gap may touch at once, whatever its chord does.
     const double gap = d.distance_m - d.contact_m;
-    if (d.inside_margin && gap >= 0.0 && inflation > gap) return 0.0;
+    if (d.inside_margin && gap >= 0.0 && inflation > gap) {
+      if (first_disc != nullptr) *first_disc = j;
+      return 0.0;
+    }
     const double reach = with_margin ? d.radius_m : d.contact_m;
     const double r = std::min(reach, d.distance_m) + inflation;
     for (std::size_t k = 0; k < m && piece_s_ * static_cast<double>(k) < first; ++k) {
@@ -616,7 +623,10 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
         break;
       }
     }
-    if (first <= cutoff_s || first <= 0.0) return std::max(0.0, first);  // (0 is exact)
+    if (first <= cutoff_s || first <= 0.0) {
+      if (first_disc != nullptr) *first_disc = j;
+      return std::max(0.0, first);  // (0 is exact)
+    }
   }
   if (near_statics_.empty()) return std::max(0.0, first);
   const Piece* spieces = sample_static_pieces(index);
@@ -1011,7 +1021,7 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   // those dropped, a value below best_ttc - 1e-9 (-inf for those contact_filter drops).
   double best_ttc = -inf;
   auto visit = [&](std::size_t index) {
-    const double ttc = ttc_[index] = time_to_collision(index, robot.pose, best_ttc - 2e-9);
+    const double ttc = ttc_[index] = time_to_collision(index, robot.pose, best_ttc - 2e-9, true, &last_dropper_);
     best_ttc = std::max(best_ttc, ttc);
   };
   const std::size_t hint = fallback_hint_;

@@ -355,9 +355,12 @@ class VoPlanner {
   void fill_period(std::size_t index);
   /// Time (s) to the first contact of the sample with any obstacle in range (the sum of radii
   /// plus the margin, or without the margin), capped at the horizon; stops early (returning a
-  /// value <= cutoff_s) once it is at or below cutoff_s.
-  double time_to_collision(std::size_t index, const Pose2& pose, double cutoff_s,
-                           bool with_margin = true) const;
+  /// value <= cutoff_s) once it is at or below cutoff_s. With `first_disc`, the moving discs are
+  /// tried from *first_disc on (wrapping round), and when one of them stops it early it is
+  /// stored there: samples near in the search are mostly dropped by the same disc. A time above
+  /// cutoff_s is the least over all discs, whatever the order.
+  double time_to_collision(std::size_t index, const Pose2& pose, double cutoff_s, bool with_margin = true,
+                           std::size_t* first_disc = nullptr) const;
   /// The least distance (m) the sample's pieces keep from any obstacle in range during
   /// [0, until_s], beyond the sum of radii plus the margin (negative: inside the margin).
   double predicted_clearance(std::size_t index, const Pose2& pose, double until_s) const;
@@ -395,6 +398,7 @@ class VoPlanner {
   std::vector<NearDisc> near_moving_;
   std::vector<double> near_piece_x_, near_piece_y_;  // disc j at piece k's start: [j * m + k]
   std::size_t last_blocker_ = 0;       // disc that rejected the last sample: tested first
+  std::size_t last_dropper_ = 0;       // the same for the fallback's times to contact
   std::vector<NearStatic> near_statics_;
   double robot_radius_ = 0.0;
   // safety_margin_m plus the uncertainty inflation: the margin of every moving disc.
