@@ -202,8 +202,9 @@ Vec2 reciprocal_apex(Reciprocity reciprocity, const Vec2& rel_position, const Ve
 /// admissible sample of least penalty. Samples are tested best-first: the first admissible one
 /// in penalty order is the optimum, so most calls stop early.
 ///
-/// The planner owns its buffers: after construction a call to `plan` allocates only when the
-/// number of obstacles in range exceeds what an earlier call needed. Its grid of samples is
+/// The planner owns its buffers: after construction a call to `plan` allocates only when it is
+/// given more moving discs, or has more static obstacles in range, than an earlier call (or
+/// reserve()) made room for. Its grid of samples is
 /// read only and shared by every planner of the same sampling parameters and drive (a fleet's
 /// planners keep one copy in the cache, not one each), except with acceleration limits, where
 /// each planner keeps its own, rebuilt as its window moves. Planners may be copied and used
@@ -225,8 +226,8 @@ class VoPlanner {
   PlanResult plan(const PlannerRobot& robot, const Twist& preferred, const Vec2& target,
                   const MovingDisc* moving, std::size_t moving_count, const StaticObstacle* statics,
                   std::size_t static_count, double dt_s, const Vec2* slot_ahead = nullptr);
-  /// Sizes the buffers for up to `moving` discs and `statics` obstacles in range, so that no
-  /// later call allocates (the firmware controller calls it at construction).
+  /// Sizes the buffers for up to `moving` discs given and `statics` obstacles in range, so that
+  /// no later call allocates (the firmware controller calls it at construction).
   void reserve(std::size_t moving, std::size_t statics);
 
   const VoParams& params() const { return params_; }
