@@ -760,6 +760,16 @@ def _checkout_root() -> Optional[Path]:
     return None
 
 
+def newer_sources(exe: Path, root: Path) -> list:
+    """The C++ sources of the checkout at `root` (cpp/, benchmarks/, CMakeLists.txt) changed
+    after `exe` was built: a non-empty list means its rows would be of older code."""
+    built = exe.stat().st_mtime
+    sources = [root / "CMakeLists.txt"]
+    for folder in ("cpp", "benchmarks"):
+        sources += [f for f in (root / folder).rglob("*") if f.suffix in (".cpp", ".hpp", ".txt", ".cmake")]
+    return sorted(str(f.relative_to(root)) for f in sources if f.is_file() and f.stat().st_mtime > built)
+
+
 def build_cpp_bench() -> Path:
     """Configures and builds benchmarks/vofleet_bench into build/bench of the checkout."""
     root = _checkout_root()
@@ -1107,10 +1117,17 @@ def main_bench(args: Any, argv: Sequence[str]) -> int:
                         args.crowd_n, args.seed, parse_list(args.reciprocity, _core.Reciprocity.__members__))
     exe = None
     if "vofleet-planner" in impls or "vofleet-step" in impls:
-        exe = find_cpp_bench(args.cpp_bench)
-        if exe is None and args.build_cpp:
+        if args.build_cpp and not args.cpp_bench:
+            # Always (incrementally): an executable left from earlier sources would time old code.
             print("building benchmarks/vofleet_bench ...", file=sys.stderr, flush=True)
             exe = build_cpp_bench()
+        else:
+            exe = find_cpp_bench(args.cpp_bench)
+            root = _checkout_root()
+            stale = newer_sources(exe, root) if exe is not None and root is not None else []
+            if stale:
+                print(f"warning: {exe} is older than {len(stale)} source file(s) of this checkout "
+                      f"({stale[0]}, ...): its rows time older code; --build-cpp rebuilds it", file=sys.stderr)
         if exe is None:
             print("note: benchmarks/vofleet_bench not found (use --build-cpp or --cpp-bench): no "
                   "vofleet-planner rows and no C++ loop", file=sys.stderr)

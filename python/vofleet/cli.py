@@ -396,7 +396,9 @@ def build_parser() -> argparse.ArgumentParser:
                        help="wall-time budget of one run (s): a run still going then is cut short (trunc)")
     bench.add_argument("--seed", type=int, default=1, help="seed of the crowd scene")
     bench.add_argument("--cpp-bench", metavar="EXE", help="benchmarks/vofleet_bench (default: build/bench/...)")
-    bench.add_argument("--build-cpp", action="store_true", help="build benchmarks/vofleet_bench with cmake if missing")
+    bench.add_argument("--build-cpp", action="store_true",
+                       help="build benchmarks/vofleet_bench from this checkout into build/bench (cmake, Release; "
+                       "incremental, every run) and use it")
     bench.add_argument("--json", metavar="FILE", help="write one JSON row per measurement to FILE")
     bench.add_argument("--render", metavar="JSON", help="measure nothing: write the report and the plot again "
                        "from the --json FILE of an earlier run")

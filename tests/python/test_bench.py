@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from pathlib import Path
 
 import pytest
@@ -113,3 +114,20 @@ def test_report_breaks_the_planner_down_by_status() -> None:
     assert "| circle | 10 | avoiding | 30.0 % | 90.0 | 10.00 | 34.9 % |" in table
     assert "| circle | 10 | no_admissible | 10.0 % | 403.0 | 50.00 | 58.1 % |" in table
     assert "invalid_input" not in table
+
+
+def test_an_executable_older_than_the_sources_is_told(tmp_path: Path) -> None:
+    """Without --build-cpp a found vofleet_bench is used as it is: bench warns when sources of the
+    checkout changed after it was built (its rows would time older code)."""
+    for name in ("CMakeLists.txt", "cpp/src/planner.cpp", "cpp/include/planner.hpp", "benchmarks/bench.cpp"):
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text("")
+        os.utime(tmp_path / name, (1000.0, 1000.0))
+    exe = tmp_path / "build" / "bench" / "vofleet_bench"
+    exe.parent.mkdir(parents=True)
+    exe.write_text("")
+    os.utime(exe, (2000.0, 2000.0))
+    assert bench.newer_sources(exe, tmp_path) == []
+    os.utime(tmp_path / "cpp/src/planner.cpp", (3000.0, 3000.0))
+    os.utime(tmp_path / "CMakeLists.txt", (3000.0, 3000.0))
+    assert bench.newer_sources(exe, tmp_path) == ["CMakeLists.txt", "cpp/src/planner.cpp"]
