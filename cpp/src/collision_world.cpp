@@ -13,8 +13,10 @@
 //   discs, r1 + r2 - |c1 - c2|, but against a box or polygon it is the depth normal to the
 //   face that this line crosses, which near a corner, or with the disc's centre inside, is
 //   off by up to the obstacle's size (0.2 m to 1 m in tests with a 0.3 m disc). So for a
-//   disc against a box or polygon the depth is recomputed with libccd's signed distance
-//   (EPA), which finds the least translation to about 1e-6 m.
+//   disc against a box or polygon the depth is computed in closed form (the radius less the
+//   signed distance of the centre to the boundary): exact, where libccd's signed distance
+//   (EPA) found it to about 1e-6 m and aborted or never ended on bodies of very different
+//   sizes (a 1e12 m box or disc beside a 0.3 m one).
 // - clearances use FCL's own GJK (GST_INDEP) at a tolerance of 1e-8 m: it agrees with the
 //   exact distance to about 1e-7 m; libccd's GJK is off by up to 2e-4 m between cylinders.
 // - bodies that exactly touch may or may not be reported in contact.
@@ -152,6 +154,8 @@ void add_episode(CollisionCounts& counts, ContactClass kind) {
 struct CollisionWorld::Impl {
   std::vector<double> robot_radii_m;
   std::vector<double> human_radii_m;
+  /// The static obstacles, polygons counter-clockwise (for the closed-form depths).
+  std::vector<StaticObstacle> statics;
   double clearance_range_m = 5.0;
 
   // One tag and one FCL object a body: robots, then humans, then statics. Both vectors are
@@ -165,7 +169,6 @@ struct CollisionWorld::Impl {
 
   fcl::CollisionRequestd contact_request;
   fcl::CollisionResultd contact_result;  // reused by every narrow-phase test
-  fcl::DistanceRequestd depth_request;     // signed distance, for a disc in a polytope
   fcl::DistanceRequestd distance_request;  // unsigned distance, for the clearances
 
   // Scratch reused across updates.
@@ -250,24 +253,21 @@ struct CollisionWorld::Impl {
     contact.penetration_m = std::max(0.0, contact_result.getContact(0).penetration_depth);
     const fcl::NODE_TYPE shape = o2->collisionGeometry()->getNodeType();
     if (shape == fcl::GEOM_BOX || shape == fcl::GEOM_CONVEX) {
-      contact.penetration_m = polytope_depth_m(o1, o2, contact.penetration_m);
+      contact.penetration_m = polytope_depth_m(o1, *a, *b);
     }
     step.contacts.push_back(contact);
   }
 
-  /// The least translation (m) that separates a disc from an overlapping box or polygon,
-  /// from libccd's signed distance (EPA); `fallback` (MPR's estimate) if FCL fails.
-  double polytope_depth_m(const fcl::CollisionObjectd* disc, const fcl::CollisionObjectd* polytope,
-                          double fallback) const {
-    try {
-      fcl::DistanceResultd result;
-      fcl::distance(disc, polytope, depth_request, result);
-      // A positive distance here means the two only touch.
-      return std::isfinite(result.min_distance) ? std::max(0.0, -result.min_distance) : fallback;
-    } catch (const std::exception&) {
-      // FCL's EPA throws on some degenerate polytopes; per-step code must not throw.
-      return fallback;
-    }
+  /// The least translation (m) that separates a disc from an overlapping box or polygon, in
+  /// closed form: the disc's radius less the signed distance of its centre to the boundary.
+  /// Exact, and safe for bodies of any size (libccd's EPA, used here before, aborts or loops
+  /// on bodies of very different sizes).
+  double polytope_depth_m(const fcl::CollisionObjectd* disc, const BodyTag& disc_tag,
+                          const BodyTag& obstacle_tag) const {
+    const fcl::Vector3d& c = disc->getTranslation();
+    const StaticObstacle& obstacle = statics[static_cast<std::size_t>(obstacle_tag.index)];
+    const double signed_m = nearest_boundary_point(obstacle, Vec2(c.x(), c.y())).signed_distance_m;
+    return std::max(0.0, radius_of(disc_tag) - signed_m);
   }
 
   /// State of one robot's clearance query through the manager's distance traversal.
@@ -417,6 +417,10 @@ CollisionWorld::CollisionWorld(std::vector<double> robot_radii_m, std::vector<do
     }
   }
 
+  w.statics = statics;
+  for (std::size_t i = 0; i < statics.size(); ++i) {
+    if (statics[i].kind == StaticObstacle::Kind::polygon) w.statics[i].polygon = polygons[i];
+  }
   w.robot_radii_m = std::move(robot_radii_m);
   w.human_radii_m = std::move(human_radii_m);
   w.clearance_range_m = clearance_range_m;
@@ -482,8 +486,6 @@ CollisionWorld::CollisionWorld(std::vector<double> robot_radii_m, std::vector<do
   w.disc_active.assign(discs, 0);
   w.contact_request.num_max_contacts = 1;
   w.contact_request.enable_contact = true;  // for the penetration depth
-  w.depth_request.enable_signed_distance = true;
-  w.depth_request.gjk_solver_type = fcl::GST_LIBCCD;  // GST_INDEP's signed distance asserts
   w.distance_request.gjk_solver_type = fcl::GST_INDEP;
   w.distance_request.distance_tolerance = kDistanceTolerance_m;
 

@@ -2,7 +2,7 @@
 // polygons (computed here, not by the library).
 //
 // Tolerances: the penetration depth between two discs is exact to rounding (checked to
-// 1e-9 m); against a box or polygon it comes from FCL's EPA and is checked to 1e-5 m. The
+// 1e-9 m); against a box or polygon it is computed in closed form and checked to 1e-9 m too. The
 // clearance comes from FCL's GJK at a 1e-8 m tolerance and is checked to 1e-6 m. Exactly
 // touching bodies may or may not be in contact, so no test puts a body on that boundary:
 // the random scenes skip pairs within 1e-6 m of it.
@@ -35,7 +35,7 @@ using vofleet::Vec2;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kClearanceTol = 1e-6;
-constexpr double kPolytopeDepthTol = 1e-5;
+constexpr double kPolytopeDepthTol = 1e-9;
 
 std::vector<Vec2> none() { return {}; }
 
@@ -515,3 +515,33 @@ TEST(CollisionWorld, RandomScenesMatchBruteForce) {
 }
 
 }  // namespace
+
+// Bodies of very different sizes: before the depths were computed in closed form, libccd's
+// EPA aborted the process on a 1e12 m box beside a 0.3 m robot and never returned on a
+// 1e12 m robot beside a box. Every update must end and give the exact depth.
+TEST(CollisionWorld, BodiesOfVeryDifferentSizesNeitherAbortNorHang) {
+  for (const double huge : {1e4, 1e6, 1e12}) {
+    SCOPED_TRACE(huge);
+    const double r = 0.3;
+    const std::vector<StaticObstacle> statics{
+        StaticObstacle::make_box(Vec2(0.0, 0.0), huge, 1.0, 0.0),
+        StaticObstacle::make_polygon({Vec2(0.0, 5.0), Vec2(1.0, 5.0), Vec2(0.5, 6.0)}),
+        StaticObstacle::make_circle(Vec2(0.0, -10.0), 1.0)};
+    // A small robot overlapping the long box by 0.1 m; a huge robot over all three obstacles.
+    CollisionWorld world({r, huge}, {}, statics);
+    const auto& step = world.update({Vec2(3.0, 0.7), Vec2(0.0, 0.0)}, none());
+    std::map<std::pair<int, int>, double> depth;
+    for (const Contact& c : step.contacts) {
+      if (c.kind == ContactClass::robot_static) depth[std::make_pair(c.robot, c.other)] = c.penetration_m;
+    }
+    const auto of = [&](int robot, int other) {
+      const auto it = depth.find(std::make_pair(robot, other));
+      return it == depth.end() ? -1.0 : it->second;  // -1: no contact reported
+    };
+    EXPECT_NEAR(of(0, 0), 0.1, 1e-9);
+    // The huge robot covers every obstacle: its depth is its radius less the signed distance.
+    EXPECT_NEAR(of(1, 0), huge + 0.5, 1e-9 * huge);
+    EXPECT_GT(of(1, 1), 0.0);
+    EXPECT_NEAR(of(1, 2), huge - 9.0, 1e-9 * huge);
+  }
+}
