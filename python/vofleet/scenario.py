@@ -17,8 +17,9 @@ from typing import Any, Iterable, Mapping, Optional, Union
 import yaml
 
 from . import _core
-from .schema import (DETOUR, DRIVE, HUMAN, LEADER_SLOWDOWN, PURSUIT, RESHAPE, ROBOT, ROBOT_SECTIONS, SENSING, SHAPE,
-                     SOCIAL, TRACKER, VO, WORLD, Field, Section)
+from .schema import (ANGLE_MAX_DEG, COORDINATE_MAX_M, DETOUR, DRIVE, HUMAN, INT_MAX, LEADER_SLOWDOWN, MAX_BODY_STEPS,
+                     MAX_STEPS, PURSUIT, RADIUS_MAX_M, RESHAPE, ROBOT, ROBOT_SECTIONS, SENSING, SHAPE, SOCIAL,
+                     SPEED_MAX_MPS, TRACKER, VO, WORLD, Field, Section, check_number)
 
 __all__ = ["Scenario", "ScenarioError", "load_scenario", "read_yaml"]
 
@@ -131,31 +132,25 @@ class _Reader:
                 hint = f" (did you mean {close[0]!r}?)" if close else ""
                 self.error(_join(path, str(key)), f"unknown key{hint}")
 
-    def number(self, value: Any, path: str, check: str = "", integer: bool = False) -> Optional[float]:
+    def number(self, value: Any, path: str, check: str = "", integer: bool = False,
+               bound: Optional[float] = None) -> Optional[float]:
+        """A number of the format; `bound` is its largest magnitude (default: a coordinate's, or
+        INT_MAX for a whole number; see schema.UNIT_LIMITS)."""
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             self.error(path, f"must be a number, got {_describe(value)}")
             return None
         if integer and (not isinstance(value, int)):
             self.error(path, f"must be a whole number, got {value!r}")
             return None
-        x = float(value)
-        if math.isnan(x) or (math.isinf(x) and check != "positive_or_inf"):
-            self.error(path, f"must be a finite number, got {value!r}")
-            return None
-        failed = {
-            "positive": (not x > 0, "must be > 0"),
-            "positive_or_inf": (not x > 0, "must be > 0 (.inf for no limit)"),
-            "non_negative": (not x >= 0, "must be >= 0"),
-            "non_positive": (not x <= 0, "must be <= 0"),
-            "at_least_1": (not x >= 1, "must be >= 1"),
-            "at_least_2": (not x >= 2, "must be >= 2"),
-            "unit_interval": (not (x >= 0 and x <= 1), "must be in [0, 1]"),
-        }.get(check)
-        if failed and failed[0]:
-            self.error(path, f"{failed[1]}, got {value!r}")
-            return None
-        if integer and abs(x) > 1_000_000_000:
-            self.error(path, f"must be at most 1000000000 in size, got {value!r}")
+        if bound is None:
+            bound = INT_MAX if integer else COORDINATE_MAX_M
+        try:
+            x = float(value)
+        except OverflowError:  # an integer beyond any float
+            x = math.copysign(math.inf, value)
+        problem = check_number(x, check, bound)
+        if problem is not None:
+            self.error(path, f"{problem}, got {_describe(value)}")
             return None
         return int(value) if integer else x
 
@@ -171,12 +166,12 @@ class _Reader:
             return None
         return value
 
-    def point(self, value: Any, path: str) -> Optional[tuple[float, float]]:
+    def point(self, value: Any, path: str, bound: float = COORDINATE_MAX_M) -> Optional[tuple[float, float]]:
         if not isinstance(value, list) or len(value) != 2:
             self.error(path, f"must be a point [x, y], got {_describe(value)}")
             return None
-        x = self.number(value[0], f"{path}[0]")
-        y = self.number(value[1], f"{path}[1]")
+        x = self.number(value[0], f"{path}[0]", bound=bound)
+        y = self.number(value[1], f"{path}[1]", bound=bound)
         return None if x is None or y is None else (x, y)
 
     def points(self, value: Any, path: str, minimum: int = 1) -> Optional[list[tuple[float, float]]]:
@@ -191,15 +186,15 @@ class _Reader:
 
     def field_value(self, f: Field, value: Any, path: str) -> Any:
         if f.kind == "float":
-            return self.number(value, path, f.check)
+            return self.number(value, path, f.check, bound=f.bound)
         if f.kind == "int":
-            return self.number(value, path, f.check, integer=True)
+            return self.number(value, path, f.check, integer=True, bound=f.bound)
         if f.kind == "bool":
             return self.boolean(value, path)
         if f.kind == "str":
             return self.string(value, path, allow_empty=f.default == "")
         if f.kind == "angle":
-            degrees = self.number(value, path, f.check)
+            degrees = self.number(value, path, f.check, bound=f.bound)
             return None if degrees is None else math.radians(degrees)
         if f.kind == "choice":
             names = f.choice_names()
@@ -287,10 +282,12 @@ class Scenario:
     def simulation(self) -> _core.Simulation:
         return _core.Simulation(self.world)
 
-    def run(self, record: bool = True) -> "RunResult":  # noqa: F821 - resolved at run time
+    def run(self, record: bool = True, progress: Optional[Any] = None,
+            max_steps: Optional[int] = None) -> "RunResult":  # noqa: F821 - resolved at run time
+        """Runs the scene to its end (see :func:`vofleet.results.run_scenario`)."""
         from .results import run_scenario
 
-        return run_scenario(self, record=record)
+        return run_scenario(self, record=record, progress=progress, max_steps=max_steps)
 
 
 def load_scenario(source: Union[str, Path, Mapping[str, Any]], name: Optional[str] = None) -> Scenario:
@@ -312,6 +309,10 @@ def load_scenario(source: Union[str, Path, Mapping[str, Any]], name: Optional[st
     scenario_name = top.get("name", default_name)
     if not isinstance(scenario_name, str) or not scenario_name:
         reader.error("name", f"must be a non-empty string, got {_describe(scenario_name)}")
+    elif not _usable_file_name(scenario_name):
+        reader.error("name", "names the output files (NAME.json, NAME_snapshots.png, ...): at most 100 "
+                             "characters, no path separator, control character or leading dot, got "
+                             f"{_describe(scenario_name)}")
     description = top.get("description", "")
     if not isinstance(description, str):
         reader.error("description", f"must be a string, got {_describe(description)}")
@@ -331,6 +332,11 @@ def load_scenario(source: Union[str, Path, Mapping[str, Any]], name: Optional[st
         raise ScenarioError(label, reader.problems)
     assert world is not None
     return Scenario(str(scenario_name), str(description), label, world, top)
+
+
+def _usable_file_name(name: str) -> bool:
+    return (len(name) <= 100 and not name.startswith(".") and name.strip() == name
+            and not any(c in "/\\" or not c.isprintable() for c in name))
 
 
 def _build_world(reader: _Reader, data: Any) -> Optional[_core.WorldConfig]:
@@ -407,7 +413,46 @@ def _build_world(reader: _Reader, data: Any) -> Optional[_core.WorldConfig]:
                 if obstacle is not None:
                     statics.append(obstacle)
     world.statics = statics
+    _check_scene_names(reader, robots, humans, statics)
+    _check_run_size(reader, world)
     return world
+
+
+def _check_scene_names(reader: _Reader, robots: list[_core.RobotConfig], humans: list[_core.HumanConfig],
+                       statics: list[_core.StaticObstacle]) -> None:
+    """The robots', humans' and obstacles' names share one namespace (the legends of the figures, the
+    markers of the ROS world): a name given twice would draw two bodies as one. Humans and obstacles
+    may go unnamed."""
+    first: dict[str, str] = {}
+    named = [(f"robots[{i}].name", r.name) for i, r in enumerate(robots)]
+    named += [(f"humans[{i}].name", h.name) for i, h in enumerate(humans)]
+    named += [(f"obstacles[{i}].name", o.name) for i, o in enumerate(statics)]
+    for path, name in named:
+        if not name:
+            continue
+        if name in first:
+            if not (path.startswith("robots") and first[name].startswith("robots")):  # _check_names has these
+                reader.error(path, f"must be unique among robots, humans and obstacles, got {name!r} "
+                                   f"(also {first[name]})")
+            continue
+        first[name] = path
+
+
+def _check_run_size(reader: _Reader, world: _core.WorldConfig) -> None:
+    """A run that validates ends in bounded time and memory: at most MAX_STEPS steps, and at most
+    MAX_BODY_STEPS steps times bodies (what its recording keeps)."""
+    if not (world.dt_s > 0 and math.isfinite(world.time_limit_s)):
+        return  # reported by the fields' own checks
+    steps = math.ceil(world.time_limit_s / world.dt_s)
+    if steps > MAX_STEPS:
+        reader.error("time_limit_s", f"must be at most {MAX_STEPS} control periods (dt_s {world.dt_s:g} s), "
+                                     f"got {world.time_limit_s:g} s = {steps} steps")
+        return
+    bodies = len(world.robots) + len(world.humans)
+    if steps * bodies > MAX_BODY_STEPS:
+        reader.error("time_limit_s", f"{steps} steps of {bodies} robots and humans make {steps * bodies:.3g} "
+                                     f"body-steps to simulate and record, more than the {MAX_BODY_STEPS:.0e} "
+                                     "allowed: shorten time_limit_s or lengthen dt_s")
 
 
 def _formation_members(formations: Any, robots: Any) -> dict[str, str]:
@@ -486,7 +531,8 @@ def _build_formation(reader: _Reader, fd: dict, robots: list[_core.RobotConfig],
     formation.shapes = shapes
     first = _core.shape_slots(shapes[0], len(names))
     for name, slot in zip(names, first):
-        by_name[name].slot = slot
+        if name in by_name:  # an unknown follower is reported above
+            by_name[name].slot = slot
     return formation
 
 
@@ -603,7 +649,7 @@ def _build_pose(reader: _Reader, value: Any, path: str) -> Optional[_core.Pose2]
             reader.error(_join(path, key), "is required")
     x = reader.number(m.get("x", 0.0), _join(path, "x"))
     y = reader.number(m.get("y", 0.0), _join(path, "y"))
-    theta = reader.number(m.get("theta_deg", 0.0), _join(path, "theta_deg"))
+    theta = reader.number(m.get("theta_deg", 0.0), _join(path, "theta_deg"), bound=ANGLE_MAX_DEG)
     if x is None or y is None or theta is None:
         return None
     return _core.Pose2(x=x, y=y, theta=math.radians(theta))
@@ -619,7 +665,7 @@ def _build_slot(reader: _Reader, value: Any, path: str) -> Optional[_core.SlotOf
             if key not in m:
                 reader.error(_join(path, key), "is required with distance_m, angle_deg and side (eq 5, 6)")
         d = reader.number(m.get("distance_m", 1.0), _join(path, "distance_m"), "positive")
-        a = reader.number(m.get("angle_deg", 0.0), _join(path, "angle_deg"))
+        a = reader.number(m.get("angle_deg", 0.0), _join(path, "angle_deg"), bound=ANGLE_MAX_DEG)
         side = m.get("side", "left")
         if side not in ("left", "right"):
             reader.error(_join(path, "side"), f"must be left or right, got {_describe(side)}")
@@ -681,13 +727,13 @@ def _build_human(reader: _Reader, hd: dict, path: str) -> _core.HumanConfig:
     if len(given) > 1:
         reader.error(path, f"give one of velocity, heading_deg (with speed_mps) or waypoints, not {' and '.join(given)}")
     if "velocity" in hd:
-        v = reader.point(hd["velocity"], _join(path, "velocity"))
+        v = reader.point(hd["velocity"], _join(path, "velocity"), bound=SPEED_MAX_MPS)
         if v is not None:
             human.velocity = v
         if "speed_mps" in hd:
             reader.error(_join(path, "speed_mps"), "is for heading_deg or waypoints; velocity sets the speed")
     if "heading_deg" in hd:
-        heading = reader.number(hd["heading_deg"], _join(path, "heading_deg"))
+        heading = reader.number(hd["heading_deg"], _join(path, "heading_deg"), bound=ANGLE_MAX_DEG)
         if "speed_mps" not in hd:
             reader.error(_join(path, "speed_mps"), "is required with heading_deg")
         if heading is not None:
@@ -744,7 +790,7 @@ def _build_obstacle(reader: _Reader, od: dict, path: str) -> Optional[_core.Stat
         if "radius_m" not in m:
             reader.error(_join(where, "radius_m"), "is required")
             return None
-        r = reader.number(m["radius_m"], _join(where, "radius_m"), "positive")
+        r = reader.number(m["radius_m"], _join(where, "radius_m"), "positive", bound=RADIUS_MAX_M)
         if c is None or r is None:
             return None
         return _core.StaticObstacle.circle(center=c, radius_m=r, name=name)
@@ -758,7 +804,7 @@ def _build_obstacle(reader: _Reader, od: dict, path: str) -> Optional[_core.Stat
         c = reader.point(m["center"], _join(where, "center"))
         length = reader.number(m["length_m"], _join(where, "length_m"), "positive")
         width = reader.number(m["width_m"], _join(where, "width_m"), "positive")
-        yaw = reader.number(m.get("yaw_deg", 0.0), _join(where, "yaw_deg"))
+        yaw = reader.number(m.get("yaw_deg", 0.0), _join(where, "yaw_deg"), bound=ANGLE_MAX_DEG)
         if c is None or length is None or width is None or yaw is None:
             return None
         return _core.StaticObstacle.box(center=c, length_m=length, width_m=width, yaw_rad=math.radians(yaw), name=name)

@@ -14,6 +14,39 @@ from typing import Any, Callable, Optional
 from . import _core
 
 
+#: Plausible ranges. No robot scene comes near them, and within them every computation of the
+#: core keeps its meaning: a coordinate of 1e4 m still resolves 1e-12 m in double precision,
+#: and FCL's solvers converge on bodies of these sizes. A number beyond its bound is refused
+#: before anything runs. Each number of the format is bounded by its unit's entry (its
+#: magnitude is at most this) unless its Field gives a `limit` of its own.
+UNIT_LIMITS: dict[str, float] = {
+    "m": 1e4,         # coordinates, lengths, distances, ranges
+    "m/s": 100.0,     # speeds (a fast car)
+    "rad/s": 1e3,     # turn rates; wheel speeds have their own
+    "m/s^2": 1e3,     # accelerations
+    "rad/s^2": 1e4,
+    "s": 1e5,         # times: a little more than a day
+    "deg": 360.0,     # angles: within one turn either way
+    "1/m": 1e3,
+    "-": 1e6,         # weights and factors
+}
+#: Radii (robots, humans, circular obstacles, the safety margin): below 100 m.
+RADIUS_MAX_M = 100.0
+#: Coordinates (starts, paths, waypoints, centres, vertices, slot offsets): within +-1e4 m.
+COORDINATE_MAX_M = UNIT_LIMITS["m"]
+#: Speeds given as vectors (a human's velocity): each component within +-100 m/s.
+SPEED_MAX_MPS = UNIT_LIMITS["m/s"]
+#: Angles in the file (headings, yaws, the V's angle): within +-360 deg.
+ANGLE_MAX_DEG = UNIT_LIMITS["deg"]
+#: Whole numbers without a limit of their own (the seeds).
+INT_MAX = 1_000_000_000
+#: The longest run: time_limit_s / dt_s steps.
+MAX_STEPS = 1_000_000
+#: Steps times bodies (robots and humans) of one run: its recording keeps about 90 bytes a robot
+#: and 16 a human per step, so this bounds a recorded run to about 9 GB.
+MAX_BODY_STEPS = 100_000_000
+
+
 @dataclass(frozen=True)
 class Field:
     """One key of a scenario file section."""
@@ -26,6 +59,7 @@ class Field:
     attr: Optional[str] = None  # attribute of the C++ struct, when it differs from key
     default: Any = None  # for keys without a C++ default
     choices: Any = None  # kind choice: the core's enum; the file holds one of its names
+    limit: Optional[float] = None  # largest magnitude; None: UNIT_LIMITS of the unit (INT_MAX for an int)
 
     def choice_names(self) -> tuple[str, ...]:
         return tuple(self.choices.__members__) if self.choices is not None else ()
@@ -33,6 +67,17 @@ class Field:
     @property
     def target(self) -> str:
         return self.attr or self.key
+
+    @property
+    def bound(self) -> Optional[float]:
+        """The largest magnitude the file may give (None: not a number)."""
+        if self.kind not in ("float", "int", "angle"):
+            return None
+        if self.limit is not None:
+            return self.limit
+        if self.kind == "int":
+            return INT_MAX
+        return UNIT_LIMITS[self.unit]
 
 
 @dataclass(frozen=True)
@@ -60,12 +105,15 @@ DRIVE = Section(
     "Geometry and limits of the differential drive (eq 1, 2; Table I).",
     _core.DiffDriveParams,
     (
-        Field("wheel_radius_m", "float", "m", "wheel radius R of eq (1), (2)", "positive"),
-        Field("track_width_m", "float", "m", "track width L of eq (1), (2), the paper's 'wheelbase'", "positive"),
+        Field("wheel_radius_m", "float", "m", "wheel radius R of eq (1), (2)", "positive",
+              limit=RADIUS_MAX_M),
+        Field("track_width_m", "float", "m", "track width L of eq (1), (2), the paper's 'wheelbase'", "positive",
+              limit=RADIUS_MAX_M),
         Field("v_max_mps", "float", "m/s", "largest forward speed", "positive"),
         Field("v_min_mps", "float", "m/s", "most negative speed (reverse); 0 = never reverses", "non_positive"),
         Field("w_max_radps", "float", "rad/s", "largest |w|", "positive"),
-        Field("wheel_speed_max_radps", "float", "rad/s", "largest |wheel speed|; .inf = no limit", "positive_or_inf"),
+        Field("wheel_speed_max_radps", "float", "rad/s", "largest |wheel speed|; .inf = no limit", "positive_or_inf",
+              limit=1e4),
         Field("accel_max_mps2", "float", "m/s^2", "largest |dv/dt|; .inf = none", "positive_or_inf"),
         Field("angular_accel_max_radps2", "float", "rad/s^2", "largest |dw/dt|; .inf = none", "positive_or_inf"),
     ),
@@ -99,15 +147,19 @@ VO = Section(
     (
         Field("horizon_s", "float", "s", "truncation time tau of the cones of moving discs", "positive"),
         Field("static_horizon_s", "float", "s", "truncation time of the cones of static obstacles", "positive"),
-        Field("safety_margin_m", "float", "m", "added to the sum of radii of robot and obstacle", "non_negative"),
-        Field("linear_samples", "int", "-", "number of v values sampled across the window", "at_least_2"),
-        Field("angular_samples", "int", "-", "number of w values sampled across the window", "at_least_2"),
+        Field("safety_margin_m", "float", "m", "added to the sum of radii of robot and obstacle", "non_negative",
+              limit=RADIUS_MAX_M),
+        Field("linear_samples", "int", "-", "number of v values sampled across the window", "at_least_2",
+              limit=200),
+        Field("angular_samples", "int", "-", "number of w values sampled across the window", "at_least_2",
+              limit=200),
         Field("weight_command", "float", "-", "penalty weight of the distance to the preferred (v, w)", "non_negative"),
         Field("weight_heading", "float", "-", "penalty weight of the deviation from the target direction", "non_negative"),
         Field("weight_keep_right", "float", "-", "penalty weight of driving left of the target direction", "non_negative"),
         Field("weight_slowdown", "float", "-", "penalty weight of the speed lost against the preferred command",
               "non_negative"),
-        Field("arc_segments", "int", "-", "straight pieces a sample's arc is checked as (1 = classic VO)", "at_least_1"),
+        Field("arc_segments", "int", "-", "straight pieces a sample's arc is checked as (1 = classic VO)", "at_least_1",
+              limit=32),
         Field("arc_inflation", "bool", "-", "inflate each piece's cone by its arc-to-chord deviation"),
         Field("neighbour_range_m", "float", "m", "obstacles farther than this are ignored", "positive"),
         Field("passive_safety", "bool", "-",
@@ -131,7 +183,7 @@ VO = Section(
         Field("uncertainty_k", "float", "-",
               "every moving disc's margin grows by uncertainty_k * (position_sigma_m + velocity_sigma_mps * "
               "horizon_s / 2): k sigmas of the position error at the middle of the horizon; static obstacles "
-              "are not inflated", "non_negative"),
+              "are not inflated", "non_negative", limit=100.0),
     ),
 )
 
@@ -141,7 +193,8 @@ DETOUR = Section(
     _core.DetourParams,
     (
         Field("enabled", "bool", "-", "detour round blocking static obstacles"),
-        Field("extra_clearance_m", "float", "m", "clearance beyond radius + safety margin for the detour", "non_negative"),
+        Field("extra_clearance_m", "float", "m", "clearance beyond radius + safety margin for the detour", "non_negative",
+              limit=RADIUS_MAX_M),
         Field("min_distance_m", "float", "m", "the detour point is at least this far ahead", "positive"),
         Field("standing_speed_mps", "float", "m/s", "robots and humans slower than this are gone round too",
               "non_negative"),
@@ -162,7 +215,7 @@ LEADER_SLOWDOWN = Section(
               "non_negative"),
         Field("dead_band_m", "float", "m", "e0: errors up to this cost no speed", "non_negative"),
         Field("min_speed_fraction", "float", "-", "the floor of s: the leader never drives slower than this fraction "
-              "of its preferred command; in (0, 1]", "positive"),
+              "of its preferred command; in (0, 1]", "positive", limit=1.0),
     ),
 )
 
@@ -174,13 +227,14 @@ ROBOT = Section(
     None,
     (
         Field("name", "str", "-", "unique name (ROS namespace, legend)"),
-        Field("radius_m", "float", "m", "footprint radius", "positive", default=_core.RobotConfig().radius_m),
+        Field("radius_m", "float", "m", "footprint radius", "positive", default=_core.RobotConfig().radius_m,
+              limit=RADIUS_MAX_M),
         Field("avoidance", "bool", "-", "false: preferred commands go straight to the wheels", default=True),
         Field("speed_spread", "float", "-",
               "seeded symmetry breaking: the preferred command (v and w) is scaled by a factor drawn once from "
               "[1 - speed_spread, 1] (seed: `symmetry_seed` and the robot's name), so that robots started in "
               "perfect symmetry (a Circle swap) do not all meet at once and freeze; at most 0.5, 0 = off",
-              "non_negative", default=0.0),
+              "non_negative", default=0.0, limit=0.5),
     ),
 )
 
@@ -191,7 +245,8 @@ HUMAN = Section(
     None,
     (
         Field("name", "str", "-", "name (legend)", default=""),
-        Field("radius_m", "float", "m", "disc radius", "positive", default=_core.HumanConfig().radius_m),
+        Field("radius_m", "float", "m", "disc radius", "positive", default=_core.HumanConfig().radius_m,
+              limit=RADIUS_MAX_M),
         Field("speed_mps", "float", "m/s",
               "walking speed (with heading_deg or waypoints); social_force: the desired speed", "non_negative",
               default=0.0),
@@ -271,10 +326,11 @@ WORLD = Section(
     "The scene and the run.",
     _core.WorldConfig,
     (
-        Field("dt_s", "float", "s", "control and integration period", "positive"),
+        Field("dt_s", "float", "s", "control and integration period", "positive", limit=10.0),
         Field("time_limit_s", "float", "s", "the run stops here at the latest", "positive"),
         Field("linger_s", "float", "s", "the run goes on this long after every path follower arrived", "non_negative"),
-        Field("max_neighbours", "int", "-", "moving discs given to each planner, nearest first", "at_least_1"),
+        Field("max_neighbours", "int", "-", "moving discs given to each planner, nearest first", "at_least_1",
+              limit=1000),
         Field("clearance_range_m", "float", "m", "clearance is measured up to this distance", "positive"),
         Field("moving_threshold_mps", "float", "m/s",
               "a robot faster than this when a contact begins is at fault, slower it is passive", "non_negative"),
@@ -283,7 +339,7 @@ WORLD = Section(
         Field("stall_distance_m", "float", "m", "see stall_window_s", "positive"),
         Field("threads", "int", "-",
               "threads for the robots' controllers (0: one per core, at most one per 64 robots); "
-              "the results do not depend on it", "non_negative"),
+              "the results do not depend on it", "non_negative", limit=256),
         Field("symmetry_seed", "int", "-",
               "seed of the robots' symmetry breaking (`speed_spread`): robot `name` draws from SplitMix64 of the "
               "seed and the FNV-1a hash of its name", "non_negative"),
@@ -379,6 +435,62 @@ def _default_text(section: Section, f: Field) -> str:
     return str(value)
 
 
+def _number_text(x: float) -> str:
+    return f"{x:g}".replace("e+0", "e").replace("e+", "e")
+
+
+def sweep_bound(unit: str) -> float:
+    """The largest magnitude of a value of the `sweep:` section in `unit` (m, m/s or deg)."""
+    return {"m/s": SPEED_MAX_MPS, "deg": ANGLE_MAX_DEG}.get(unit, COORDINATE_MAX_M)
+
+
+def interval_text(check: str, bound: float) -> str:
+    """The values a number of `check` and `bound` may take, as an interval: "in (0, 1e4]"."""
+    hi = _number_text(bound)
+    if check == "positive_or_inf":
+        return f"in (0, {hi}] or .inf"
+    if check == "non_positive":
+        return f"in [-{hi}, 0]"
+    if check == "unit_interval":
+        return f"in [0, {_number_text(min(bound, 1.0))}]"
+    low = {"positive": "(0", "non_negative": "[0", "at_least_1": "[1", "at_least_2": "[2"}.get(check, f"[-{hi}")
+    return f"in {low}, {hi}]"
+
+
+def range_text(f: Field) -> str:
+    """The values `f` accepts, as an interval; empty when it is not a number."""
+    bound = f.bound
+    return "" if bound is None else interval_text(f.check, bound)
+
+
+def check_number(x: float, check: str, bound: float) -> Optional[str]:
+    """What is wrong with the number `x` for a key of `check` and `bound` (None: nothing).
+
+    The one test of a number of the format, for the sections' fields and the structured keys
+    (points, radii, angles) alike.
+    """
+    if math.isnan(x) or (math.isinf(x) and not (check == "positive_or_inf" and x > 0)):
+        return "must be a finite number"
+    if math.isinf(x):
+        return None
+    failed = {
+        "positive": (not x > 0, "must be > 0"),
+        "positive_or_inf": (not x > 0, "must be > 0 (.inf for no limit)"),
+        "non_negative": (not x >= 0, "must be >= 0"),
+        "non_positive": (not x <= 0, "must be <= 0"),
+        "at_least_1": (not x >= 1, "must be >= 1"),
+        "at_least_2": (not x >= 2, "must be >= 2"),
+        "unit_interval": (not 0 <= x <= 1, "must be in [0, 1]"),
+    }.get(check)
+    if failed and failed[0]:
+        return failed[1]
+    if abs(x) > bound:
+        hi = _number_text(bound)
+        limit = f">= -{hi}" if check == "non_positive" else f"within [-{hi}, {hi}]" if check == "" else f"<= {hi}"
+        return f"must be {limit} (ranges: docs/scenarios.md)"
+    return None
+
+
 def markdown() -> str:
     """The reference of the scenario format, as Markdown."""
     lines = [
@@ -387,24 +499,43 @@ def markdown() -> str:
         "Generated by `vofleet schema` from `python/vofleet/schema.py`; the defaults are read from",
         "the C++ structs. Unknown keys are errors. Angles are in degrees in the files.",
         "",
+        "## Ranges",
+        "",
+        "Every number has a plausible range, given with each key below; a file with a number beyond it is",
+        "refused (`FILE: FIELD: what is wrong`, exit code 2) before anything runs. No robot scene comes",
+        "near these bounds, and within them every computation keeps its meaning: a coordinate of",
+        "1e4 m still resolves 1e-12 m in double precision, and the collision checks converge on bodies",
+        "of these sizes. Unless a key says otherwise:",
+        "",
+        "| quantity | unit | largest magnitude |",
+        "| --- | --- | --- |",
+        f"| coordinates (starts, paths, waypoints, centres, vertices, slot offsets), lengths, distances | m | "
+        f"{_number_text(COORDINATE_MAX_M)} |",
+        f"| radii (robots, humans, circular obstacles), the safety margin | m | {_number_text(RADIUS_MAX_M)} |",
+        f"| speeds, a human's velocity (each component) | m/s | {_number_text(UNIT_LIMITS['m/s'])} |",
+        f"| turn rates | rad/s | {_number_text(UNIT_LIMITS['rad/s'])} |",
+        f"| accelerations | m/s^2, rad/s^2 | {_number_text(UNIT_LIMITS['m/s^2'])}, "
+        f"{_number_text(UNIT_LIMITS['rad/s^2'])} |",
+        f"| times | s | {_number_text(UNIT_LIMITS['s'])} |",
+        f"| angles (headings, yaws, the V's angle) | deg | {_number_text(ANGLE_MAX_DEG)} |",
+        f"| weights and factors | - | {_number_text(UNIT_LIMITS['-'])} |",
+        f"| seeds | - | {INT_MAX} |",
+        "",
+        f"A run is also bounded as a whole: at most {MAX_STEPS:,} steps (`time_limit_s` / `dt_s`), and",
+        f"at most {MAX_BODY_STEPS:,} steps times robots and humans (its recording keeps about 90 bytes a",
+        "robot and 16 a human per step, so about 9 GB at most). A file that validates runs to its end.",
+        "",
     ]
 
     def table(section: Section) -> None:
         lines.extend([f"## `{section.name}`", "", section.doc, "", "| key | unit | default | meaning |",
                       "| --- | --- | --- | --- |"])
         for f in section.fields:
-            constraint = {
-                "positive": "; > 0",
-                "non_negative": "; >= 0",
-                "positive_or_inf": "; > 0",
-                "non_positive": "; <= 0",
-                "at_least_1": "; >= 1",
-                "at_least_2": "; >= 2",
-                "unit_interval": "; in [0, 1]",
-            }.get(f.check, "")
+            constraint = range_text(f)
             if f.kind == "choice":
-                constraint = "; one of " + ", ".join(f.choice_names())
-            lines.append(f"| `{f.key}` | {f.unit} | {_default_text(section, f)} | {f.doc}{constraint} |")
+                constraint = "one of " + ", ".join(f.choice_names())
+            lines.append(f"| `{f.key}` | {f.unit} | {_default_text(section, f)} | {f.doc}"
+                         f"{'; ' + constraint if constraint else ''} |")
         lines.append("")
 
     def prose(title: str, entries: dict[str, str]) -> None:
@@ -436,6 +567,7 @@ def markdown() -> str:
     lines.extend(["## `sweep`", "", "For `vofleet sweep`: each run draws these from its own seeded generator. "
                   "Ranges are `[low, high]`; jitters move a position by up to the value in x and in y.", "",
                   "| key | unit | meaning |", "| --- | --- | --- |"])
-    lines.extend(f"| `{k}` | {unit} | {doc} |" for k, (_kind, unit, doc) in SWEEP_KEYS.items())
+    lines.extend(f"| `{k}` | {unit} | {doc}; within +-{_number_text(sweep_bound(unit))} |"
+                 for k, (_kind, unit, doc) in SWEEP_KEYS.items())
     lines.append("")
     return "\n".join(lines)

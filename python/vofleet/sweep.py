@@ -31,6 +31,7 @@ from typing import Any, Callable, Iterable, Optional, Sequence
 import numpy as np
 
 from .scenario import Scenario, ScenarioError, _Reader, load_scenario, read_yaml
+from .schema import sweep_bound
 
 __all__ = ["SweepSpec", "variant", "run_variant", "run_sweep", "summarise", "read_rows", "SWEEP_KEYS"]
 
@@ -66,7 +67,7 @@ class SweepSpec:
                         continue
                     path = f"sweep.{key}"
                     if kind == "jitter":
-                        value = reader.number(m[key], path, "non_negative")
+                        value = reader.number(m[key], path, "non_negative", bound=sweep_bound(_unit))
                         if value is not None:
                             jitters[key] = value
                         continue
@@ -76,8 +77,9 @@ class SweepSpec:
                         continue
                     check = "positive" if key == "formation_distance_m" else (
                         "non_negative" if key == "human_speed_mps" else "")
-                    lo = reader.number(pair[0], f"{path}[0]", check)
-                    hi = reader.number(pair[1], f"{path}[1]", check)
+                    bound = sweep_bound(_unit)
+                    lo = reader.number(pair[0], f"{path}[0]", check, bound=bound)
+                    hi = reader.number(pair[1], f"{path}[1]", check, bound=bound)
                     if lo is not None and hi is not None:
                         if lo > hi:
                             reader.error(path, f"low must not exceed high, got [{pair[0]}, {pair[1]}]")

@@ -172,6 +172,66 @@ def test_duplicate_names() -> None:
     assert_problem(data, "robots[1].name", "unique")
 
 
+def test_names_are_unique_among_robots_humans_and_obstacles() -> None:
+    data = small_scene()
+    data["obstacles"].append(copy.deepcopy(data["obstacles"][0]))
+    assert_problem(data, "obstacles[1].name", "unique among robots, humans and obstacles, got 'post' "
+                                              "(also obstacles[0].name)")
+    data = small_scene()
+    data["humans"][0]["name"] = "wing"
+    assert_problem(data, "humans[0].name", "(also robots[1].name)")
+    # Unnamed humans and obstacles clash with nothing.
+    data = small_scene()
+    data["humans"].append({"start": [1.0, 1.0], "velocity": [0.0, 0.0]})
+    data["humans"].append({"start": [2.0, 1.0], "velocity": [0.0, 0.0]})
+    load_scenario(data)
+
+
+@pytest.mark.parametrize("name", ["../escape", "a/b", ".hidden", "x" * 101, "tab\there", " padded"])
+def test_a_scenario_name_must_make_a_file_name(name: str) -> None:
+    data = small_scene()
+    data["name"] = name
+    assert_problem(data, "name", "names the output files")
+
+
+@pytest.mark.parametrize("field, value, words", [
+    (("obstacles", 0, "circle", "radius_m"), 1e12, "must be <= 100"),
+    (("robots", 0, "start", "x"), -2e4, "must be within [-10000, 10000]"),
+    (("robots", 0, "path", 1, 0), 1e12, "must be within [-10000, 10000]"),
+    (("humans", 0, "speed_mps"), 1e3, "must be <= 100"),
+    (("humans", 0, "heading_deg"), 720, "must be within [-360, 360]"),
+    (("dt_s",), 11.0, "must be <= 10"),
+    (("time_limit_s",), 2e5, "must be <= 100000"),
+])
+def test_numbers_beyond_their_plausible_range_are_refused(field: tuple, value: float, words: str) -> None:
+    data = small_scene()
+    target = data
+    for key in field[:-1]:
+        target = target[key]
+    target[field[-1]] = value
+    path = "".join(f"[{k}]" if isinstance(k, int) else f".{k}" for k in field).lstrip(".")
+    assert_problem(data, path, words + " (ranges: docs/scenarios.md)")
+
+
+def test_numbers_at_their_plausible_bound_are_accepted() -> None:
+    data = small_scene()
+    data["obstacles"][0]["circle"]["radius_m"] = 100.0
+    data["obstacles"][0]["circle"]["center"] = [1e4, -1e4]
+    data["humans"][0]["heading_deg"] = -360
+    load_scenario(data)
+
+
+def test_a_run_too_long_or_too_large_to_record_is_refused() -> None:
+    data = small_scene()
+    data["dt_s"], data["time_limit_s"] = 0.01, 20_000.0  # 2,000,000 steps
+    assert_problem(data, "time_limit_s", "must be at most 1000000 control periods")
+    data = small_scene()
+    data["dt_s"], data["time_limit_s"] = 0.001, 1000.0   # 1,000,000 steps of 3 bodies: allowed
+    load_scenario(data)
+    data["robots"] += [{"name": f"r{k}", "start": [k, 5.0], "path": [[k, 5.0], [k, 9.0]]} for k in range(100)]
+    assert_problem(data, "time_limit_s", "body-steps")
+
+
 @pytest.mark.parametrize("vertices, words", [
     ([[0, 0], [2, 0], [1, 0.2], [1, 2]], "convex"),           # reflex vertex
     ([[0, 0], [1, 1], [1, 0], [0, 1]], "convex"),             # bow-tie
