@@ -42,6 +42,25 @@ def _frame_progress(label: str) -> Optional[Callable[[int, int], None]]:
     return report
 
 
+class _RunProgress:
+    """A one-line counter of simulated time on stderr, shown once a run has taken a second."""
+
+    def __init__(self, label: str) -> None:
+        self.label = label
+        self.started = time.perf_counter()
+        self.shown = False
+
+    def __call__(self, time_s: float, limit_s: float) -> None:
+        if time.perf_counter() - self.started > 1.0:
+            self.shown = True
+            print(f"\r{self.label}: {time_s:.1f} of at most {limit_s:.1f} s simulated", end="", file=sys.stderr,
+                  flush=True)
+
+    def close(self) -> None:
+        if self.shown:
+            print(file=sys.stderr, flush=True)
+
+
 def _check_animation_format(args: argparse.Namespace) -> None:
     if args.animation_format == "mp4" and not (args.no_figures or args.no_animation) and not shutil.which("ffmpeg"):
         raise _BadInput("--animation-format mp4 needs ffmpeg on the PATH (apt-get install ffmpeg); "
@@ -66,8 +85,15 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if args.cones is not None and args.cones not in scenario.robot_names:
         raise _BadInput(f"--cones: no robot called {args.cones!r} in {args.scenario} "
                         f"(robots: {', '.join(scenario.robot_names)})")
+    if args.max_steps is not None and args.max_steps < 0:
+        raise _BadInput(f"--max-steps: must be >= 0, got {args.max_steps}")
     started = time.perf_counter()
-    result = scenario.run()
+    progress = _RunProgress(scenario.name) if sys.stderr.isatty() else None
+    try:
+        result = scenario.run(progress=progress, max_steps=args.max_steps)
+    finally:
+        if progress is not None:
+            progress.close()
     elapsed = time.perf_counter() - started
     print(result.table())
     print(f"(simulated {result.metrics.duration_s:.1f} s in {elapsed:.3f} s of computing)")
@@ -302,6 +328,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--sweep-run", metavar="K", type=int, default=None,
                      help="replay run K of `vofleet sweep SCENARIO --seed S` (the scenario's sweep: section)")
     run.add_argument("--seed", metavar="S", type=int, default=0, help="with --sweep-run: the sweep's seed")
+    run.add_argument("--max-steps", metavar="N", type=int, default=None,
+                     help="stop after N control periods (dt_s each) at the latest, for a quick look; the "
+                          "state is then 'running' if the run had not ended (default: run to the end)")
     run.set_defaults(func=_cmd_run)
 
     paper = sub.add_parser("paper", help="reproduce the paper's three scenarios and write REPORT.md",

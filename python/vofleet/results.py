@@ -166,22 +166,30 @@ class RunResult:
 
 def run_scenario(scenario: "Scenario", record: bool = True,
                  progress: Optional[Callable[[float, float], None]] = None,
-                 chunk_steps: int = 100) -> RunResult:
+                 chunk_steps: int = 100, max_steps: Optional[int] = None) -> RunResult:
     """Runs a scenario to its end in the C++ core.
 
     With `progress`, the run advances `chunk_steps` steps per call into the core and reports
-    (simulated time, time limit) between chunks; without it, one call runs it all.
+    (simulated time, time limit) between chunks; without it, one call runs it all. With
+    `max_steps`, the run stops after that many steps at the latest (its state is then
+    ``running`` if it had not ended).
     """
+    if max_steps is not None and max_steps < 0:
+        raise ValueError(f"max_steps: must be >= 0, got {max_steps}")
     world = scenario.world
     if world.record != record:
         world = _copy_world(world, record=record)
     sim = _core.Simulation(world)
-    if progress is None:
+    if progress is None and max_steps is None:
         sim.run()
     else:
-        while sim.step(chunk_steps) == _core.RunState.running:
-            progress(sim.time_s, world.time_limit_s)
-        progress(sim.time_s, world.time_limit_s)
+        left = math.inf if max_steps is None else max_steps
+        while left > 0 and sim.state == _core.RunState.running:
+            chunk = int(min(chunk_steps, left))
+            sim.step(chunk)
+            left -= chunk
+            if progress is not None:
+                progress(sim.time_s, world.time_limit_s)
     return RunResult(scenario, sim.metrics(), sim.recording, sim.state.name,
                      avoidance=all(r.avoidance for r in world.robots), reshapes=tuple(sim.reshape_events))
 
