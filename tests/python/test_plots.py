@@ -210,6 +210,7 @@ def test_cones_of_the_leader(result, tmp_path):
     assert len(paths) == 4 and all(p.is_file() for p in paths)
 
 
+def test_cone_outline_holds_the_colliding_velocities():
     """A velocity drawn inside the outline collides within the horizon (eq 12), one outside
     does not, up to a sliver at the outline (the cap is drawn as chords)."""
     from matplotlib.path import Path as OutlinePath
