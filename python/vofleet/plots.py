@@ -109,7 +109,9 @@ class _RobotTrack:
     w_preferred: np.ndarray
     formation_error: np.ndarray
     status: np.ndarray
-    slot_x: Optional[np.ndarray] = None  # followers: the slot (eq 5, 6) at every instant
+    # Followers: the slot (eq 5, 6) the controller tracked at every instant, as recorded (the
+    # recording's target; NaN at t = 0, before the first step). None for the other robots.
+    slot_x: Optional[np.ndarray] = None
     slot_y: Optional[np.ndarray] = None
 
     @property
@@ -174,14 +176,13 @@ class _Scene:
                 formation_error=np.asarray(s.formation_error, dtype=float),
                 status=np.asarray(s.status, dtype=int),
             ))
-        for robot in self.robots:
+        # A follower's recorded target is the slot its controller tracked (controller.cpp: the
+        # detour point is steer_target, which is not recorded), in the formation's shape of the
+        # moment: not the configured slot, which a reshaping formation replaces.
+        for robot, s in zip(self.robots, series):
             if robot.is_follower:
-                leader = self.robots[robot.leader_index]
-                slots = np.array([
-                    _core.slot_position(leader=_core.Pose2(x=float(x), y=float(y), theta=float(th)),
-                                        offset=robot.config.slot)
-                    for x, y, th in zip(leader.x, leader.y, leader.theta)], dtype=float).reshape(-1, 2)
-                robot.slot_x, robot.slot_y = slots[:, 0], slots[:, 1]
+                robot.slot_x = np.asarray(s.target_x, dtype=float)
+                robot.slot_y = np.asarray(s.target_y, dtype=float)
         self.humans: list[_HumanTrack] = []
         for h, (config, s) in enumerate(zip(list(world.humans), list(recording.humans))):
             self.humans.append(_HumanTrack(
@@ -381,7 +382,7 @@ class _WorldView:
         rest: list[tuple[Any, str]] = [(_line_handle(color="black", linewidth=1.4), "heading")]
         if any(r.is_follower for r in scene.robots):
             rest.append((_line_handle(color="0.2", linestyle="none", marker="x", markersize=6,
-                                      markeredgewidth=1.5), "follower's slot (eq 5, 6)"))
+                                      markeredgewidth=1.5), "follower's tracked slot (eq 5, 6)"))
         for robot, _ in scene.paths():
             rest.append((_line_handle(color=robot.colour, linestyle=":", linewidth=1.0, marker="+",
                                       markersize=6), f"path of {robot.name} (waypoints)"))
@@ -643,9 +644,16 @@ def plot_snapshots(result: "RunResult", path: PathLike,
     """Writes the robots, humans and obstacles at a few instants, one panel each (PNG).
 
     Each panel shows the robots as their footprints with a heading tick and their trails so
-    far, the followers' slots (eq 5, 6) as crosses, the humans as discs with their paths so far
-    (dashed), the static obstacles in grey and each path follower's waypoints (dotted). The
-    panels share their limits (the whole run) and an equal aspect, like Fig. 8, 11 and 14.
+    far, the slots (eq 5, 6) the followers' controllers tracked as crosses, the humans as discs
+    with their paths so far (dashed), the static obstacles in grey and each path follower's
+    waypoints (dotted). The panels share their limits (the whole run) and an equal aspect, like
+    Fig. 8, 11 and 14.
+
+    A follower's cross is the recording's target at that instant (``target_x``, ``target_y``):
+    the slot its controller tracked in the step that ended then, from the leader's pose at the
+    start of that step and in the formation's shape of that step (a reshaping formation's
+    column in a doorway, not the configured slot). At t = 0, before the first step, there is
+    none.
 
     Parameters
     ----------

@@ -2,6 +2,7 @@
 
 A short run of a small scene (a leader, two followers, a human walking head-on, a box) is
 shared by the tests; the animations are kept to a few frames. Random cases print their seed.
+The slot markers are checked on the doorway scenario, whose formation reshapes.
 """
 
 from __future__ import annotations
@@ -19,6 +20,9 @@ Image = pytest.importorskip("PIL.Image")
 
 from vofleet import _core, plots  # noqa: E402
 from vofleet.scenario import load_scenario  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+DOORWAY = ROOT / "scenarios" / "doorway.yaml"
 
 
 SCENE = {
@@ -239,3 +243,151 @@ def test_cone_outline_holds_the_colliding_velocities():
                 assert inside, case
             if not _core.in_truncated_cone(rel, relative, radius + eps, horizon):
                 assert not inside, case
+
+
+# --------------------------------------------------------------------------------------------
+# The slot markers: the slot each follower's controller tracked, as recorded
+
+
+@pytest.fixture(scope="module")
+def doorway():
+    return load_scenario(DOORWAY).run()
+
+
+def _follower_colours(result) -> dict[str, str]:
+    return {r.name: r.colour for r in plots._Scene(result).robots if r.is_follower}
+
+
+def _drawn_slots(ax, colours: dict[str, str]) -> dict[str, tuple[float, float]]:
+    """Where `ax` draws each follower's slot marker: the cross in the colour `colours` gives
+    the follower."""
+    from matplotlib.colors import same_color
+
+    drawn: dict[str, tuple[float, float]] = {}
+    for line in ax.get_lines():
+        if line.get_marker() != "x":
+            continue
+        names = [n for n, c in colours.items() if same_color(line.get_color(), c)]
+        assert len(names) == 1, f"a cross in {line.get_color()} is the marker of no one follower: {names}"
+        name = names[0]
+        assert name not in drawn, f"two slot markers of {name}"
+        x, y = (np.asarray(a, dtype=float) for a in line.get_data())
+        assert x.shape == y.shape == (1,), (name, x, y)
+        drawn[name] = (float(x[0]), float(y[0]))
+    assert sorted(drawn) == sorted(colours), drawn
+    return drawn
+
+
+def _misplaced(result, what: str, k: int, drawn: dict[str, tuple[float, float]]) -> list[str]:
+    """The followers whose marker drawn at instant k is not their recorded target there."""
+    out = []
+    for name, (x, y) in drawn.items():
+        s = result.series(name)
+        tx, ty = float(np.asarray(s.target_x)[k]), float(np.asarray(s.target_y)[k])
+        off = math.hypot(x - tx, y - ty)
+        if not off <= 1e-12:
+            out.append(f"{what} (t = {result.recording.t[k]:.1f} s): {name} drawn at ({x:.3f}, {y:.3f}), "
+                       f"tracked ({tx:.3f}, {ty:.3f}), {off:.3f} m off")
+    return out
+
+
+def _reshape_instants(result) -> dict[str, int]:
+    """Recorded instants before, at, just after and well after each reshape, between them and
+    at the end, by what they are."""
+    t = np.asarray(result.recording.t)
+    events = list(result.reshapes)
+    assert [(e.from_shape, e.to_shape) for e in events] == [(0, 1), (1, 0)], [e.time_s for e in events]
+    fold, unfold = (e.time_s for e in events)
+
+    def at(time_s: float) -> int:
+        return int(np.argmin(np.abs(t - time_s)))
+
+    return {"before the fold": at(fold - 2.0), "at the fold": at(fold), "just after the fold": at(fold) + 1,
+            "after the fold": at(fold + 2.0), "in the column": at(0.5 * (fold + unfold)), "t = 20 s": at(20.0),
+            "before the unfold": at(unfold - 2.0), "at the unfold": at(unfold),
+            "just after the unfold": at(unfold) + 1, "after the unfold": at(unfold + 2.0),
+            "end": t.size - 1}
+
+
+def test_doorway_targets_are_the_column_while_it_is_a_column(doorway):
+    """The premise of the marker tests: while the formation is a column, every follower's
+    recorded target is behind the leader on its line, where no configured V slot is."""
+    shape = np.asarray(doorway.recording.formations[0].shape)
+    leader = doorway.series("leader")
+    lx, ly, lth = (np.asarray(a) for a in (leader.x, leader.y, leader.theta))
+    column = np.flatnonzero(shape == 1)
+    assert column.size > 50
+    for name in doorway.scenario.robot_names[1:]:
+        s = doorway.series(name)
+        # The target of the step that ended at k is placed from the leader's pose at k - 1.
+        k = column[column > 0]
+        dx = np.asarray(s.target_x)[k] - lx[k - 1]
+        dy = np.asarray(s.target_y)[k] - ly[k - 1]
+        forward = dx * np.cos(lth[k - 1]) + dy * np.sin(lth[k - 1])
+        left = -dx * np.sin(lth[k - 1]) + dy * np.cos(lth[k - 1])
+        assert np.all(forward < -1.0) and np.all(np.abs(left) < 1e-9), name
+
+
+def test_snapshot_slot_markers_are_the_tracked_slots_through_the_reshapes(doorway, tmp_path, monkeypatch):
+    instants = _reshape_instants(doorway)
+    t = np.asarray(doorway.recording.t)
+    colours = _follower_colours(doorway)
+    panels = []
+    save = plots._save_png
+
+    def keep_panels(fig, path):
+        # Before the figure is written (and cleared): the slot markers of every panel drawn.
+        panels.extend((ax.get_title(), _drawn_slots(ax, colours)) for ax in fig.axes if ax.get_visible())
+        return save(fig, path)
+
+    monkeypatch.setattr(plots, "_save_png", keep_panels)
+    plots.plot_snapshots(doorway, tmp_path / "snap.png", times=[float(t[k]) for k in instants.values()])
+    assert len(panels) == len(instants)
+    misplaced = []
+    for (what, k), (title, drawn) in zip(instants.items(), panels):
+        assert title.startswith(f"t = {plots._format_time(float(t[k]))}"), (what, title)
+        misplaced += _misplaced(doorway, what, k, drawn)
+    assert not misplaced, "\n".join(misplaced)
+
+
+class _FrameRecorder:
+    """Stands in for the animation writer: keeps each frame's slot markers, draws nothing."""
+
+    def __init__(self, colours: dict[str, str]) -> None:
+        self.colours = colours
+        self.frames: list[dict[str, tuple[float, float]]] = []
+        self.fig = None
+
+    def saving(self, fig, outfile, dpi):
+        import contextlib
+
+        self.fig = fig
+        return contextlib.nullcontext(self)
+
+    def grab_frame(self, **kwargs) -> None:
+        self.frames.append(_drawn_slots(self.fig.axes[0], self.colours))
+
+
+def test_animation_slot_markers_are_the_tracked_slots_through_the_reshapes(doorway, tmp_path, monkeypatch):
+    recorder = _FrameRecorder(_follower_colours(doorway))
+    monkeypatch.setattr(plots, "_animation_writer", lambda path, fps: recorder)
+    n = len(doorway.recording.t)
+    plots.animate(doorway, tmp_path / "run.gif", max_frames=n, stride=1)
+    assert len(recorder.frames) == n  # every recorded instant is a frame
+    names = doorway.scenario.robot_names[1:]
+    misplaced = []
+    for what, k in _reshape_instants(doorway).items():
+        misplaced += _misplaced(doorway, what, k, recorder.frames[k])
+    assert not misplaced, "\n".join(misplaced)
+    for name in names:
+        s = doorway.series(name)
+        drawn = np.array([frame[name] for frame in recorder.frames])
+        np.testing.assert_array_equal(drawn[:, 0], np.asarray(s.target_x), err_msg=name)
+        np.testing.assert_array_equal(drawn[:, 1], np.asarray(s.target_y), err_msg=name)
+
+
+def test_the_legend_names_the_tracked_slot(doorway):
+    fig = plots._figure((6.0, 4.0))
+    view = plots._WorldView(fig.subplots(), plots._Scene(doorway))
+    labels = [label for row in view.legend_rows() for _, label in row]
+    assert "follower's tracked slot (eq 5, 6)" in labels, labels
