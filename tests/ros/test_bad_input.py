@@ -12,11 +12,21 @@ from conftest import SCENARIOS, needs_master, run_node
 GOOD = str(SCENARIOS / "paper_0deg.yaml")
 
 
-def _bad_scenario(tmp_path: Path) -> str:
-    text = (SCENARIOS / "paper_0deg.yaml").read_text().replace("v_max_mps: 0.5 ", "v_max_mps: -0.5 ", 1)
-    assert "v_max_mps: -0.5" in text
+#: Bad scenario files: (text replaced, by what) in paper_0deg.yaml.
+BAD_FILES = {
+    "BAD": ("v_max_mps: 0.5 ", "v_max_mps: -0.5 "),
+    "BAD_SIZE": ("length_m: 0.6", "length_m: 1.0e12"),
+    "BAD_NAME": ("robot1", "robot 1"),
+    "BAD_BINARY": ("name: paper_0deg", "name: paper_0deg\x00"),
+}
+
+
+def _bad_scenario(tmp_path: Path, kind: str) -> str:
+    old, new = BAD_FILES[kind]
+    text = (SCENARIOS / "paper_0deg.yaml").read_text()
+    assert old in text
     path = tmp_path / "bad.yaml"
-    path.write_text(text)
+    path.write_text(text.replace(old, new))
     return str(path)
 
 
@@ -27,6 +37,12 @@ CASES = {
     "no scenario": ("follower", {"robot": "robot2"}, ["~scenario: is required"]),
     "invalid scenario": ("world", {"scenario": "BAD"},
                          ["~scenario: ", "bad.yaml: defaults.drive.v_max_mps: must be > 0, got -0.5"]),
+    "implausible scenario": ("leader", {"scenario": "BAD_SIZE", "robot": "robot1"},
+                             ["~scenario: ", "bad.yaml: obstacles[0].box.length_m: must be <= 10000"]),
+    "robot name not a ROS name": ("world", {"scenario": "BAD_NAME"},
+                                  ["~scenario: ", "bad.yaml: robots[0].name: must be a ROS name", "'robot 1'"]),
+    "binary scenario": ("follower", {"scenario": "BAD_BINARY", "robot": "robot2"},
+                        ["~scenario: ", "bad.yaml: not a YAML file (binary content)"]),
     "negative rate": ("follower", {"scenario": GOOD, "robot": "robot2", "rate_hz": -10},
                       ["~rate_hz: must be >= 0, got -10"]),
     "timeout not a number": ("follower", {"scenario": GOOD, "robot": "robot2", "leader_timeout_s": "soon"},
@@ -50,8 +66,8 @@ def test_bad_input_gives_one_clear_line(case: str, tmp_path: Path) -> None:
     rospy.set_param("/use_sim_time", True)
     args = [f"__name:={name}"]
     for key, value in params.items():
-        if value == "BAD":
-            value = _bad_scenario(tmp_path)
+        if value in BAD_FILES:
+            value = _bad_scenario(tmp_path, value)
         # Set on the server, typed, as a launch file would.
         rospy.set_param(f"/{name}/{key}", value)
     try:

@@ -12,6 +12,7 @@ import sys
 from dataclasses import dataclass
 from typing import Any, Callable, NoReturn, Optional, Sequence
 
+import rosgraph.names
 import rospy
 from vofleet.scenario import ScenarioError, load_scenario
 
@@ -130,8 +131,18 @@ def fail(error: BadInput) -> NoReturn:
 
 
 def load_scenario_or_fail(path: str) -> Any:
-    """The scenario at ``path``; BadInput with one line per problem if it does not load."""
+    """The scenario at ``path``; BadInput with one line per problem if it does not load.
+
+    Beyond the format's own checks, every robot's name must be a legal ROS base name: it is the
+    namespace of the robot's topics (``/<name>/cmd_vel``) and frames (``<name>/odom``).
+    """
     try:
-        return load_scenario(path)
+        scenario = load_scenario(path)
     except ScenarioError as error:
         raise BadInput(*(f"~scenario: {line}" for line in error.lines())) from None
+    bad = [f"~scenario: {path}: robots[{i}].name: must be a ROS name (a letter, then letters, digits or _) to "
+           f"name the robot's topics and frames, got {_describe(robot.name)}"
+           for i, robot in enumerate(scenario.world.robots) if not rosgraph.names.is_legal_base_name(robot.name)]
+    if bad:
+        raise BadInput(*bad)
+    return scenario
