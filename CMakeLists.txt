@@ -10,7 +10,16 @@ else()
   set(VOFLEET_TOP_LEVEL OFF)
 endif()
 
-option(VOFLEET_BUILD_TESTS "Build the GoogleTest suite" ${VOFLEET_TOP_LEVEL})
+# Tests: CTest's standard switch BUILD_TESTING (the cache option include(CTest) would make),
+# defined here at the top level only. VOFLEET_BUILD_TESTS is vofleet's own switch within it:
+# on by default at the top level, off as a subproject (whose parent's BUILD_TESTING is about the
+# parent's tests), and forced off whenever BUILD_TESTING is off.
+include(CMakeDependentOption)
+if(VOFLEET_TOP_LEVEL)
+  option(BUILD_TESTING "Build the tests" ON)
+endif()
+cmake_dependent_option(VOFLEET_BUILD_TESTS "Build vofleet's tests (when BUILD_TESTING is on)"
+  ${VOFLEET_TOP_LEVEL} "BUILD_TESTING" OFF)
 option(VOFLEET_BUILD_EXAMPLES "Build the C++ examples" OFF)
 option(VOFLEET_BUILD_PYTHON "Build the pybind11 module vofleet._core" OFF)
 option(VOFLEET_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
