@@ -7,7 +7,10 @@ cd "$(dirname "$0")/.."
 PY=${1:-.venv/bin/python}
 BUILD=${SANITIZE_BUILD:-build/sanitize}
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+# VOFLEET_REQUIRE_TEST_TOOLS: without GoogleTest the configure fails instead of leaving out the
+# C++ tests this script exists to run.
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$flags" \
+  -DVOFLEET_REQUIRE_TEST_TOOLS=ON \
   -DVOFLEET_BUILD_PYTHON=ON "-DPython_EXECUTABLE=$($PY -c 'import sys; print(sys.executable)')" \
   "-Dpybind11_DIR=$($PY -m pybind11 --cmakedir)" > "$BUILD.configure.log"
 cmake --build "$BUILD" -j "$(nproc)"
