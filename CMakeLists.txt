@@ -20,9 +20,10 @@ if(VOFLEET_TOP_LEVEL)
 endif()
 cmake_dependent_option(VOFLEET_BUILD_TESTS "Build vofleet's tests (when BUILD_TESTING is on)"
   ${VOFLEET_TOP_LEVEL} "BUILD_TESTING" OFF)
-# A test tool that is missing (GoogleTest) leaves its tests out with a warning, so that the
-# library builds without it. `make test` turns this on: there a missing tool is an error, so
-# that CI cannot pass with tests left out.
+# A test tool that is missing leaves its tests out, so that the library builds without them:
+# GoogleTest with a configure warning, the aarch64 cross compiler as a skipped ctest test.
+# `make test` turns this on: there a missing tool is an error, so that CI cannot pass with
+# tests left out.
 option(VOFLEET_REQUIRE_TEST_TOOLS "Fail, not skip, when a test tool is missing" OFF)
 option(VOFLEET_BUILD_EXAMPLES "Build the C++ examples" OFF)
 option(VOFLEET_BUILD_PYTHON "Build the pybind11 module vofleet._core" OFF)

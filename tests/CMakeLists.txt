@@ -29,9 +29,12 @@ add_test(NAME install_and_build_example
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/install_and_build_example.cmake)
 
 # vofleet::control and the firmware example cross-built for aarch64 without FCL (not run).
+# Without the cross compiler the test is skipped, or fails with VOFLEET_REQUIRE_TEST_TOOLS.
 add_test(NAME cross_build_control_aarch64
   COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross_aarch64
     -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+    -DREQUIRE_TOOLS=${VOFLEET_REQUIRE_TEST_TOOLS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cross_build_control.cmake)
+set_tests_properties(cross_build_control_aarch64 PROPERTIES SKIP_REGULAR_EXPRESSION "^SKIPPED: ")

@@ -1,9 +1,16 @@
 # Builds vofleet::control and the firmware example once more with Debian's cross compiler for
 # aarch64 (g++-aarch64-linux-gnu), without FCL: proof that the controllers build for a
-# robot's ARM board. The binary is not run. Arguments: SOURCE_DIR, WORK_DIR, CMAKE_GENERATOR.
+# robot's ARM board. The binary is not run. Arguments: SOURCE_DIR, WORK_DIR, CMAKE_GENERATOR,
+# REQUIRE_TOOLS. Without the cross compiler it prints a line starting with "SKIPPED: " (the
+# test's SKIP_REGULAR_EXPRESSION) and stops, unless REQUIRE_TOOLS is on: then it fails.
 find_program(CROSS_CXX aarch64-linux-gnu-g++)
 if(NOT CROSS_CXX)
-  message(FATAL_ERROR "aarch64-linux-gnu-g++ not found: apt-get install g++-aarch64-linux-gnu")
+  set(missing "aarch64-linux-gnu-g++ not found (apt-get install g++-aarch64-linux-gnu)")
+  if(REQUIRE_TOOLS)
+    message(FATAL_ERROR "${missing}; VOFLEET_REQUIRE_TEST_TOOLS is on, so this is an error")
+  endif()
+  message("SKIPPED: ${missing}")
+  return()
 endif()
 file(REMOVE_RECURSE "${WORK_DIR}")
 execute_process(
