@@ -33,7 +33,7 @@ install: venv
 	$(VPY) -m pip install --quiet --no-build-isolation --config-settings=build-dir=$(PY_BUILD) ".[test]"
 
 # VOFLEET_REQUIRE_TEST_TOOLS: a missing GoogleTest fails the configure and a missing cross
-# compiler its ctest test, instead of leaving tests out, so that make test cannot pass without.
+# compiler its ctest test, instead of leaving them out: make test cannot pass without them.
 cpp-build: deps
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVOFLEET_WARNINGS_AS_ERRORS=ON -DVOFLEET_BUILD_BENCHMARKS=ON \
 	  -DVOFLEET_REQUIRE_TEST_TOOLS=ON

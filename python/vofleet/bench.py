@@ -778,7 +778,7 @@ def build_cpp_bench() -> Path:
     build = root / "build" / "bench"
     generator = ["-G", "Ninja"] if shutil.which("ninja") else []
     subprocess.run(["cmake", "-S", str(root), "-B", str(build), *generator, "-DCMAKE_BUILD_TYPE=Release",
-                    "-DVOFLEET_BUILD_BENCHMARKS=ON", "-DVOFLEET_BUILD_TESTS=OFF"], check=True,
+                    "-DVOFLEET_BUILD_BENCHMARKS=ON", "-DBUILD_TESTING=OFF"], check=True,
                    stdout=subprocess.DEVNULL)
     subprocess.run(["cmake", "--build", str(build), "--target", "vofleet_bench", "-j", str(os.cpu_count() or 1)],
                    check=True, stdout=subprocess.DEVNULL)
