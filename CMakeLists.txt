@@ -23,7 +23,8 @@ cmake_dependent_option(VOFLEET_BUILD_TESTS "Build vofleet's tests (when BUILD_TE
 # A test tool that is missing leaves its tests out, so that the library builds without them:
 # GoogleTest with a configure warning, the aarch64 cross compiler as a skipped ctest test.
 # `make test` turns this on: there a missing tool is an error, so that CI cannot pass with
-# tests left out.
+# tests left out. -DBUILD_TESTING=ON does not do it: that is the default, and a configure
+# cannot tell the default from a value given on the command line once it is in the cache.
 option(VOFLEET_REQUIRE_TEST_TOOLS "Fail, not skip, when a test tool is missing" OFF)
 option(VOFLEET_BUILD_EXAMPLES "Build the C++ examples" OFF)
 option(VOFLEET_BUILD_PYTHON "Build the pybind11 module vofleet._core" OFF)
