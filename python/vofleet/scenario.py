@@ -137,7 +137,7 @@ class _Reader:
         """A number of the format; `bound` is its largest magnitude (default: a coordinate's, or
         INT_MAX for a whole number; see schema.UNIT_LIMITS)."""
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            self.error(path, f"must be a number, got {_describe(value)}")
+            self.error(path, f"must be a number, got {_describe(value)}{_yaml_number_hint(value)}")
             return None
         if integer and (not isinstance(value, int)):
             self.error(path, f"must be a whole number, got {value!r}")
@@ -218,6 +218,19 @@ def _join(path: str, key: str) -> str:
     return f"{path}.{key}" if path else key
 
 
+def _yaml_number_hint(value: Any) -> str:
+    """YAML 1.1 reads 1e3 and 1.5e3 as text (its floats need a dot and a signed exponent)."""
+    if isinstance(value, str):
+        try:
+            float(value)
+        except ValueError:
+            return ""
+        if "e" in value.lower():
+            return " (YAML reads this as text: write the exponent with a sign and the mantissa with a dot, " \
+                   "as in 1.0e+3)"
+    return ""
+
+
 def _describe(value: Any) -> str:
     if value is None:
         return "nothing (null)"
@@ -225,6 +238,8 @@ def _describe(value: Any) -> str:
         return "true" if value else "false"
     if isinstance(value, (dict, list)):
         return "a mapping" if isinstance(value, dict) else f"a list of {len(value)}"
+    if isinstance(value, float) and math.isfinite(value) and abs(value) >= 1e6:
+        return f"{value:g}"  # 1e+12, not 1000000000000.0
     text = repr(value)
     return text if len(text) <= 40 else text[:37] + "..."
 
