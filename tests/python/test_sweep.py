@@ -145,3 +145,25 @@ def test_cli_sweep_writes_rows_summary_and_figure(tmp_path: Path) -> None:
     bad = subprocess.run([sys.executable, "-m", "vofleet.cli", "sweep", str(PAPER), "--runs", "0"],
                          capture_output=True, text=True, timeout=60)
     assert bad.returncode == 2 and "--runs" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_a_sweep_on_a_scheduler_address_resumes_where_it_stopped(tmp_path: Path) -> None:
+    """`--scheduler tcp://HOST:PORT`: the address path (not a Client handed in), and its resume."""
+    distributed = pytest.importorskip("dask.distributed")
+    out = tmp_path / "addr.jsonl"
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  scheduler_port=0, dashboard_address=None) as cluster:
+        address = cluster.scheduler_address
+        assert address.startswith("tcp://127.0.0.1:")
+        full = run_sweep(str(PAPER), runs=6, seed=3, out=out, scheduler=address)
+        # As if the sweep had been killed after its header and three rows.
+        lines = out.read_text().splitlines(keepends=True)
+        assert len(lines) == 7
+        out.write_text("".join(lines[:4]))
+        computed: list[int] = []
+        resumed = run_sweep(str(PAPER), runs=6, seed=3, out=out, scheduler=address,
+                            progress=lambda done, failed, total: computed.append(done))
+    # Only the three missing runs ran again (progress starts at the three kept), with the same results.
+    assert computed == [3, 4, 5, 6]
+    assert sorted(r["run"] for r in resumed) == list(range(6))
+    assert rows_without_timing(resumed) == rows_without_timing(full)
