@@ -25,6 +25,9 @@ __all__ = ["Scenario", "ScenarioError", "load_scenario", "read_yaml"]
 
 #: Scenario files larger than this are refused before parsing (bytes).
 MAX_FILE_BYTES = 4 * 1024 * 1024
+#: Values (mappings, lists and scalars) a file may expand to, an alias counted each time it is used: a
+#: few kilobytes of anchors and aliases can stand for a billion values, which no check may walk.
+MAX_FILE_VALUES = 1_000_000
 
 
 class ScenarioError(_core.ConfigError):
@@ -92,7 +95,7 @@ def read_yaml(path: Union[str, Path]) -> Any:
     if not text.strip():
         raise ScenarioError(source, [("", "the file is empty")])
     try:
-        return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
@@ -101,6 +104,25 @@ def read_yaml(path: Union[str, Path]) -> Any:
         raise ScenarioError(source, [("", f"not valid YAML: {error}")]) from None
     except RecursionError:
         raise ScenarioError(source, [("", "not usable YAML: nested too deeply")]) from None
+    if _expanded_size(data, MAX_FILE_VALUES) > MAX_FILE_VALUES:
+        raise ScenarioError(source, [("", f"expands to more than {MAX_FILE_VALUES} values (YAML anchors and "
+                                          "aliases used over and over)")])
+    return data
+
+
+def _expanded_size(data: Any, limit: int) -> int:
+    """The number of values in `data` as a walk meets them (shared ones each time), counted up to `limit` + 1."""
+    count = 0
+    stack = [data]
+    while stack and count <= limit:
+        value = stack.pop()
+        count += 1
+        if isinstance(value, dict):
+            stack.extend(value.values())
+            count += len(value)  # the keys
+        elif isinstance(value, list):
+            stack.extend(value)
+    return count
 
 
 class _Reader:
@@ -555,7 +577,7 @@ def _build_shape(reader: _Reader, sd: dict, followers: int, path: str) -> Option
     shape = _core.FormationShape()
     reader.apply(shape, SHAPE, sd, path, extra_keys=("kind", "offsets"))
     kind = sd.get("kind")
-    if kind not in _SHAPE_KINDS:
+    if not isinstance(kind, str) or kind not in _SHAPE_KINDS:
         reader.error(_join(path, "kind"), ("is required: " if "kind" not in sd else f"got {_describe(kind)}, must be ")
                      + ", ".join(_SHAPE_KINDS))
         return None
@@ -762,7 +784,7 @@ def _build_human(reader: _Reader, hd: dict, path: str) -> _core.HumanConfig:
         if "speed_mps" not in hd:
             reader.error(_join(path, "speed_mps"), "is required with waypoints")
     model = hd.get("model", "waypoints" if "waypoints" in hd else "constant")
-    if model not in _HUMAN_MODELS:
+    if not isinstance(model, str) or model not in _HUMAN_MODELS:
         reader.error(_join(path, "model"), f"must be one of {', '.join(_HUMAN_MODELS)}, got {_describe(model)}")
         return human
     human.model = _HUMAN_MODELS[model]

@@ -30,7 +30,7 @@ from typing import Any, Callable, Iterable, Optional, Sequence
 
 import numpy as np
 
-from .scenario import Scenario, ScenarioError, _Reader, load_scenario, read_yaml
+from .scenario import Scenario, ScenarioError, _describe, _Reader, load_scenario, read_yaml
 from .schema import sweep_bound
 
 __all__ = ["SweepSpec", "variant", "run_variant", "run_sweep", "summarise", "read_rows", "SWEEP_KEYS"]
@@ -73,7 +73,7 @@ class SweepSpec:
                         continue
                     pair = m[key]
                     if not isinstance(pair, list) or len(pair) != 2:
-                        reader.error(path, f"must be a range [low, high], got {pair!r}")
+                        reader.error(path, f"must be a range [low, high], got {_describe(pair)}")
                         continue
                     check = "positive" if key == "formation_distance_m" else (
                         "non_negative" if key == "human_speed_mps" else "")

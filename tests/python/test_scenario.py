@@ -290,9 +290,14 @@ def test_files_empty_binary_not_yaml_not_mapping(tmp_path: Path) -> None:
         "broken.yaml": b"robots: [\n  - name: a\n",
         "list.yaml": b"- 1\n- 2\n",
         "dup.yaml": b"dt_s: 0.1\ndt_s: 0.2\n",
+        # A billion values in a few lines (anchors and aliases), and a list that holds itself.
+        "aliases.yaml": ("a0: &a0 [1, 2]\n" + "".join(f"a{k}: &a{k} [{', '.join([f'*a{k - 1}'] * 10)}]\n"
+                                                      for k in range(1, 10)) + "robots: *a9\n").encode(),
+        "loop.yaml": b"robots: &r [*r]\n",
     }
     expected = {"empty.yaml": "empty", "binary.yaml": "not a YAML file", "broken.yaml": "not valid YAML",
-                "list.yaml": "must be a mapping", "dup.yaml": "given twice"}
+                "list.yaml": "must be a mapping", "dup.yaml": "given twice", "aliases.yaml": "expands to more than",
+                "loop.yaml": "expands to more than"}
     for name, content in cases.items():
         path = tmp_path / name
         path.write_bytes(content)

@@ -18,6 +18,7 @@ from __future__ import annotations
 import copy
 import json
 import math
+import os
 import selectors
 import subprocess
 import sys
@@ -29,7 +30,7 @@ import pytest
 import yaml
 
 hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import HealthCheck, example, given, settings  # noqa: E402
+from hypothesis import HealthCheck, example, given, seed, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -39,7 +40,10 @@ MAX_STEPS = 20
 #: The bound on one case (validate, then at most MAX_STEPS steps): far above the worst seen (about
 #: 1 s), so that a busy machine does not fail it, and far below a hang.
 CASE_TIMEOUT_S = 60.0
-EXAMPLES = 600
+#: The number of cases and their seed: fixed in CI; set VOFLEET_FUZZ_EXAMPLES and VOFLEET_FUZZ_SEED for a longer
+#: or another search (a failure prints the case).
+EXAMPLES = int(os.environ.get("VOFLEET_FUZZ_EXAMPLES", "600"))
+FUZZ_SEED = os.environ.get("VOFLEET_FUZZ_SEED")
 
 #: What a number is replaced by: the values the issue names, then any float Hypothesis draws.
 SPECIAL_VALUES = [math.nan, math.inf, -math.inf, 1e12, -1e12, 0, -1, "a string", [1, 2], None, True, {}]
@@ -129,11 +133,12 @@ def cases(draw) -> tuple[str, bytes]:
             inserted = "[" * depth + "]" * depth if draw(st.booleans()) else "{a: " * depth + "1" + "}" * depth
         return f"{where} at {path}", _with_text_at(data, path, inserted).encode()
     if kind == "aliases":
-        # Nine levels of ten aliases each: a billion values if expanded, in 1 kB of text.
+        # Levels of ten aliases each: with nine, a billion values if expanded, in 1 kB of text.
+        levels = draw(st.sampled_from([1, 3, 9]))
         lines = ["l0: &l0 [[0.0, 0.0], [1.0, 1.0]]"]
-        lines += [f"l{k}: &l{k} [{', '.join([f'*l{k - 1}'] * 10)}]" for k in range(1, 10)]
+        lines += [f"l{k}: &l{k} [{', '.join([f'*l{k - 1}'] * 10)}]" for k in range(1, levels + 1)]
         path = draw(st.sampled_from(_paths(data)))
-        body = _with_text_at(data, path, "*l9")
+        body = _with_text_at(data, path, f"*l{levels}")
         return f"{where} at {path}", ("\n".join(lines) + "\n" + body).encode()
     if kind == "binary":
         return where, draw(st.sampled_from([b"\x00\x01\x02", b"\xff\xfe name: x", text.encode()[:40] + b"\x00"]))
@@ -221,8 +226,9 @@ def _replaced(name: str, path: tuple, value: Any) -> bytes:
     return yaml.safe_dump(data, sort_keys=False).encode()
 
 
-@settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database=None, print_blob=True,
+@settings(max_examples=EXAMPLES, deadline=None, database=None, print_blob=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.large_base_example])
+@seed(int(FUZZ_SEED or 20261218))  # a fixed seed: the same cases in every checkout
 @given(case=cases())
 # The cases that ended in an abort (SIGABRT in FCL) and a hang before the plausible ranges.
 @example(case=("paper_0deg: a 1e12 m box", _replaced("paper_0deg.yaml", ("obstacles", 0, "box", "length_m"), 1e12)))
