@@ -182,20 +182,23 @@ def crowd_scene(n: int = 100, humans: Optional[int] = None, seed: int = 1, dt: f
     humans = max(1, n // 5) if humans is None else humans
     side = max(8.0, math.sqrt(8.0 * n))
 
-    def spread(count: int, min_gap: float, taken: list) -> np.ndarray:
-        points: list = []
-        while len(points) < count:
-            p = rng.uniform(0.0, side, size=2)
-            if all(np.hypot(*(p - q)) >= min_gap for q in points + taken):
-                points.append(p)
-        return np.asarray(points).reshape(-1, 2)
+    def clear_of(p: np.ndarray, others: np.ndarray, min_gap: float) -> bool:
+        # Rejection sampling, one array comparison per draw (a Python loop over the points
+        # took 11 s for n = 2000); the same draws and the same decisions as point by point.
+        return bool(np.all(np.hypot(p[0] - others[:, 0], p[1] - others[:, 1]) >= min_gap))
 
-    starts_xy = spread(n, 1.2, [])
+    starts_xy = np.empty((n, 2))
+    placed = 0
+    while placed < n:
+        p = rng.uniform(0.0, side, size=2)
+        if clear_of(p, starts_xy[:placed], 1.2):
+            starts_xy[placed] = p
+            placed += 1
     goals = np.empty_like(starts_xy)
     for i, s in enumerate(starts_xy):
         while True:
             g = rng.uniform(0.0, side, size=2)
-            if np.hypot(*(g - s)) >= 0.5 * side and all(np.hypot(*(g - q)) >= 1.2 for q in goals[:i]):
+            if np.hypot(*(g - s)) >= 0.5 * side and clear_of(g, goals[:i], 1.2):
                 goals[i] = g
                 break
     heading = np.arctan2(goals[:, 1] - starts_xy[:, 1], goals[:, 0] - starts_xy[:, 0])
