@@ -1,5 +1,6 @@
-"""The paper's three scenarios: zero collisions, the leader within 10% of Tables II-IV, and the
-proof that the obstacles matter (the same files without avoidance collide)."""
+"""The paper's three scenarios: zero collisions, every cell of Tables II-IV set against ours with
+a bound argued from what the paper leaves open, and the proof that the obstacles matter (the same
+files without avoidance collide)."""
 
 from __future__ import annotations
 
@@ -7,8 +8,10 @@ import json
 import math
 import subprocess
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from vofleet.report import PAPER_TABLES
@@ -33,13 +36,252 @@ def test_paper_scenario_is_collision_free(runs: dict, name: str) -> None:
         assert robot["min_clearance"] is not None and robot["min_clearance"] > 0.0, robot
 
 
+# ---- Tables II-IV, cell by cell ---------------------------------------------------------------
+#
+# The paper gives Table I and the tables; it leaves open (NOTES.md) the robot and human radii, the
+# obstacles' shapes and places, where and when the humans walk, which robot meets which of them,
+# the gains (look-ahead, time constants), the VO horizon, the sample counts and the penalty
+# weights. Each bound below is a sum of named terms, each what one of those open choices can move
+# the cell by, computed from our scenario file's values (the paper's are unknown): a sidestep, a
+# wait for a crossing human, the trailing lag of the slot tracker, the paper's print precision.
+# Where a cell is fixed by others (mean v = distance / run length, time = path / v_max + time
+# spent slower), it is compared on what it adds to them, so that no bound is counted twice. The
+# bounds come from the geometry and the controllers; none uses our results. Where our value lies
+# outside, the cell is an xfail below with our value, the paper's and the reason, and README's
+# "The paper's Tables II-IV" lists them.
+
+
+@dataclass(frozen=True)
+class OpenChoices:
+    """What the paper leaves open, in the numbers of one of our scenario files."""
+
+    dt_s: float
+    linger_s: float
+    leader_v_max_mps: float          # Table I
+    follower_v_max_mps: float        # Table I's 6.5 read as 0.65 (NOTES.md)
+    goal_tolerance_m: float
+    lookahead_m: float
+    tracker_time_constant_s: float
+    sidestep_m: float                # robot radius + largest obstacle or human circumradius + margin
+    yield_s: float                   # the longest a robot waits for a human crossing its way
+
+    @staticmethod
+    def of(name: str) -> "OpenChoices":
+        world = load_scenario(PAPER[name]).world
+        leader, *followers = world.robots
+        sizes = [h.radius_m for h in world.humans]
+        for obstacle in world.statics:
+            vertices = np.asarray(obstacle.vertices)
+            sizes.append(obstacle.circle_radius_m if vertices.size == 0 else
+                         float(np.max(np.hypot(*(vertices - vertices.mean(axis=0)).T))))
+        robot_radius = max(r.radius_m for r in world.robots)
+        margin = leader.vo.safety_margin_m
+        # To pass a disc that stands (or walks) on its line a robot moves aside by at most the sum
+        # of the radii and the margin: any more is a choice no planner needs to make.
+        sidestep = robot_radius + max(sizes) + margin
+        # A robot that waits for a human crossing its way waits at most while the human walks
+        # across the robot's clearance disc, 2 (r + r_h + margin), at its speed (the slowest here).
+        human_clearance = robot_radius + max(h.radius_m for h in world.humans) + margin
+        slowest = min(float(np.hypot(*h.velocity)) for h in world.humans)
+        return OpenChoices(world.dt_s, world.linger_s, leader.drive.v_max_mps,
+                           min(f.drive.v_max_mps for f in followers), leader.pursuit.goal_tolerance_m,
+                           leader.pursuit.lookahead_m, followers[0].tracker.time_constant_s, sidestep,
+                           2.0 * human_clearance / slowest)
+
+
+def _paper(name: str, robot: str):
+    return PAPER_TABLES[name][2][robot]
+
+
+def _paper_duration_s(name: str, robot: str) -> float:
+    """The paper's run length, from its own row: distance / mean v (NOTES.md: 35.0-35.2 s)."""
+    row = _paper(name, robot)
+    return row.distance / row.mean_v
+
+
+def time_spent_slower_s(time_to_target_s: float, distance_m: float, v_max_mps: float) -> float:
+    """What a leader lost to driving below v_max: its time to target less its path at v_max."""
+    return time_to_target_s - distance_m / v_max_mps
+
+
+def time_lost_bound_s(c: OpenChoices) -> float:
+    # Time to target = distance / v_max + time spent slower; the distance is its own cell. The
+    # paper's leader lost no time (distance / time = 0.500-0.501 m/s in all three tables, within
+    # its print precision): it sidestepped. Ours may instead wait for the human it meets (the
+    # penalty weights that trade slowing against turning are open): at most one crossing,
+    # yield_s, plus one period for the step on which arrival is seen.
+    return c.yield_s + c.dt_s
+
+
+def leader_distance_bound_m(c: OpenChoices) -> float:
+    # A path that advances along x is no longer than its advance plus the total variation of its
+    # lateral offset; one sidestep out and back adds at most 2 sidestep_m. Which robot meets which
+    # obstacle is open, so the leader may carry one sidestep more or fewer than the paper's; it
+    # stops anywhere within the goal tolerance.
+    return 2.0 * c.sidestep_m + c.goal_tolerance_m
+
+
+def follower_excess_bound_m(c: OpenChoices) -> float:
+    # A follower's slot moves as its leader does, so its distance is the leader's plus what it
+    # drives off its slot. The paper says both followers went round obstacles at 0 deg and that
+    # robot 2 at -45 deg stayed close to its slot; which ones each met is not given: one sidestep
+    # more or fewer than the paper's follower, 2 sidestep_m, compared on the excess over the
+    # leader so that the leader's own bound is not counted twice.
+    return 2.0 * c.sidestep_m
+
+
+def run_length_bound_s(name: str, c: OpenChoices) -> float:
+    # Both runs go on after the leader's arrival: ours linger_s (and the step that ends it), the
+    # paper's its run length less its leader's time. The leader's time is its path (compared as
+    # the leader's distance) at v_max plus the time it lost (bounded above).
+    paper_linger = _paper_duration_s(name, "robot1") - _paper(name, "robot1").time_to_target
+    return time_lost_bound_s(c) + c.dt_s + abs(c.linger_s - paper_linger)
+
+
+# The paper's mean w cells printed with three decimals (NOTES.md, Tables II and III); the rest "0.00".
+MEAN_W_DECIMALS = {("paper_0deg", "robot3"): 3, ("paper_m45deg", "robot3"): 3}
+
+
+def mean_w_bound_radps(name: str, robot: str, c: OpenChoices) -> float:
+    # mean w = (final heading - first heading) / run length, exactly (the heading is the integral
+    # of w). The paper prints "0.00" (so |w| < 0.005), "-0.000" or "-0.001" (+-0.0005): its robots
+    # ended facing the way they started. Ours end facing along the straight path (leader) or along
+    # the straight path of their slots (followers), up to the heading their steering law leaves
+    # within the goal tolerance at the look-ahead distance, atan(g / Ld).
+    decimals = MEAN_W_DECIMALS.get((name, robot), 2)
+    return 0.5 * 10.0 ** -decimals + math.atan(c.goal_tolerance_m / c.lookahead_m) / _paper_duration_s(name, robot)
+
+
+
+def formation_error_bound_m(name: str, robot: str, c: OpenChoices) -> float:
+    # Mean formation error (the statistic the paper leaves open: NOTES.md, report.py's Discussion).
+    # 1. Trailing lag: a follower driving v = min(l / t, v_max) trails its slot by v_leader t while
+    #    the leader drives; t is open (ours 0.5 s; the paper's robot 2 at -45 deg, 0.194 m, caps
+    #    the paper's lag below ours), so the lag may differ by all of ours, over the time the
+    #    leader drives.
+    t_run = _paper_duration_s(name, robot)
+    lag = c.leader_v_max_mps * c.tracker_time_constant_s * _paper(name, "robot1").time_to_target / t_run
+    # 2. One encounter more or fewer (which follower meets which obstacle is open, as above): a
+    #    follower moves aside by at most sidestep_m and falls behind by at most v_leader * yield_s
+    #    while it waits, so its error stays below E = sidestep_m + v_leader yield_s for yield_s, and
+    #    then closes at no less than v_follower - v_leader: the integral of the error is at most
+    #    E yield_s + E^2 / (2 (v_follower - v_leader)), spread over the run.
+    e = c.sidestep_m + c.leader_v_max_mps * c.yield_s
+    closing = c.follower_v_max_mps - c.leader_v_max_mps
+    encounter = (e * c.yield_s + e * e / (2.0 * closing)) / t_run
+    return lag + encounter
+
+
+# Cells where ours lies outside its argued bound (README, "The paper's Tables II-IV"). All are
+# mean w, and all come from what the robots do after the leader has arrived, which the paper does
+# not specify; its ~0 mean w shows that its robots ended facing forward. Ours do not, for two
+# reasons: the leader at its goal still avoids, and robot3 catching up with it from behind at
+# 0.65 m/s is, in its VO, a disc on a collision course, so it drives 0.1-0.15 m on and turns
+# 0.03-0.31 rad, which turns the V's slots with it; and eq (7)-(11) steer a follower to a point,
+# not a pose, so a follower whose slot moved behind or beside it turns round to reach it and stops
+# facing the way it drove in.
+CAUSE = " (after the leader's arrival: README, \"The paper's Tables II-IV\")"
+XFAIL = {
+    ("paper_0deg", "robot2", "mean_w"):
+        "ours -0.085 rad/s, paper 0.00: robot2 turns -3.0 rad, all of it after the leader turned "
+        "0.2 rad at its goal, which left robot2's slot 0.29 m behind it" + CAUSE,
+    ("paper_0deg", "robot3", "mean_w"):
+        "ours -0.040 rad/s, paper -0.000: robot3 turns -1.4 rad; 1.7 m behind its slot when the "
+        "leader arrives (after human2 and the pillar), it drives into it from the left" + CAUSE,
+    ("paper_m45deg", "robot3", "mean_w"):
+        "ours +0.033 rad/s, paper -0.001: robot3 turns +1.2 rad, -0.9 rad while avoiding and +2.1 "
+        "rad catching up with its slot after the leader arrived" + CAUSE,
+    ("paper_m90deg", "robot1", "mean_w"):
+        "ours 0.0085 rad/s, paper 0.00, bound 0.0078: the leader turns 0.31 rad at its goal, "
+        "out of robot3's way" + CAUSE,
+    ("paper_m90deg", "robot2", "mean_w"):
+        "ours -0.023 rad/s, paper 0.00: robot2 turns -0.84 rad, all of it after the leader turned "
+        "at its goal" + CAUSE,
+}
+CELLS = ("mean_v", "mean_w", "distance", "time_to_target", "formation_error", "collisions")
+
+
+def _cases() -> list:
+    cases = []
+    for name, (_, _, rows) in PAPER_TABLES.items():
+        for robot in rows:
+            for cell in CELLS:
+                reason = XFAIL.get((name, robot, cell))
+                marks = [pytest.mark.xfail(strict=True, reason=reason)] if reason else []
+                cases.append(pytest.param(name, robot, cell, marks=marks, id=f"{name}-{robot}-{cell}"))
+    return cases
+
+
+@pytest.mark.parametrize("name, robot, cell", _cases())
+def test_every_cell_of_the_paper_table_within_its_argued_bound(runs: dict, name: str, robot: str,
+                                                               cell: str) -> None:
+    c = OpenChoices.of(name)
+    paper = _paper(name, robot)
+    ours = runs[name].to_dict()
+    me = next(r for r in ours["robots"] if r["name"] == robot)
+    leader = ours["robots"][0]
+    assert (leader["name"], leader["role"]) == ("robot1", "leader")
+    follower = me["role"] == "follower"
+
+    def within(value: float, expected: float, bound: float, what: str) -> None:
+        print(f"{name} {robot} {what}: ours {value:.4f}, paper {expected:.4f}, difference "
+              f"{value - expected:+.4f}, bound +-{bound:.4f}")
+        assert abs(value - expected) <= bound, (what, value, expected, bound)
+
+    if cell == "collisions":
+        assert me["collisions"]["total"] == paper.collisions == 0, me["collisions"]
+    elif cell == "time_to_target":
+        if paper.time_to_target is None:  # the paper gives it for the leader only; so do we
+            assert follower and me["time_to_target"] is None
+        else:
+            v_max = c.leader_v_max_mps
+            print(f"{name} {robot} time to target: ours {me['time_to_target']:.1f} s, paper "
+                  f"{paper.time_to_target:.1f} s")
+            within(time_spent_slower_s(me["time_to_target"], me["distance"], v_max),
+                   time_spent_slower_s(paper.time_to_target, paper.distance, v_max), time_lost_bound_s(c),
+                   "time to target less distance / v_max (s)")
+    elif cell == "distance":
+        if follower:
+            within(me["distance"] - leader["distance"], paper.distance - _paper(name, "robot1").distance,
+                   follower_excess_bound_m(c), "distance beyond the leader's (m)")
+        else:
+            within(me["distance"], paper.distance, leader_distance_bound_m(c), "distance (m)")
+    elif cell == "mean_v":
+        # mean v = distance / run length in both (the next test; NOTES.md for the paper's rows), so
+        # with the distance compared above, what mean v adds is the run length, distance / mean v.
+        # The paper's is set off by the time the leaders' paths differ by at v_max (their distance
+        # cells), so that what is compared is the lost time and the linger.
+        t_ours = me["distance"] / me["mean_v"]
+        t_paper = (_paper_duration_s(name, robot)
+                   + (leader["distance"] - _paper(name, "robot1").distance) / c.leader_v_max_mps)
+        print(f"{name} {robot} mean v: ours {me['mean_v']:.4f}, paper {paper.mean_v:.3f}")
+        within(t_ours, t_paper, run_length_bound_s(name, c), "run length, distance / mean v (s)")
+    elif cell == "mean_w":
+        within(me["mean_w"], paper.mean_w, mean_w_bound_radps(name, robot, c), "mean w (rad/s)")
+    elif cell == "formation_error":
+        if paper.formation_error is None:
+            assert not follower and me["formation_error"] is None
+        else:
+            within(me["formation_error"]["mean"], paper.formation_error,
+                   formation_error_bound_m(name, robot, c), "formation error, mean (m)")
+    else:
+        raise AssertionError(cell)
+
+
 @pytest.mark.parametrize("name", list(PAPER))
-def test_leader_time_and_path_within_ten_percent_of_the_paper(runs: dict, name: str) -> None:
-    paper = PAPER_TABLES[name][2]["robot1"]
-    leader = runs[name].to_dict()["robots"][0]
-    assert leader["role"] == "leader"
-    assert leader["time_to_target"] == pytest.approx(paper.time_to_target, rel=0.10)
-    assert leader["distance"] == pytest.approx(paper.distance, rel=0.10)
+def test_mean_velocities_follow_the_papers_convention(runs: dict, name: str) -> None:
+    """The identities the mean-v and mean-w bounds above rest on: the run goes on linger_s after
+    the leader arrives (the paper's rows imply about 4.5 s), mean v is the distance over the whole
+    run, standing still included, and mean w the heading turned over the whole run."""
+    result = runs[name]
+    run = result.to_dict()
+    c = OpenChoices.of(name)
+    leader = run["robots"][0]
+    assert abs(run["duration"] - leader["time_to_target"] - c.linger_s) <= c.dt_s + 1e-9, run["duration"]
+    for robot, series in zip(run["robots"], result.recording.robots):
+        assert robot["mean_v"] * run["duration"] == pytest.approx(robot["distance"], rel=1e-9), robot["name"]
+        turned = np.unwrap(np.asarray(series.theta))
+        assert robot["mean_w"] * run["duration"] == pytest.approx(turned[-1] - turned[0], abs=1e-9), robot["name"]
 
 
 @pytest.mark.parametrize("name", list(PAPER))
