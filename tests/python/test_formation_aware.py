@@ -7,6 +7,7 @@ import copy
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from vofleet import _core
@@ -21,8 +22,9 @@ AWARE = {name: ROOT / "scenarios" / f"{name}_formation_aware.yaml" for name in N
 
 @pytest.fixture(scope="module")
 def pairs() -> dict:
-    return {name: (load_scenario(PAPER[name]).run(record=False).to_dict(),
-                   load_scenario(AWARE[name]).run(record=False).to_dict()) for name in NAMES}
+    """Per scene the paper run's metrics and the formation-aware run (a RunResult, recorded)."""
+    return {name: (load_scenario(PAPER[name]).run(record=False).to_dict(), load_scenario(AWARE[name]).run())
+            for name in NAMES}
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -39,7 +41,8 @@ def test_files_differ_from_the_paper_only_in_the_formation_aware_fields(name: st
 
 @pytest.mark.parametrize("name", NAMES)
 def test_collision_free_and_the_formation_is_kept_closer(pairs: dict, name: str) -> None:
-    paper, aware = pairs[name]
+    paper, result = pairs[name]
+    aware = result.to_dict()
     assert aware["completed"], aware["state"]
     assert aware["collisions"]["total"] == 0, aware["collisions"]
     for robot in aware["robots"]:
@@ -58,16 +61,40 @@ def test_collision_free_and_the_formation_is_kept_closer(pairs: dict, name: str)
         assert after[follower]["max"] < before[follower]["max"], (follower, before, after)
 
 
+def _time_lost_s(leader: dict, v_max_mps: float) -> float:
+    """What a leader lost to driving below v_max: its time to target less its path at v_max."""
+    return leader["time_to_target"] - leader["distance"] / v_max_mps
+
+
 @pytest.mark.parametrize("name", NAMES)
-def test_the_leader_pays_for_it_in_time_only_within_its_floor(pairs: dict, name: str) -> None:
-    paper, aware = pairs[name]
-    t_paper = paper["robots"][0]["time_to_target"]
-    t_aware = aware["robots"][0]["time_to_target"]
-    assert t_paper is not None and t_aware is not None
-    # The coupling acts (the leader waits for its followers: it arrives later), and the floor
-    # of the speed scale bounds what it costs.
-    floor = load_scenario(AWARE[name]).world.robots[0].leader_slowdown.min_speed_fraction
-    assert t_aware > t_paper and t_aware <= t_paper / floor
+def test_the_leader_pays_in_time_what_its_slowdown_law_says(pairs: dict, name: str) -> None:
+    paper, result = pairs[name]
+    aware = result.to_dict()
+    world = result.scenario.world
+    leader = world.robots[0]
+    v_max, dt = leader.drive.v_max_mps, world.dt_s
+    assert paper["robots"][0]["time_to_target"] is not None and aware["robots"][0]["time_to_target"] is not None
+    # The coupling acts: the leader waits for its followers and arrives later.
+    assert aware["robots"][0]["time_to_target"] > paper["robots"][0]["time_to_target"]
+    # Driven at v_max * s, a leader loses the integral of 1 - s, s its law applied to the
+    # followers' largest formation error at each step (their recorded errors; the law from the
+    # core). On top of that its VO costs what it costs without the coupling (the paper run's
+    # lost time), give or take one wait for a human crossing its way: a slower leader meets the
+    # humans at other moments, and may have to wait where it had swerved, or the other way round.
+    # The wait is 2 (r + r_h + margin) / v_h, the human walking across the leader's clearance disc.
+    arrival = int(round(aware["robots"][0]["time_to_target"] / dt))
+    errors = np.vstack([np.asarray(s.formation_error) for s in result.recording.robots[1:]])[:, :arrival]
+    scale = np.array([_core.leader_speed_scale(float(e), leader.leader_slowdown) for e in errors.max(axis=0)])
+    law = float(np.sum(1.0 - scale) * dt)
+    assert scale.min() < 1.0 and scale.min() >= leader.leader_slowdown.min_speed_fraction
+    r_human = max(h.radius_m for h in world.humans)
+    slowest = min(math.hypot(*h.velocity) for h in world.humans)
+    wait = 2.0 * (leader.radius_m + r_human + leader.vo.safety_margin_m) / slowest
+    lost = _time_lost_s(aware["robots"][0], v_max)
+    vo_alone = _time_lost_s(paper["robots"][0], v_max)
+    print(f"{name}: lost {lost:.2f} s; the law's 1 - s {law:.2f} s + the VO's alone {vo_alone:.2f} s; "
+          f"bound +-{wait + dt:.2f} s")
+    assert abs(lost - (law + vo_alone)) <= wait + dt
 
 
 def test_leader_speed_scale_from_python_follows_the_law() -> None:
