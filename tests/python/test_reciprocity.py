@@ -52,17 +52,24 @@ def test_bench_runs_each_scene_per_mode() -> None:
 @pytest.mark.parametrize("mode", ["vo", "rvo", "hrvo"])
 def test_small_dense_circle_has_no_overlap_in_any_mode(mode: str) -> None:
     """The bench's dense differential-drive Circle with N = 10: no contact (FCL episodes), the
-    least clearance stays positive, within 6x the free-flight time."""
+    least clearance stays positive, and every robot arrives within 6x its free-flight time."""
     scene = bench.circle_scene(10)
     scene.reciprocity = mode
     world = bench.world_config(scene)
     assert all(r.vo.reciprocity.name == mode for r in world.robots)
     metrics = _core.Simulation(world).run()
+    # Free flight: the steps each robot takes alone with the same controller (the bench runs
+    # it without avoidance and without the symmetry breaking).
+    limit_s = bench.ARRIVAL_FACTOR * scene.free_flight() * scene.dt
+    arrivals = [r.time_to_target_s for r in metrics.robots]
     print(f"\n{mode}: completed {metrics.completed} after {metrics.steps} steps, least clearance "
-          f"{metrics.min_clearance_m:.3f} m, overlaps {metrics.collisions.total()}")
+          f"{metrics.min_clearance_m:.3f} m, overlaps {metrics.collisions.total()}, last arrival "
+          f"{max(t or math.inf for t in arrivals):.1f} s of {limit_s.min():.1f} s allowed")
     assert metrics.collisions.total() == 0
     assert metrics.min_clearance_m > 0.0
     assert math.isfinite(metrics.min_clearance_m)
+    for robot, t, limit in zip(metrics.robots, arrivals, limit_s):
+        assert t is not None and t <= limit + 1e-9, (robot.name, t, limit)
 
 
 def test_scenario_run_honours_the_mode() -> None:
