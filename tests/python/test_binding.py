@@ -8,7 +8,10 @@ from __future__ import annotations
 import json
 import math
 import pickle
+import sys
 import threading
+import time
+from typing import Callable, Iterator
 
 import numpy as np
 import pytest
@@ -16,6 +19,7 @@ from numpy.typing import ArrayLike
 
 import vofleet
 import vofleet._core
+from vofleet import bench
 from vofleet._core import (
     CollisionWorld,
     ConfigError,
@@ -368,8 +372,7 @@ def test_collision_world_counts_contacts() -> None:
         world.update([(0.0, 0.0)], [(10.0, 10.0)])
 
 
-def test_run_releases_the_gil() -> None:
-    # Two simulations in two threads give the same metrics as one after the other.
+def test_simulations_in_two_threads_agree_with_one_after_the_other() -> None:
     results: list[dict[str, object]] = [{}, {}]
 
     def work(k: int) -> None:
@@ -381,6 +384,74 @@ def test_run_releases_the_gil() -> None:
     for t in threads:
         t.join()
     assert results[0] == results[1] == Simulation(_small_world()).run().to_dict()
+
+
+def _python_progress_during(calls: Iterator[Callable[[], object]], rounds: int = 3) -> list[float]:
+    """How far a Python thread counts while each call runs in this thread, relative to how far it
+    counts in a sleep as long as the call (a sleep releases the GIL), for `rounds` calls.
+
+    A call that releases the GIL lets the counter run beside it: a ratio near 1 on a free core,
+    about 0.5 when the two share one with other work (measured on this project's loaded 2-core
+    machine). A call that holds the GIL stops the counter, but for the few switch intervals in
+    which the two threads hand the GIL over round the call: the interval is set to 0.1 ms here,
+    so that this is about 1% of a call of 0.1 s. Both counts are taken in the same conditions a
+    moment apart, so a loaded machine scales both."""
+    count = [0]
+    stop = threading.Event()
+
+    def counter() -> None:
+        while not stop.is_set():
+            count[0] += 1
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1e-4)
+    thread = threading.Thread(target=counter, daemon=True)
+    thread.start()
+    ratios = []
+    try:
+        for _ in range(rounds):
+            call = next(calls)
+            before, start = count[0], time.perf_counter()
+            call()
+            elapsed = time.perf_counter() - start
+            during = count[0] - before
+            before = count[0]
+            time.sleep(elapsed)
+            ratios.append(during / max(1, count[0] - before))
+    finally:
+        stop.set()
+        thread.join()
+        sys.setswitchinterval(interval)
+    print(f"progress of a Python thread during the call, relative to a sleep: {[round(r, 3) for r in ratios]}")
+    return ratios
+
+
+def _busy_world() -> WorldConfig:
+    """100 robots crossing (the bench's crowd, no humans) for 20 s: about 0.2 s of stepping."""
+    world = bench.world_config(bench.crowd_scene(100, humans=0, seed=2), time_limit_s=20.0)
+    world.threads = 1
+    return world
+
+
+@pytest.mark.parametrize("method", ["step", "run"])
+def test_step_and_run_release_the_gil(method: str) -> None:
+    """Another Python thread makes progress while one long Simulation.step(n) or run() runs: it
+    would stand still if the call held the GIL (the control test below shows the measure tells)."""
+    sims = [Simulation(_busy_world()) for _ in range(3)]
+    calls = iter([(lambda s=s: s.step(200)) if method == "step" else s.run for s in sims])
+    ratios = _python_progress_during(calls)
+    assert all(s.step_count == 200 for s in sims)
+    # Best of three: a burst of other work can starve the counter in one round, but a call that
+    # holds the GIL cannot let it count in any (the control below: under 0.1, measured 0.001-0.03).
+    assert max(ratios) > 0.2, ratios
+
+
+def test_the_gil_measure_tells_a_call_that_holds_it() -> None:
+    """The control: sorting a list of floats holds the GIL throughout (no Python code runs in
+    it), and the measure of the test above reports the counter standing still."""
+    data = np.random.default_rng(SEED).random(1_500_000).tolist()
+    ratios = _python_progress_during(iter([lambda: sorted(data)] * 3))
+    assert max(ratios) < 0.1, ratios
 
 
 # ---- planner ---------------------------------------------------------------------------------
