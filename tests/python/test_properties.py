@@ -5,9 +5,11 @@ loader that answers arbitrary input with its own error only. The seed is derando
 from __future__ import annotations
 
 import math
+import os
 import subprocess
 import sys
-import time
+import tempfile
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -123,6 +125,32 @@ BOMB = "\n".join(["a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]"] + [
     f"{k}: &{k} [" + ", ".join([f"*{p}"] * 9) + "]" for p, k in zip("abcdefgh", "bcdefghi")] + ["robots: *i", ""])
 
 
+def _cli_measured(*args: str) -> tuple[int, str, float]:
+    """Runs `vofleet ARGS`; returns its exit code, stderr and CPU time (user + system, s), from the
+    kernel's accounting of that one child (wait4). (Its peak memory there is no measure: Linux
+    carries the parent's over exec.)"""
+    with tempfile.TemporaryFile() as err:
+        proc = subprocess.Popen([sys.executable, "-m", "vofleet.cli", *args], stdout=subprocess.DEVNULL, stderr=err)
+        watchdog = threading.Timer(120.0, proc.kill)  # a hang fails below instead of blocking the suite
+        watchdog.start()
+        try:
+            _, status, usage = os.wait4(proc.pid, 0)
+        finally:
+            watchdog.cancel()
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        err.seek(0)
+        return proc.returncode, err.read().decode(), usage.ru_utime + usage.ru_stime
+
+
+@pytest.fixture(scope="module")
+def valid_file_cpu_s() -> float:
+    """What `vofleet validate` costs on a small valid file (the paper's): start-up, imports, a parse."""
+    code, err, cpu_s = _cli_measured("validate", str(Path(__file__).resolve().parents[2] / "scenarios"
+                                                     / "paper_0deg.yaml"))
+    assert code == 0, err
+    return cpu_s
+
+
 @pytest.mark.parametrize("name, content", [
     ("bomb.yaml", BOMB.encode()),
     ("deep.yaml", b"[" * 20000 + b"]" * 20000),
@@ -131,17 +159,22 @@ BOMB = "\n".join(["a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]"] + [
     ("not_yaml.yaml", b"robots: [\n  {name: a,\n"),
     ("latin1.yaml", "name: caf\xe9\n".encode("latin-1")),
 ])
-def test_cli_exits_2_with_one_line_promptly(tmp_path: Path, name: str, content: bytes) -> None:
+def test_cli_exits_2_with_one_line_per_problem_promptly(tmp_path: Path, valid_file_cpu_s: float, name: str,
+                                                          content: bytes) -> None:
     path = tmp_path / name
     path.write_bytes(content)
     for command in ("validate", "run"):
-        start = time.perf_counter()
-        out = subprocess.run([sys.executable, "-m", "vofleet.cli", command, str(path)], capture_output=True,
-                             text=True, timeout=120)
-        elapsed = time.perf_counter() - start
-        print(f"{command} {name}: exit {out.returncode} in {elapsed:.2f} s")
-        assert out.returncode == 2, out.stderr
-        assert "Traceback" not in out.stderr
-        lines = out.stderr.strip().splitlines()
+        code, err, cpu_s = _cli_measured(command, str(path))
+        print(f"{command} {name}: exit {code}, {cpu_s:.2f} s CPU ({cpu_s / valid_file_cpu_s:.1f}x a valid file's)")
+        assert code == 2, err
+        assert "Traceback" not in err
+        lines = err.strip().splitlines()
         assert lines and all(line.startswith(str(path)) for line in lines), lines
-        assert len(lines) <= 12
+        # One line per problem, at most ScenarioError.MAX_LINES and a last "... and N more".
+        assert len(lines) <= ScenarioError.MAX_LINES + 1 and len(set(lines)) == len(lines), lines
+        # Promptly: within 10x the CPU time of validating a small valid file (CPU time, which other
+        # work on the machine does not inflate as it does the wall clock). The slowest of these,
+        # deep.yaml, takes 5-6x: PyYAML's scanner is quadratic in the nesting depth up to the
+        # recursion limit, where the loader stops. What the bound guards against costs far more:
+        # the bomb expanded is 9^9 = 387 million list entries (minutes), a hang is killed at 120 s.
+        assert cpu_s <= 10.0 * valid_file_cpu_s, (cpu_s, valid_file_cpu_s)
