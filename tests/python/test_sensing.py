@@ -7,6 +7,7 @@ import json
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from vofleet import _core
@@ -51,18 +52,39 @@ def test_noisy_scenario_runs_and_perceives_within_range() -> None:
     scenario = load_scenario(NOISY)
     sim = scenario.simulation()
     n = len(scenario.world.robots)
-    # The humans start 12 m and more ahead and close at 1 m/s: beyond the 6 m range for 4 s, while
-    # the robots of the V (1.5 m apart) see each other, with noise.
-    for _ in range(40):
-        sim.step()
-        for i in range(n):
-            assert sorted(d.id for d in sim.perceived(i)) == [j for j in range(n) if j != i]
-    disc = sim.perceived(1)[0]
-    assert disc.position[0] != sim.robots[disc.id].pose.x  # with noise (and latency), never exact
+    sensing = scenario.world.sensing
+    lag = sensing.latency_steps(scenario.world.dt_s)
+    radii = [r.radius_m for r in scenario.world.robots] + [h.radius_m for h in scenario.world.humans]
+
+    def centres() -> np.ndarray:
+        """Every disc's centre now: the robots (ids 0..n-1), then the humans (ids n...)."""
+        return np.array([[r.pose.x, r.pose.y] for r in sim.robots] + [list(h.position) for h in sim.humans])
+
+    # A disc is perceived exactly when its edge, where it was `lag` steps before the state the
+    # step started from, lies within the range of the robot's centre then (sensing.hpp; the
+    # planner's own neighbour range is larger here, and 5 discs are fewer than max_neighbours).
+    history = [centres()]
     seen_humans = False
     while sim.state == _core.RunState.running:
         sim.step()
+        now = len(history) - 1  # the state this step started from
+        seen = history[max(0, now - lag)]
+        for i in range(n):
+            limit = min(sensing.range_m, scenario.world.robots[i].vo.neighbour_range_m)
+            edge = np.hypot(*(seen - history[now][i]).T) - np.asarray(radii)
+            # A disc on the range's edge (within rounding) may go either way: the leader and a
+            # human closing head on at 0.1 m a step come to exactly 6 m.
+            tie = {j for j in range(len(radii)) if abs(edge[j] - limit) < 1e-9}
+            expected = [j for j in range(len(radii)) if j != i and j not in tie and edge[j] <= limit]
+            assert sorted(d.id for d in sim.perceived(i) if d.id not in tie) == expected, (sim.time_s, i, edge)
         seen_humans = seen_humans or any(d.id >= n for i in range(n) for d in sim.perceived(i))
+        history.append(centres())
+        if sim.step_count == 40:
+            # The humans start 12 m and more ahead and close at 1 m/s: beyond the 6 m range for
+            # 4 s, while the robots of the V (1.5 m apart) see each other, with noise.
+            assert all(sorted(d.id for d in sim.perceived(i)) == [j for j in range(n) if j != i] for i in range(n))
+            disc = sim.perceived(1)[0]
+            assert disc.position[0] != sim.robots[disc.id].pose.x  # with noise (and latency), never exact
     assert seen_humans
     result = scenario.run(record=False)
     metrics = result.to_dict()
