@@ -3,6 +3,7 @@ FCL world, every leader arrives, and every executed command is reachable from th
 
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +35,13 @@ def test_accel_file_is_the_paper_file_with_limits(name: str) -> None:
         assert b.drive.has_acceleration_limits() is False
         assert (a.name, a.leader, a.drive.v_max_mps) == (b.name, b.leader, b.drive.v_max_mps)
     assert [h.start.tolist() for h in limited.world.humans] == [h.start.tolist() for h in plain.world.humans]
+    # Everything else is the paper file's (README: copies that differ only in defaults.drive,
+    # name and description).
+    data = copy.deepcopy(limited.data)
+    drive = data["defaults"]["drive"]
+    assert (drive.pop("accel_max_mps2"), drive.pop("angular_accel_max_radps2")) == (LINEAR_MPS2, ANGULAR_RADPS2)
+    strip = [{k: v for k, v in d.items() if k not in ("name", "description")} for d in (data, plain.data)]
+    assert strip[0] == strip[1]
 
 
 @pytest.mark.parametrize("name", NAMES)
