@@ -63,6 +63,17 @@ def test_paper_files_load_and_share_everything_but_the_humans() -> None:
         speeds = [float(np.hypot(*h.velocity)) for h in humans]
         assert speeds == pytest.approx([0.5] * 3)
         assert len({h.radius_m for h in humans}) == 1
+        # The time T at which the first two files' humans stand at the same point M: the least
+        # squares solution of start_0 + v_0 T = start_1 + v_1 T, which must be exact; the third
+        # must be at M at T too (to 2 mm: the files write the starts to the millimetre).
+        start = [np.asarray(h.start) for h in humans]
+        velocity = [np.asarray(h.velocity) for h in humans]
+        (t_meet,), *_ = np.linalg.lstsq((velocity[0] - velocity[1])[:, None], start[1] - start[0], rcond=None)
+        meet = start[0] + velocity[0] * t_meet
+        print(f"human{k + 1}: every file's walks through ({meet[0]:.3f}, {meet[1]:.3f}) at {t_meet:.2f} s")
+        assert t_meet > 0
+        for p, v in zip(start, velocity):
+            np.testing.assert_allclose(p + v * t_meet, meet, atol=2e-3)
 
 
 @pytest.mark.parametrize("angle, path", list(zip((0.0, -45.0, -90.0), PAPER)))
@@ -280,7 +291,10 @@ def test_every_problem_is_reported_at_once() -> None:
     data["dt_s"] = -1
     data["robots"][0]["radius_m"] = -1
     data["humans"][0]["radius_m"] = -1
-    assert len(problems_of(data)) == 3
+    lines = problems_of(data)
+    assert len(lines) == 3
+    assert sorted(line.split(": must be > 0")[0] for line in lines) == [
+        "test.yaml: dt_s", "test.yaml: humans[0].radius_m", "test.yaml: robots[0].radius_m"], lines
 
 
 def test_files_empty_binary_not_yaml_not_mapping(tmp_path: Path) -> None:
