@@ -62,8 +62,12 @@ def test_scenes_have_the_issue_geometry() -> None:
 
 
 def test_numpy_reference_agrees_with_the_cone_test() -> None:
-    """The NumPy VO keeps the preferred command when nothing is near, and avoids a head-on disc."""
+    """The NumPy VO keeps the preferred command when nothing is near; against a head-on disc it
+    leaves the preferred command, which the core's cone test (eq 12, _core.in_truncated_cone)
+    puts inside the disc's truncated VO, for one the core's test puts outside."""
     import numpy as np
+
+    from vofleet import _core
 
     scene = bench.circle_scene(2)
     vo = bench.NumpyVo(scene)
@@ -74,9 +78,18 @@ def test_numpy_reference_agrees_with_the_cone_test() -> None:
     far = vo.plan(pos, theta, pref, target, np.array([[[50.0, 0.0]]]), np.zeros((1, 1, 2)), np.array([[0.3]]),
                   np.array([[True]]))
     assert far[0] == pytest.approx([1.0, 0.0])
-    near = vo.plan(pos, theta, pref, target, np.array([[[2.0, 0.0]]]), np.array([[[-1.0, 0.0]]]), np.array([[0.3]]),
-                   np.array([[True]]))
+    disc_position, disc_velocity = np.array([2.0, 0.0]), np.array([-1.0, 0.0])
+    near = vo.plan(pos, theta, pref, target, disc_position[None, None, :], disc_velocity[None, None, :],
+                   np.array([[0.3]]), np.array([[True]]))
     assert not np.allclose(near[0], [1.0, 0.0])
+    radius = 0.3 + scene.radius_m + vo.margin
+
+    def in_cone(command: np.ndarray) -> bool:
+        # The command's chord over the horizon as a velocity, as the NumPy VO tests it.
+        chord = vo.chord_local(np.array([command[0]]), np.array([command[1]]))[0] / scene.horizon_s
+        return _core.in_truncated_cone(disc_position - pos[0], chord - disc_velocity, radius, scene.horizon_s)
+
+    assert in_cone(pref[0]) and not in_cone(near[0]), near[0]
 
 
 def test_overlaps_column_says_how_many_were_at_fault() -> None:
