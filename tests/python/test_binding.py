@@ -469,6 +469,15 @@ def test_planner_avoids_a_disc_head_on() -> None:
     assert drive.v_min_mps - 1e-9 <= cmd.v <= drive.v_max_mps + 1e-9
     assert abs(cmd.w) <= drive.w_max_radps + 1e-9
     assert (cmd.v, cmd.w) != (preferred.v, preferred.w)
+    # It avoids: held for the horizon, the command keeps the sum of the radii and the margin from
+    # the disc driving on (README, "What the planner guarantees"), where the preferred one hits.
+    params = planner.params
+    for command, clear in ((cmd, True), (preferred, False)):
+        gaps = []
+        for t in np.linspace(0.0, params.horizon_s, 301):
+            p = integrate(robot.pose, command, float(t))
+            gaps.append(math.hypot(p.x - (2.0 - 0.5 * t), p.y) - 0.6)
+        assert (min(gaps) >= params.safety_margin_m - 1e-9) is clear, (command, min(gaps))
     # With nothing around the preferred command comes back unchanged.
     free = planner.plan(robot, preferred, (10.0, 0.0))
     assert free.status == PlanStatus.free
