@@ -3,8 +3,8 @@ killed, each run replayable alone."""
 
 from __future__ import annotations
 
+import copy
 import json
-import math
 import signal
 import subprocess
 import sys
@@ -86,10 +86,7 @@ def test_replaying_one_run_gives_its_row(tmp_path: Path) -> None:
                           "--json", str(tmp_path / "replay.json")], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr
     replay = json.loads((tmp_path / "replay.json").read_text())
-    swept = rows[2]["metrics"]
-    for key in ("duration", "steps", "collisions", "min_clearance"):
-        assert replay[key] == swept[key], key
-    assert [r["distance"] for r in replay["robots"]] == [r["distance"] for r in swept["robots"]]
+    assert replay == rows[2]["metrics"]  # every metric of the run, to the last bit
 
 
 def test_killed_sweep_restarts_and_ends_with_every_run_once(tmp_path: Path) -> None:
@@ -125,14 +122,27 @@ def test_another_sweep_in_the_same_file_is_refused(tmp_path: Path) -> None:
 
 
 def test_summary_counts(tmp_path: Path) -> None:
-    rows = run_sweep(str(PAPER), runs=3, seed=1, out=tmp_path / "s.jsonl", workers=1)
-    rows.append({"run": 3, "seed": 1, "ok": False, "error": "RuntimeError: boom"})
+    rows = run_sweep(str(PAPER), runs=4, seed=1, out=tmp_path / "s.jsonl", workers=1)
+    assert all(r["ok"] and r["metrics"]["completed"] and r["metrics"]["collisions"]["total"] == 0 for r in rows)
+    # Known outcomes: run 1 a timeout, run 2 with two contacts with a human (one at fault),
+    # run 3 both, and a fifth run that failed to run.
+    rows = copy.deepcopy(rows)
+    for k in (1, 3):
+        rows[k]["metrics"]["completed"] = False
+    for k in (2, 3):
+        rows[k]["metrics"]["collisions"] = {"robot_robot": 0, "robot_human": 2, "robot_static": 0, "total": 2}
+        rows[k]["metrics"]["at_fault"] = {"robot_robot": 0, "robot_human": 1, "robot_static": 0, "total": 1}
+    rows.append({"run": 4, "seed": 1, "ok": False, "error": "RuntimeError: boom"})
     s = summarise(rows)
-    assert s["runs"] == 4 and s["failures"] == 1
-    assert s["success"] + s["runs_with_collision"] + s["timeouts"] >= 3
+    assert (s["runs"], s["failures"], s["success"], s["timeouts"], s["runs_with_collision"]) == (5, 1, 1, 2, 2)
+    assert s["success_rate"] == pytest.approx(1 / 5)
+    assert s["collisions"] == {"robot_robot": 0, "robot_human": 4, "robot_static": 0, "total": 4}
+    assert s["at_fault"]["total"] == 2
     assert s["errors"] == ["RuntimeError: boom"]
     fe = s["formation_error_mean"]
-    assert fe["p50"] <= fe["p90"] <= fe["p99"] <= fe["max"] and math.isfinite(fe["mean"])
+    means = [r["formation_error"]["mean"] for row in rows[:4] for r in row["metrics"]["robots"] if r["formation_error"]]
+    assert fe["max"] == max(means) and fe["mean"] == pytest.approx(float(np.mean(means)))
+    assert fe["p50"] <= fe["p90"] <= fe["p99"] <= fe["max"]
 
 
 def test_cli_sweep_writes_rows_summary_and_figure(tmp_path: Path) -> None:
