@@ -351,12 +351,17 @@ def test_cli_bad_input_exits_2_with_one_line_per_problem(tmp_path: Path) -> None
     assert out.returncode == 2 and "nobody" in out.stderr and "Traceback" not in out.stderr
 
 
-def test_cli_help_explains_units() -> None:
-    for command in ("run", "paper", "validate", "schema"):
+def test_cli_help_shows_usage_defaults_and_units() -> None:
+    helps = {}
+    for command in ("run", "paper", "validate", "schema", "sweep", "noise-sweep", "bench"):
         out = _vofleet(command, "--help")
         assert out.returncode == 0
         assert "usage: vofleet" in out.stdout
-    assert "(m/s)" in _vofleet("run", "--help").stdout
+        helps[command] = out.stdout
+        if command != "validate":  # its only argument is the files
+            assert "(default:" in out.stdout, command
+    assert "(m/s)" in helps["run"] and "(rad/s)" in helps["run"]  # the table's columns
+    assert "(m)" in helps["noise-sweep"]  # the noise levels
 
 
 def test_paper_command_writes_report_and_figures(tmp_path: Path) -> None:
