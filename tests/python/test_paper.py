@@ -186,7 +186,7 @@ XFAIL = {
         "ours -0.085 rad/s, paper 0.00: robot2 turns -3.0 rad, all of it after the leader turned "
         "0.2 rad at its goal, which left robot2's slot 0.29 m behind it" + CAUSE,
     ("paper_0deg", "robot3", "mean_w"):
-        "ours -0.040 rad/s, paper -0.000: robot3 turns -1.4 rad; 1.7 m behind its slot when the "
+        "ours -0.040 rad/s, paper -0.000: robot3 turns -1.4 rad; 1.6 m from its slot when the "
         "leader arrives (after human2 and the pillar), it drives into it from the left" + CAUSE,
     ("paper_m45deg", "robot3", "mean_w"):
         "ours +0.033 rad/s, paper -0.001: robot3 turns +1.2 rad, -0.9 rad while avoiding and +2.1 "
