@@ -747,7 +747,7 @@ def _build_human(reader: _Reader, hd: dict, path: str) -> _core.HumanConfig:
         if "speed_mps" not in hd:
             reader.error(_join(path, "speed_mps"), "is required with waypoints")
     model = hd.get("model", "waypoints" if "waypoints" in hd else "constant")
-    if model not in _HUMAN_MODELS:
+    if not isinstance(model, str) or model not in _HUMAN_MODELS:  # a list or mapping is no key
         reader.error(_join(path, "model"), f"must be one of {', '.join(_HUMAN_MODELS)}, got {_describe(model)}")
         return human
     human.model = _HUMAN_MODELS[model]

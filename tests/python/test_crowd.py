@@ -85,6 +85,7 @@ def test_human_models_in_the_scenario_format() -> None:
         assert hits, error.value.lines()
 
     problem({"model": "brownian"}, "humans[0].model", "must be one of constant, waypoints, social_force")
+    problem({"model": ["social_force"]}, "humans[0].model", "got a list")  # unhashable: no TypeError
     problem({"model": "constant"}, "humans[0].model", "waypoints need model waypoints or social_force")
     problem({"model": "waypoints"}, "humans[0].notices_robots", "is for model social_force")
     problem({"social": {"anisotropy": 1.5}}, "humans[0].social.anisotropy", "must be in [0, 1]")
