@@ -1008,8 +1008,9 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   }
   // Nothing is admissible: take the sample that stays clear longest (the longest time to
   // contact, best_ttc), or rather, of those that stay clear within 1e-9 s of that long, the
-  // one that keeps farthest from the obstacles' margins during the next control period, then
-  // over the horizon, then the least penalty. In a crowd that already presses on the robot
+  // one that enters the obstacles' margins least during the next control period (one that stays
+  // out of them counts as 0; ties within 1e-12 m), then keeps farthest from them over the
+  // horizon, then the least penalty. In a crowd that already presses on the robot
   // every sample "touches" at once (time 0); the clearances then tell backing off from driving
   // on into the press, which least penalty alone would choose.
   //
@@ -1043,10 +1044,11 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   }
   std::size_t best = pref_index;
   double best_near = -inf, best_clearance = -inf;
-  const double near_s = std::min(dt_s, piece_s_);
+  // "During the next control period" is the whole period, even when it spans more than one
+  // piece (predicted_clearance takes any time span).
   auto consider = [&](std::size_t index) {
     if (ttc_[index] < best_ttc - 1e-9) return;
-    const double near = std::min(0.0, predicted_clearance(index, robot.pose, near_s));
+    const double near = std::min(0.0, predicted_clearance(index, robot.pose, dt_s));
     if (near < best_near - 1e-12) return;
     const double clearance = predicted_clearance(index, robot.pose, params_.horizon_s);
     if (near > best_near + 1e-12 || clearance > best_clearance) {
