@@ -14,6 +14,7 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr int deviation_points = 16;  // time samples per piece for the arc-to-chord deviation
+constexpr double static_contact_resolution_s = 1e-12;  // of a time to contact a static obstacle
 
 /// Closest squared distance to the origin of P - U s for s in [0, T].
 double closest_squared(const Vec2& P, const Vec2& U, double T) {
@@ -652,13 +653,20 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
         return segment_polygon_distance(o.polygon, a, b);
       };
       if (distance_along(static_piece_s_) >= limit) continue;
-      // Bisection on the first time the swept piece comes too close.
-      double lo = 0.0, hi = static_piece_s_;
-      for (int it = 0; it < 20; ++it) {
+      // Bisection on the first time the swept piece comes too close (its distance never grows
+      // with s), to static_contact_resolution_s: far below the fallback's tie of 1e-9 s, so that
+      // the times it compares are the contact times (twenty halvings of a piece left up to 2 us,
+      // and the fallback took a sample that touches a box at once over one clear for 3 ns). It
+      // stops sooner once the rest cannot matter: contact surely at or before cutoff_s, or not
+      // before the earliest contact found so far. lo never passes the contact time.
+      const double t0 = static_piece_s_ * static_cast<double>(k);
+      double lo = 0.0, hi = distance_along(0.0) < limit ? 0.0 : static_piece_s_;
+      for (int it = 0; it < 64 && hi - lo > static_contact_resolution_s && t0 + hi > cutoff_s && t0 + lo < first;
+           ++it) {
         const double mid = 0.5 * (lo + hi);
         if (distance_along(mid) < limit) hi = mid; else lo = mid;
       }
-      first = std::min(first, static_piece_s_ * static_cast<double>(k) + lo);
+      first = std::min(first, t0 + lo);
       break;
     }
     if (first <= cutoff_s) break;
