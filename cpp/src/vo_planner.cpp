@@ -705,8 +705,11 @@ double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, doub
       const double span = std::min(static_piece_s_, until_s - t0);
       const Vec2 a = p + rotate(Vec2(spieces[k].start_x, spieces[k].start_y), c, sn);
       const Vec2 b = a + rotate(Vec2(spieces[k].vel_x, spieces[k].vel_y), c, sn) * span;
+      // A distance, 0 when the piece enters the obstacle, as for polygons and in the tests of
+      // contact: a circle's depth would rank two pieces through it by how deep they go, where
+      // a box's cannot, and the ranking would no longer be by distance to the margins.
       const double dist = o.kind == StaticObstacle::Kind::circle
-                              ? point_segment_distance(o.circle.center, a, b) - o.circle.radius_m
+                              ? std::max(0.0, point_segment_distance(o.circle.center, a, b) - o.circle.radius_m)
                               : segment_polygon_distance(o.polygon, a, b);
       least = std::min(least, dist - clearance);
     }
