@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vofleet/diff_drive.hpp"
@@ -136,6 +137,42 @@ inline double obstacle_distance(const StaticObstacle& o, const Vec2& p) {
       return convex_distance(o.polygon.vertices, p);
   }
   return 0.0;
+}
+
+/// The corners of a static obstacle that is a box or a polygon, from its own parameters (a box's
+/// from its centre, size and yaw).
+inline std::vector<Vec2> obstacle_corners(const StaticObstacle& o) {
+  if (o.kind != StaticObstacle::Kind::box) return o.polygon.vertices;
+  const double c = std::cos(o.box_yaw_rad), s = std::sin(o.box_yaw_rad);
+  const double hl = o.box_length_m / 2.0, hw = o.box_width_m / 2.0;
+  std::vector<Vec2> corners;
+  for (const auto& [x, y] : {std::pair<double, double>{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}}) {
+    corners.push_back(o.box_center + Vec2{c * x - s * y, s * x + c * y});
+  }
+  return corners;
+}
+
+/// Distance from the segment [a, b] to a static obstacle (0 when it touches or enters it): for a
+/// convex polygon, 0 when an end lies inside or the segment crosses an edge, else the least of the
+/// ends' distances to the polygon and the corners' distances to the segment.
+inline double segment_obstacle_distance(const StaticObstacle& o, const Vec2& a, const Vec2& b) {
+  if (o.kind == StaticObstacle::Kind::circle) {
+    return std::max(0.0, seg_distance(o.circle.center, a, b) - o.circle.radius_m);
+  }
+  const std::vector<Vec2> corners = obstacle_corners(o);
+  auto cross = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+    return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+  };
+  double best = std::min(convex_distance(corners, a), convex_distance(corners, b));
+  if (best <= 0.0) return 0.0;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const Vec2& p = corners[i];
+    const Vec2& q = corners[(i + 1) % corners.size()];
+    const bool crosses = cross(a, b, p) * cross(a, b, q) < 0.0 && cross(p, q, a) * cross(p, q, b) < 0.0;
+    if (crosses) return 0.0;
+    best = std::min(best, seg_distance(p, a, b));
+  }
+  return best;
 }
 
 /// Result of the brute-force safety check of one command.
