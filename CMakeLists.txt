@@ -31,10 +31,17 @@ option(VOFLEET_BUILD_PYTHON "Build the pybind11 module vofleet._core" OFF)
 option(VOFLEET_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(VOFLEET_BUILD_BENCHMARKS "Build the C++ benchmarks in benchmarks/" OFF)
 # Firmware: only vofleet::control (no FCL, no simulation, tests or Python), for example when
-# cross-compiling for a robot's ARM board.
+# cross-compiling for a robot's ARM board. VOFLEET_BUILD_CONTROL_TESTS adds vofleet_control_tests,
+# the tests that need vofleet::control alone, to run on the board (or under qemu-user).
 option(VOFLEET_CONTROL_ONLY "Build and install only vofleet::control" OFF)
+option(VOFLEET_BUILD_CONTROL_TESTS "With VOFLEET_CONTROL_ONLY: build vofleet_control_tests too" OFF)
+# GoogleTest from its sources instead of find_package(GTest), for a cross build, where the host's
+# libraries do not link (Debian's googletest package: /usr/src/googletest).
+set(VOFLEET_GTEST_SOURCE_DIR "" CACHE PATH "Build GoogleTest from these sources (empty: find_package)")
 if(VOFLEET_CONTROL_ONLY)
-  set(VOFLEET_BUILD_TESTS OFF)
+  if(NOT VOFLEET_BUILD_CONTROL_TESTS)
+    set(VOFLEET_BUILD_TESTS OFF)
+  endif()
   set(VOFLEET_BUILD_PYTHON OFF)
   set(VOFLEET_BUILD_BENCHMARKS OFF)
 endif()
