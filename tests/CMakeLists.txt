@@ -3,8 +3,10 @@
 #
 # Two executables: vofleet_control_tests, the tests that need vofleet::control alone (the
 # controllers, the planner, the geometry; no simulation, no FCL), which also build and run for
-# the robot's board, and vofleet_tests, every other test_*.cpp. A new test file goes to
-# vofleet_tests unless it is named below.
+# the robot's board (cmake/cross_build_control.cmake runs them under qemu-user), and
+# vofleet_tests, every other test_*.cpp. A new test file goes to vofleet_tests unless it is named
+# below. The control executable links the allocation counter (cpp/allocation_counter.cpp), which
+# replaces malloc and operator new for the whole process: the allocation tests are there.
 if(VOFLEET_GTEST_SOURCE_DIR)
   # GoogleTest built here from its sources (Debian's googletest package ships them in
   # /usr/src/googletest): a cross build cannot link the host's libraries.
@@ -18,6 +20,7 @@ endif()
 if(GTest_FOUND)
   include(GoogleTest)
   set(VOFLEET_CONTROL_TEST_SOURCES
+    test_allocation_counter.cpp
     test_controller.cpp
     test_detour.cpp
     test_diff_drive.cpp
@@ -28,7 +31,8 @@ if(GTest_FOUND)
     test_vo_fallback.cpp
     test_vo_planner.cpp)
   list(TRANSFORM VOFLEET_CONTROL_TEST_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpp/)
-  add_executable(vofleet_control_tests ${VOFLEET_CONTROL_TEST_SOURCES})
+  add_executable(vofleet_control_tests ${VOFLEET_CONTROL_TEST_SOURCES}
+    ${CMAKE_CURRENT_SOURCE_DIR}/cpp/allocation_counter.cpp)
   target_link_libraries(vofleet_control_tests PRIVATE vofleet::control GTest::gtest GTest::gtest_main)
   vofleet_warnings(vofleet_control_tests)
   # A cross build's binary runs on the target only: cross_build_control.cmake runs it there.

@@ -1,59 +1,30 @@
-// The per-robot controller: no allocation per cycle, safe answers to bad input, configuration
-// errors that name the field, the leader's slowdown and the seeded symmetry breaking. It needs
-// vofleet::control only, so that the same tests can run on the robot's board;
-// test_controller_simulation.cpp has the rest.
+// The per-robot controller: no allocation per cycle by any allocator, safe answers to bad
+// input, configuration errors that name the field, the leader's slowdown and the seeded
+// symmetry breaking. It needs vofleet::control only, so that the same tests run on the robot's
+// board (tests/cmake/cross_build_control.cmake); test_controller_simulation.cpp has the rest.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
+#include <cstdint>
+#include <iostream>
 #include <limits>
-#include <new>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "vofleet/controller.hpp"
 #include "vofleet/error.hpp"
 #include "vofleet/formation_shapes.hpp"
 #include "vofleet/reshaping.hpp"
 
-// ---- a counting global operator new: every allocation of this test binary goes through it ----
-// GCC sees the replaced operators inlined into free() and warns of a mismatch that is not one.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
 namespace {
 
 using namespace vofleet;
+using vofleet_test::CountAllocations;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-struct CountAllocations {
-  CountAllocations() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~CountAllocations() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
-};
 
 bool within_limits(const Twist& t, const DiffDriveParams& d) {
   const WheelSpeeds w = inverse_kinematics(t, d);
@@ -85,67 +56,123 @@ std::vector<StaticObstacle> many_statics() {
   return s;
 }
 
-TEST(Controller, NoAllocationAcrossThousandsOfCallsInAMovingScene) {
-  ControllerConfig cfg = small_config();
-  // Formation-aware avoidance on, so that its paths are counted too.
-  cfg.vo.weight_slot = 1.0;
-  cfg.leader_slowdown.gain_per_m = 1.0;
+// What a moving scene made the controllers do, besides allocating.
+struct SceneRun {
+  long calls = 0, allocations = 0;
+  int plans[5] = {0, 0, 0, 0, 0};  // by PlanStatus
+  std::uint32_t flags_seen = 0;
+  double leader_x = 0.0;
+};
+
+// A leader and its follower, 5000 cycles each at 100 Hz, among nine moving discs (more than
+// max_neighbours) and nine statics (more than max_statics, one polygon with more vertices than
+// max_polygon_vertices); three of the discs come back every 4 s walking straight at the leader,
+// so that the planner also finds nothing admissible and brakes. The leader's pose goes missing
+// for the follower now and then. Only the calls to update() are counted.
+SceneRun run_moving_scene(const ControllerConfig& cfg) {
   Controller leader = Controller::path_follower(cfg, {{0, 0}, {20, 0}});
   Controller follower = Controller::follower(cfg, v_slot(1.5, 0.5, FormationSide::left));
-  const std::vector<StaticObstacle> statics = many_statics();  // 9 > max_statics: truncated
-  std::vector<MovingDisc> discs(9);                             // 9 > max_neighbours: truncated
+  const std::vector<StaticObstacle> statics = many_statics();
+  std::vector<MovingDisc> discs(9);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-0.2, 0.2);
   Pose2 lp{0, 0, 0}, fp{-1.3, 0.7, 0};
   Twist lv, fv;
-  std::uint32_t flags_seen = 0;
+  SceneRun run;
+  CountAllocations counter;  // (started and read around update() only, below)
   long allocations = 0;
-  {
-    CountAllocations counter;
-    for (int cycle = 0; cycle < 5000; ++cycle) {
-      const double t = cycle * 0.01;
-      for (std::size_t k = 0; k < discs.size(); ++k) {
-        const double phase = t * 0.3 + static_cast<double>(k);
-        discs[k].position = Vec2(2.0 + 2.0 * static_cast<double>(k) + jitter(rng), 2.0 * std::sin(phase));
-        discs[k].velocity = Vec2(-0.3, 0.6 * std::cos(phase));
-        discs[k].radius_m = 0.3;
-        discs[k].id = static_cast<int>(k);
-      }
-      Perception in;
-      in.pose = lp;
-      in.velocity = lv;
-      in.neighbours = discs.data();
-      in.neighbour_count = discs.size();
-      in.statics = statics.data();
-      in.static_count = statics.size();
-      in.dt_s = 0.01;
-      in.followers_error_m = (fp.position() - slot_position(lp, follower.slot())).norm();
-      const ControlOutput lo = leader.update(in);
-      in.pose = fp;
-      in.velocity = fv;
-      in.has_leader = cycle % 500 < 450;  // the leader's pose goes missing now and then
-      in.leader_pose = lp;
-      in.leader_velocity = lv;
-      in.followers_error_m = kNan;
-      const ControlOutput fo = follower.update(in);
-      flags_seen |= lo.flags | fo.flags;
-      lv = lo.command;
-      fv = fo.command;
-      lp = integrate(lp, lv, 0.01);
-      fp = integrate(fp, fv, 0.01);
+  for (int cycle = 0; cycle < 5000; ++cycle) {
+    const double t = cycle * 0.01;
+    for (std::size_t k = 0; k < discs.size(); ++k) {
+      const double phase = t * 0.3 + static_cast<double>(k);
+      discs[k].position = Vec2(2.0 + 2.0 * static_cast<double>(k) + jitter(rng), 2.0 * std::sin(phase));
+      discs[k].velocity = Vec2(-0.3, 0.6 * std::cos(phase));
+      discs[k].radius_m = 0.3;
+      discs[k].id = static_cast<int>(k);
     }
-    allocations = counter.count();
+    // Walkers: for 1.2 s of every 4 s, from 1.6 m away at 1 m/s towards the leader.
+    if (cycle % 400 < 120) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double bearing = 2.1 * static_cast<double>(k) + 0.7, walked = 0.01 * (cycle % 400);
+        const Vec2 towards(-std::cos(bearing), -std::sin(bearing));
+        discs[k].position = lp.position() - 1.6 * towards + walked * towards;
+        discs[k].velocity = towards;
+      }
+    }
+    Perception in;
+    in.pose = lp;
+    in.velocity = lv;
+    in.neighbours = discs.data();
+    in.neighbour_count = discs.size();
+    in.statics = statics.data();
+    in.static_count = statics.size();
+    in.dt_s = 0.01;
+    in.followers_error_m = (fp.position() - slot_position(lp, follower.slot())).norm();
+    const long before_leader = counter.count();
+    const ControlOutput lo = leader.update(in);
+    allocations += counter.count() - before_leader;
+    in.pose = fp;
+    in.velocity = fv;
+    in.has_leader = cycle % 500 < 450;
+    in.leader_pose = lp;
+    in.leader_velocity = lv;
+    in.followers_error_m = kNan;
+    const long before_follower = counter.count();
+    const ControlOutput fo = follower.update(in);
+    allocations += counter.count() - before_follower;
+    run.calls += 2;
+    for (const ControlOutput* out : {&lo, &fo}) {
+      run.flags_seen |= out->flags;
+      ++run.plans[static_cast<int>(out->plan)];
+    }
+    lv = lo.command;
+    fv = fo.command;
+    lp = integrate(lp, lv, 0.01);
+    fp = integrate(fp, fv, 0.01);
   }
-  EXPECT_EQ(allocations, 0) << "heap allocations in 10000 controller calls";
-  // The scene exercised the over-capacity paths and the missing leader.
-  EXPECT_NE(flags_seen & static_cast<std::uint32_t>(ControlFlag::neighbours_truncated), 0u);
-  EXPECT_NE(flags_seen & static_cast<std::uint32_t>(ControlFlag::statics_truncated), 0u);
-  EXPECT_NE(flags_seen & static_cast<std::uint32_t>(ControlFlag::polygon_simplified), 0u);
-  EXPECT_NE(flags_seen & static_cast<std::uint32_t>(ControlFlag::no_leader), 0u);
-  EXPECT_GT(lp.x, 1.0) << "the leader made progress";
+  run.allocations = allocations;
+  run.leader_x = lp.x;
+  return run;
+}
+
+void expect_no_allocation(const char* what, const SceneRun& run) {
+  std::cout << "[ real time ] " << what << ": " << run.calls << " calls to update(), " << run.allocations
+            << " allocations; plans free " << run.plans[0] << ", avoiding " << run.plans[1] << ", no_admissible "
+            << run.plans[2] << ", braking " << run.plans[4] << "\n";
+  EXPECT_EQ(run.calls, 10000);
+  EXPECT_EQ(run.allocations, 0) << "allocations (malloc, calloc, realloc, aligned, operator new) in update()";
+  // The scene took every path that matters: avoiding, nothing admissible, braking, the
+  // over-capacity paths and the missing leader.
+  EXPECT_GT(run.plans[static_cast<int>(PlanStatus::avoiding)], 100);
+  EXPECT_GT(run.plans[static_cast<int>(PlanStatus::no_admissible)], 100);
+  EXPECT_GT(run.plans[static_cast<int>(PlanStatus::braking)], 100);
+  EXPECT_NE(run.flags_seen & static_cast<std::uint32_t>(ControlFlag::neighbours_truncated), 0u);
+  EXPECT_NE(run.flags_seen & static_cast<std::uint32_t>(ControlFlag::statics_truncated), 0u);
+  EXPECT_NE(run.flags_seen & static_cast<std::uint32_t>(ControlFlag::polygon_simplified), 0u);
+  EXPECT_NE(run.flags_seen & static_cast<std::uint32_t>(ControlFlag::no_leader), 0u);
+  EXPECT_GT(run.leader_x, 1.0) << "the leader made progress";
+}
+
+TEST(ControllerRealTime, UpdateAllocatesNothingWithAccelerationLimits) {
+  VOFLEET_REQUIRE_ALLOCATION_COUNTING();
+  ControllerConfig cfg = small_config();  // 1 m/s^2, 2 rad/s^2: the planner's own grid moves
+  cfg.vo.weight_slot = 1.0;  // formation-aware avoidance on, so that its paths are counted too
+  cfg.leader_slowdown.gain_per_m = 1.0;
+  expect_no_allocation("with acceleration limits", run_moving_scene(cfg));
+}
+
+TEST(ControllerRealTime, UpdateAllocatesNothingWithoutAccelerationLimits) {
+  VOFLEET_REQUIRE_ALLOCATION_COUNTING();
+  ControllerConfig cfg = small_config();
+  cfg.drive.accel_max_mps2 = kInf;  // the grid shared between planners, never rebuilt
+  cfg.drive.angular_accel_max_radps2 = kInf;
+  cfg.vo.weight_slot = 1.0;
+  cfg.leader_slowdown.gain_per_m = 1.0;
+  expect_no_allocation("without acceleration limits", run_moving_scene(cfg));
 }
 
 TEST(ControllerRealTime, ReshapingAndSetSlotAllocateNothing) {
+  VOFLEET_REQUIRE_ALLOCATION_COUNTING();
   // The leader's firmware measures the corridor, reshapes and sends the slots every cycle.
   FormationShape v, column;
   column.kind = ShapeKind::column;
@@ -176,18 +203,6 @@ TEST(ControllerRealTime, ReshapingAndSetSlotAllocateNothing) {
   EXPECT_EQ(switches, 2) << "to the column before the doorway and back after it";
   EXPECT_FALSE(follower.set_slot({kNan, 0.0}));
   EXPECT_DOUBLE_EQ(follower.slot().forward_m, formation.slot(0).forward_m);
-}
-
-TEST(Controller, TheCounterSeesAllocations) {
-  // The check above can fail: the same counter sees a vector grow.
-  long allocations = 0;
-  {
-    CountAllocations counter;
-    std::vector<int> grows;
-    for (int k = 0; k < 100; ++k) grows.push_back(k);
-    allocations = counter.count();
-  }
-  EXPECT_GT(allocations, 0);
 }
 
 TEST(Controller, InvalidInputGivesAStopAndSaysSo) {
