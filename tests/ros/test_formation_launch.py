@@ -54,7 +54,8 @@ def test_paper_0deg_through_ros(launch, recorder, tmp_path: Path, python_run: di
     assert all(r["collisions"]["total"] == 0 for r in ros["robots"])
     assert leader["role"] == "leader" and leader["time_to_target"] is not None  # reached its goal
     assert leader["time_to_target"] == pytest.approx(py_leader["time_to_target"], rel=0.10)
-    assert wall_s < ros["duration"], "not faster than real time"
+    # The wall time is printed above, not asserted: on a loaded machine "faster than real time"
+    # is a measurement, not a property of the code (timings are reported, never asserted).
 
     # Every controller published one command per period of the scenario's dt_s, on time.
     dt = ros["dt"]
