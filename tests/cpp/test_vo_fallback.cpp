@@ -11,26 +11,25 @@
 //   the horizon, or during the period comes within contact of anywhere a disc can reach moving
 //   on at its speed, or takes more than half the gap to another robot.
 //
-// A sample's motion is modelled as the README states the planner checks it: its arc held for the
-// horizon as arc_segments chords, each inflated by its largest distance from the arc (16 points,
-// 2 % more); a disc already inside the margin may come no closer than now. Which sample the
-// fallback picked is asked of a twin planner with passive safety off, which by the header drives
-// it (no_admissible) in every case; both planners, and a fresh one for comparison, see the same
-// calls.
+// Every sample and its motion are modelled as the README states the planner checks them
+// (vo_brute_force.hpp). Which sample the fallback picked is asked of a twin planner with passive
+// safety off, which by the header drives it (no_admissible) in every case; both planners, and a
+// fresh one for comparison, see the same calls.
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <memory>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "test_support.hpp"
+#include "vo_brute_force.hpp"
 #include "vofleet/diff_drive.hpp"
 #include "vofleet/geometry.hpp"
 #include "vofleet/vo_planner.hpp"
@@ -39,7 +38,6 @@ namespace {
 
 using vofleet::DiffDriveParams;
 using vofleet::MovingDisc;
-using vofleet::PlannerRobot;
 using vofleet::PlanResult;
 using vofleet::PlanStatus;
 using vofleet::Pose2;
@@ -49,8 +47,16 @@ using vofleet::Vec2;
 using vofleet::VoParams;
 using vofleet::VoPlanner;
 using vofleet_test::arc_position;
+using vofleet_test::BruteForce;
+using vofleet_test::clamped_to;
 using vofleet_test::describe;
+using vofleet_test::every_sample;
+using vofleet_test::fastest_wheel;
 using vofleet_test::kPi;
+using vofleet_test::PlannerCall;
+using vofleet_test::SampleWindow;
+using vofleet_test::scaled_into_limits;
+using vofleet_test::window_of;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // The documented tie of the fallback's times to contact (s).
@@ -76,18 +82,7 @@ int property_cases(int fallback) {
   return fallback;
 }
 
-struct Scene {
-  VoParams vo;
-  DiffDriveParams drive;
-  PlannerRobot robot;
-  Twist preferred;
-  Vec2 target = Vec2::Zero();
-  std::vector<MovingDisc> moving;
-  std::vector<StaticObstacle> statics;
-  double dt = 0.1;
-};
-
-std::string describe(const Scene& s) {
+std::string describe(const PlannerCall& s) {
   std::ostringstream out;
   out.precision(17);
   out << "robot " << describe(s.robot.pose) << " current " << describe(s.robot.current) << " r " << s.robot.radius_m
@@ -113,271 +108,17 @@ std::string describe(const Scene& s) {
   return out.str();
 }
 
-// ------------------------------------------------------------ the samples, from the header
-
-struct Window {
-  double v_lo, v_hi, w_lo, w_hi;
-};
-
-// The commands reachable within one period (the whole box without acceleration limits).
-Window window_of(const Scene& s) {
-  const DiffDriveParams& d = s.drive;
-  Window w{d.v_min_mps, d.v_max_mps, -d.w_max_radps, d.w_max_radps};
-  if (std::isfinite(d.accel_max_mps2)) {
-    const double c = std::clamp(s.robot.current.v, d.v_min_mps, d.v_max_mps), dv = d.accel_max_mps2 * s.dt;
-    w.v_lo = std::max(w.v_lo, c - dv);
-    w.v_hi = std::min(w.v_hi, c + dv);
-  }
-  if (std::isfinite(d.angular_accel_max_radps2)) {
-    const double c = std::clamp(s.robot.current.w, -d.w_max_radps, d.w_max_radps);
-    const double dw = d.angular_accel_max_radps2 * s.dt;
-    w.w_lo = std::max(w.w_lo, c - dw);
-    w.w_hi = std::min(w.w_hi, c + dw);
-  }
-  return w;
-}
-
-double fastest_wheel(const Twist& t, const DiffDriveParams& d) {
-  double left = 0.0, right = 0.0;
-  vofleet_test::wheel_speeds(t, d, left, right);
-  return std::max(std::abs(left), std::abs(right));
-}
-
-// clamp_to_limits' contract: one common factor brings v, w and both wheels within their limits
-// (a drive that cannot reverse turns on the spot instead).
-Twist scaled_into_limits(Twist t, const DiffDriveParams& d) {
-  if (t.v < d.v_min_mps && d.v_min_mps == 0.0) t.v = 0.0;
-  double k = 1.0;
-  if (t.v > d.v_max_mps) k = std::min(k, d.v_max_mps / t.v);
-  if (t.v < d.v_min_mps) k = std::min(k, d.v_min_mps / t.v);
-  if (std::abs(t.w) > d.w_max_radps) k = std::min(k, d.w_max_radps / std::abs(t.w));
-  const double fastest = fastest_wheel(t, d);
-  if (fastest > d.wheel_speed_max_radps) k = std::min(k, d.wheel_speed_max_radps / fastest);
-  return {t.v * k, t.w * k};
-}
-
-Twist clamped_to(const Twist& t, const Window& w) {
-  return {std::clamp(t.v, w.v_lo, w.v_hi), std::clamp(t.w, w.w_lo, w.w_hi)};
-}
-
-// Every sample the planner evaluates and may return (VoParams::linear_samples): the grid over the
-// window, its corners scaled back into the wheel limits (those the window then holds no such
-// command of are not used), the stop, the preferred command and the turn on the spot until the
-// robot faces its target at mid-horizon.
-std::vector<Twist> every_sample(const Scene& s) {
-  const Window win = window_of(s);
-  const DiffDriveParams& d = s.drive;
-  auto usable = [&](const Twist& t) { return fastest_wheel(t, d) <= d.wheel_speed_max_radps * (1.0 + 1e-12); };
-  std::vector<Twist> samples;
-  const int nv = s.vo.linear_samples, nw = s.vo.angular_samples;
-  for (int i = 0; i < nv; ++i) {
-    for (int j = 0; j < nw; ++j) {
-      const Twist g{win.v_lo + (win.v_hi - win.v_lo) * i / (nv - 1), win.w_lo + (win.w_hi - win.w_lo) * j / (nw - 1)};
-      const Twist t = clamped_to(scaled_into_limits(g, d), win);
-      if (usable(t)) samples.push_back(t);
-    }
-  }
-  samples.push_back(clamped_to(Twist{0.0, 0.0}, win));
-  samples.push_back(s.preferred);  // executable and within the window (made so below)
-  const Vec2 to = s.target - s.robot.pose.position();
-  const double bearing = to.squaredNorm() > 1e-18 ? std::atan2(to.y(), to.x()) : s.robot.pose.theta;
-  const double turn = vofleet_test::angle_diff(bearing, s.robot.pose.theta);
-  const Twist align = clamped_to(Twist{0.0, 2.0 * turn / s.vo.horizon_s}, win);
-  if (usable(align)) samples.push_back(align);
-  return samples;
-}
-
-// ------------------------------------------------------------ the model of one sample's motion
-
-// First s in [0, span] at which p(s) = P - U s comes within rho of the origin, or +inf: starting
-// within, only a motion that closes in touches (at once); else the smaller root of
-// |P - U s| = rho, written as c / (b + sqrt(b^2 - a c)) to avoid the cancellation.
-double entry_time(const Vec2& P, const Vec2& U, double rho, double span) {
-  const double c = P.squaredNorm() - rho * rho, b = P.dot(U);
-  if (c < 0.0) return b > 0.0 ? 0.0 : kInf;
-  const double a = U.squaredNorm();
-  if (a <= 0.0 || b <= 0.0) return kInf;
-  const double disc = b * b - a * c;
-  if (disc < 0.0) return kInf;
-  const double s = c / (b + std::sqrt(disc));
-  return s <= span ? s : kInf;
-}
-
-// Least |P - U s| over s in [0, span].
-double closest_distance(const Vec2& P, const Vec2& U, double span) {
-  const double a = U.squaredNorm(), b = P.dot(U);
-  const double s = a > 0.0 && b > 0.0 ? std::min(b / a, span) : 0.0;
-  return (P - U * s).norm();
-}
-
-class BruteForce {
- public:
-  explicit BruteForce(const Scene& s) : s_(s), win_(window_of(s)) {
-    const Vec2 p = s.robot.pose.position();
-    const double reach = std::max(std::abs(win_.v_lo), std::abs(win_.v_hi));
-    const double r = s.robot.radius_m;
-    // Only what some sample could reach within its horizon can touch or rank anything: farther
-    // discs and obstacles are left out, as the planner leaves them out.
-    for (const MovingDisc& d : s.moving) {
-      const double d0 = (d.position - p).norm(), R = r + d.radius_m + s.vo.safety_margin_m;
-      if (d0 > s.vo.neighbour_range_m + d.radius_m) continue;
-      if (d0 - R > (2.0 * reach + d.velocity.norm()) * s.vo.horizon_s) continue;
-      discs_.push_back({&d, d0, R, r + d.radius_m});
-    }
-    for (const StaticObstacle& o : s.statics) {
-      const double d0 = vofleet_test::obstacle_distance(o, p);
-      if (d0 > s.vo.neighbour_range_m || d0 > 2.0 * reach * s.vo.static_horizon_s + r + s.vo.safety_margin_m) continue;
-      obstacles_.push_back({&o, d0});
-    }
-  }
-
-  std::size_t obstacles_in_range() const { return discs_.size() + obstacles_.size(); }
-
-  /// Time (s) to the first contact with the margins (or, `with_margin` false, the sum of radii),
-  /// capped at the horizon.
-  double time_to_contact(const Twist& u, bool with_margin) const {
-    const double tau = s_.vo.horizon_s, h = tau / pieces(), inflation = arc_inflation(u, tau);
-    double first = tau;
-    for (const Disc& d : discs_) {
-      // Inside the margin and closer to contact than the arc strays from its chord: it may touch
-      // at once, whatever the chord does.
-      if (d.d0 < d.R && d.d0 >= d.C && inflation > d.d0 - d.C) return 0.0;
-      const double rho = std::min(with_margin ? d.R : d.C, d.d0) + inflation;
-      for (int k = 0; k < pieces() && k * h < first; ++k) {
-        const double t0 = k * h;
-        const Vec2 a = at(u, t0), b = at(u, t0 + h);
-        const double s = entry_time(d.disc->position + d.disc->velocity * t0 - a, (b - a) / h - d.disc->velocity, rho, h);
-        if (std::isfinite(s)) {
-          first = std::min(first, t0 + s);
-          break;
-        }
-      }
-    }
-    const double hs = s_.vo.static_horizon_s / pieces(), inflation_s = arc_inflation(u, s_.vo.static_horizon_s);
-    const double r = s_.robot.radius_m, clearance = r + s_.vo.safety_margin_m;
-    for (const Obstacle& o : obstacles_) {
-      if (o.d0 < clearance && o.d0 >= r && inflation_s > o.d0 - r) return 0.0;
-      // Inside the margin: no closer than now (a nanometre of slack for its rounding).
-      const double limit = std::min(with_margin ? clearance : r, o.d0 - 1e-9) + inflation_s;
-      for (int k = 0; k < pieces() && k * hs < first; ++k) {
-        const double t0 = k * hs;
-        const Vec2 a = at(u, t0), b = at(u, t0 + hs);
-        auto swept = [&](double s) { return vofleet_test::segment_obstacle_distance(*o.obstacle, a, a + (b - a) * (s / hs)); };
-        if (swept(hs) >= limit) continue;
-        // The swept chord's distance never grows with s: bisect to the last bit.
-        double lo = 0.0, hi = hs;
-        if (swept(0.0) < limit) hi = 0.0;
-        for (int it = 0; it < 60 && hi > lo; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          (swept(mid) < limit ? hi : lo) = mid;
-        }
-        first = std::min(first, t0 + lo);
-        break;
-      }
-    }
-    return std::max(0.0, first);
-  }
-
-  /// The least distance (m) beyond the margins during [0, until_s] (negative: inside them).
-  double clearance(const Twist& u, double until_s) const {
-    const double tau = s_.vo.horizon_s, h = tau / pieces(), inflation = arc_inflation(u, tau);
-    double least = kInf;
-    for (const Disc& d : discs_) {
-      for (int k = 0; k < pieces() && k * h < until_s; ++k) {
-        const double t0 = k * h;
-        const Vec2 a = at(u, t0), b = at(u, t0 + h);
-        const Vec2 P = d.disc->position + d.disc->velocity * t0 - a, U = (b - a) / h - d.disc->velocity;
-        least = std::min(least, closest_distance(P, U, std::min(h, until_s - t0)) - d.R - inflation);
-      }
-    }
-    const double hs = s_.vo.static_horizon_s / pieces(), inflation_s = arc_inflation(u, s_.vo.static_horizon_s);
-    const double margin = s_.robot.radius_m + s_.vo.safety_margin_m + inflation_s;
-    for (const Obstacle& o : obstacles_) {
-      for (int k = 0; k < pieces() && k * hs < until_s; ++k) {
-        const double t0 = k * hs, span = std::min(hs, until_s - t0);
-        const Vec2 a = at(u, t0), b = at(u, t0 + hs);
-        least = std::min(least, vofleet_test::segment_obstacle_distance(*o.obstacle, a, a + (b - a) * (span / hs)) - margin);
-      }
-    }
-    return least;
-  }
-
-  /// How passive safety's test within the period ends for sample u, and how close it was:
-  /// `hit` when, during the period, its chord (inflated by a bound of the arc's deviation from
-  /// it) comes within contact plus `extra` of a disc held where it is now (already closer: gets
-  /// any closer), extra being how far the disc moves in the period, or for another robot half the
-  /// gap if more. `margin` is the smallest relative distance of any test from its threshold.
-  struct PeriodTest {
-    bool hit = false;
-    double margin = kInf;
-  };
-  PeriodTest within_reach_of_a_disc(const Twist& u) const {
-    const double dt = s_.dt;
-    const Vec2 p = s_.robot.pose.position();
-    const Vec2 U = (at(u, dt) - p) / dt;
-    const double length = std::abs(u.v) * dt, turn = std::abs(u.w) * dt;
-    // The sagitta's leading term bounds the deviation while the turn is at most a radian.
-    const double deviation = turn <= 1.0 ? 0.125 * length * turn : length;
-    PeriodTest out;
-    for (const Disc& d : discs_) {
-      const Vec2 P = d.disc->position - p;
-      double extra = d.disc->velocity.norm() * dt;
-      if (d.disc->reciprocating) extra = std::max(extra, 0.5 * (d.d0 - d.C));
-      const double reach = d.C + deviation + extra;
-      const double limit = std::min(P.squaredNorm() - 1e-12, reach * reach);
-      const double closest = closest_distance(P, U, dt);
-      const double closest_sq = closest * closest;
-      out.hit = out.hit || closest_sq < limit;
-      out.margin = std::min(out.margin, std::abs(closest_sq - limit) / std::max(1.0, limit));
-    }
-    return out;
-  }
-
- private:
-  struct Disc {
-    const MovingDisc* disc;
-    double d0, R, C;  // distance now, sum of radii plus the margin, sum of radii (m)
-  };
-  struct Obstacle {
-    const StaticObstacle* obstacle;
-    double d0;  // distance from the robot's centre now (m)
-  };
-
-  int pieces() const { return s_.vo.arc_segments; }
-  Vec2 at(const Twist& u, double t) const { return arc_position(s_.robot.pose, u, t); }
-
-  // The largest distance between a piece's sub-arc and the chord point moving with it, sampled
-  // at 16 points and enlarged by 2 % (README); 0 for a straight line or a turn on the spot.
-  double arc_inflation(const Twist& u, double horizon_s) const {
-    const double h = horizon_s / pieces();
-    if (!s_.vo.arc_inflation || u.v == 0.0 || std::abs(u.w * h) < 1e-9) return 0.0;
-    const Pose2 origin{0.0, 0.0, 0.0};
-    const Vec2 chord_velocity = arc_position(origin, u, h) / h;
-    double worst = 0.0;
-    for (int j = 1; j < 16; ++j) {
-      const double s = h * j / 16.0;
-      worst = std::max(worst, (arc_position(origin, u, s) - chord_velocity * s).norm());
-    }
-    return worst * 1.02;
-  }
-
-  const Scene& s_;
-  Window win_;
-  std::vector<Disc> discs_;
-  std::vector<Obstacle> obstacles_;
-};
-
 // ------------------------------------------------------------ dense scenes that evolve
 
 struct World {
   std::mt19937 rng;
-  Scene scene;
+  PlannerCall scene;
   Vec2 goal = Vec2::Zero();
   double unit() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng); }
 };
 
 void random_parameters(World& w, bool acceleration_limits) {
-  Scene& s = w.scene;
+  PlannerCall& s = w.scene;
   s.vo = VoParams{};
   const double horizons[] = {2.0, 3.0, 4.0}, margins[] = {0.0, 0.1, 0.2}, periods[] = {0.05, 0.1, 0.2};
   const int pieces[] = {1, 2, 3, 5, 8, 16};
@@ -403,7 +144,7 @@ void random_parameters(World& w, bool acceleration_limits) {
 
 // A disc near the robot: sometimes inside the margin already, half of them heading for it.
 MovingDisc random_disc(World& w) {
-  const Scene& s = w.scene;
+  const PlannerCall& s = w.scene;
   MovingDisc d;
   d.radius_m = 0.2 + 0.25 * w.unit();
   d.reciprocating = w.rng() % 5 < 2;
@@ -438,7 +179,7 @@ StaticObstacle random_static(World& w) {
 
 void new_block(World& w, bool acceleration_limits) {
   random_parameters(w, acceleration_limits);
-  Scene& s = w.scene;
+  PlannerCall& s = w.scene;
   s.robot.pose = Pose2{20.0 * w.unit() - 10.0, 20.0 * w.unit() - 10.0, 2.0 * kPi * w.unit() - kPi};
   s.robot.radius_m = 0.2 + 0.2 * w.unit();
   s.robot.current = Twist{};
@@ -455,10 +196,10 @@ void new_block(World& w, bool acceleration_limits) {
 // The preferred command heads for the goal; it is made executable and reachable (within the
 // window and the wheel limits), so that the planner takes it as it is.
 void prefer_the_goal(World& w) {
-  Scene& s = w.scene;
+  PlannerCall& s = w.scene;
   const Vec2 to = w.goal - s.robot.pose.position();
   const double error = vofleet_test::angle_diff(std::atan2(to.y(), to.x()), s.robot.pose.theta);
-  const Window win = window_of(s);
+  const SampleWindow win = window_of(s);
   s.target = s.robot.pose.position() + std::min(1.0, to.norm()) * to.normalized();
   s.preferred = clamped_to(scaled_into_limits({s.drive.v_max_mps * std::max(0.0, std::cos(error)), 1.5 * error}, s.drive), win);
   if (fastest_wheel(s.preferred, s.drive) > s.drive.wheel_speed_max_radps) s.preferred = clamped_to(s.robot.current, win);
@@ -467,7 +208,7 @@ void prefer_the_goal(World& w) {
 // The robot executes the command for one period; the discs walk on, and one that fell behind is
 // replaced by a new one near the robot, so that the crowd stays dense.
 void advance(World& w, const Twist& command) {
-  Scene& s = w.scene;
+  PlannerCall& s = w.scene;
   const Vec2 p = arc_position(s.robot.pose, command, s.dt);
   s.robot.pose = Pose2{p.x(), p.y(), vofleet_test::angle_diff(s.robot.pose.theta + command.w * s.dt, 0.0)};
   s.robot.current = command;
@@ -496,7 +237,7 @@ struct Tally {
 // Checks one fallback call: the sample the twin drove is of the longest time to contact (within
 // the tie), enters the margins least during the period, then keeps farthest from them over the
 // horizon; and the planner braked exactly when the rule says.
-void check_fallback(const Scene& s, const PlanResult& main, const PlanResult& twin, Tally& tally) {
+void check_fallback(const PlannerCall& s, const PlanResult& main, const PlanResult& twin, Tally& tally) {
   const BruteForce brute(s);
   ASSERT_EQ(twin.obstacles_considered, static_cast<int>(brute.obstacles_in_range()));
   const std::vector<Twist> samples = every_sample(s);
@@ -558,7 +299,7 @@ void check_fallback(const Scene& s, const PlanResult& main, const PlanResult& tw
         << period.hit << "; the fallback " << describe(chosen);
   }
   if (main.status == PlanStatus::braking) {
-    const Window win = window_of(s);
+    const SampleWindow win = window_of(s);
     ASSERT_EQ(main.command.v, std::clamp(0.0, win.v_lo, win.v_hi)) << "the stop is the slowest command within reach";
     ASSERT_EQ(main.command.w, std::clamp(0.0, win.w_lo, win.w_hi));
   } else {
@@ -580,7 +321,7 @@ void run_fallback_property(bool acceleration_limits, unsigned seed, int calls, T
       twin = std::make_unique<VoPlanner>(off, w.scene.drive);
     }
     prefer_the_goal(w);
-    const Scene& s = w.scene;
+    const PlannerCall& s = w.scene;
     SCOPED_TRACE("seed " + std::to_string(seed) + " call " + std::to_string(call) + " (block " +
                  std::to_string(call / calls_per_block) + "): " + describe(s));
     const PlanResult main = planner->plan(s.robot, s.preferred, s.target, s.moving, s.statics, s.dt);
