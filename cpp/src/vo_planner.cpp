@@ -14,6 +14,7 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr int deviation_points = 16;  // time samples per piece for the arc-to-chord deviation
+constexpr double static_contact_resolution_s = 1e-12;  // of a time to contact a static obstacle
 
 /// Closest squared distance to the origin of P - U s for s in [0, T].
 double closest_squared(const Vec2& P, const Vec2& U, double T) {
@@ -652,13 +653,20 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
         return segment_polygon_distance(o.polygon, a, b);
       };
       if (distance_along(static_piece_s_) >= limit) continue;
-      // Bisection on the first time the swept piece comes too close.
-      double lo = 0.0, hi = static_piece_s_;
-      for (int it = 0; it < 20; ++it) {
+      // Bisection on the first time the swept piece comes too close (its distance never grows
+      // with s), to static_contact_resolution_s: far below the fallback's tie of 1e-9 s, so that
+      // the times it compares are the contact times (twenty halvings of a piece left up to 2 us,
+      // and the fallback took a sample that touches a box at once over one clear for 3 ns). It
+      // stops sooner once the rest cannot matter: contact surely at or before cutoff_s, or not
+      // before the earliest contact found so far. lo never passes the contact time.
+      const double t0 = static_piece_s_ * static_cast<double>(k);
+      double lo = 0.0, hi = distance_along(0.0) < limit ? 0.0 : static_piece_s_;
+      for (int it = 0; it < 64 && hi - lo > static_contact_resolution_s && t0 + hi > cutoff_s && t0 + lo < first;
+           ++it) {
         const double mid = 0.5 * (lo + hi);
         if (distance_along(mid) < limit) hi = mid; else lo = mid;
       }
-      first = std::min(first, static_piece_s_ * static_cast<double>(k) + lo);
+      first = std::min(first, t0 + lo);
       break;
     }
     if (first <= cutoff_s) break;
@@ -697,8 +705,11 @@ double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, doub
       const double span = std::min(static_piece_s_, until_s - t0);
       const Vec2 a = p + rotate(Vec2(spieces[k].start_x, spieces[k].start_y), c, sn);
       const Vec2 b = a + rotate(Vec2(spieces[k].vel_x, spieces[k].vel_y), c, sn) * span;
+      // A distance, 0 when the piece enters the obstacle, as for polygons and in the tests of
+      // contact: a circle's depth would rank two pieces through it by how deep they go, where
+      // a box's cannot, and the ranking would no longer be by distance to the margins.
       const double dist = o.kind == StaticObstacle::Kind::circle
-                              ? point_segment_distance(o.circle.center, a, b) - o.circle.radius_m
+                              ? std::max(0.0, point_segment_distance(o.circle.center, a, b) - o.circle.radius_m)
                               : segment_polygon_distance(o.polygon, a, b);
       least = std::min(least, dist - clearance);
     }
@@ -1008,8 +1019,9 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   }
   // Nothing is admissible: take the sample that stays clear longest (the longest time to
   // contact, best_ttc), or rather, of those that stay clear within 1e-9 s of that long, the
-  // one that keeps farthest from the obstacles' margins during the next control period, then
-  // over the horizon, then the least penalty. In a crowd that already presses on the robot
+  // one that enters the obstacles' margins least during the next control period (one that stays
+  // out of them counts as 0; ties within 1e-12 m), then keeps farthest from them over the
+  // horizon, then the least penalty. In a crowd that already presses on the robot
   // every sample "touches" at once (time 0); the clearances then tell backing off from driving
   // on into the press, which least penalty alone would choose.
   //
@@ -1043,10 +1055,11 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
   }
   std::size_t best = pref_index;
   double best_near = -inf, best_clearance = -inf;
-  const double near_s = std::min(dt_s, piece_s_);
+  // "During the next control period" is the whole period, even when it spans more than one
+  // piece (predicted_clearance takes any time span).
   auto consider = [&](std::size_t index) {
     if (ttc_[index] < best_ttc - 1e-9) return;
-    const double near = std::min(0.0, predicted_clearance(index, robot.pose, near_s));
+    const double near = std::min(0.0, predicted_clearance(index, robot.pose, dt_s));
     if (near < best_near - 1e-12) return;
     const double clearance = predicted_clearance(index, robot.pose, params_.horizon_s);
     if (near > best_near + 1e-12 || clearance > best_clearance) {

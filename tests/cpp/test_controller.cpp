@@ -1,57 +1,30 @@
-// The per-robot controller: no allocation per cycle, safe answers to bad input, and the same
-// commands as the simulation step for step.
+// The per-robot controller: no allocation per cycle by any allocator, safe answers to bad
+// input, configuration errors that name the field, the leader's slowdown and the seeded
+// symmetry breaking. It needs vofleet::control only, so that the same tests run on the robot's
+// board (tests/cmake/cross_build_control.cmake); test_controller_simulation.cpp has the rest.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
+#include <cstdint>
+#include <iostream>
 #include <limits>
-#include <new>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "vofleet/controller.hpp"
 #include "vofleet/error.hpp"
-#include "vofleet/human.hpp"
-#include "vofleet/simulation.hpp"
-
-// ---- a counting global operator new: every allocation of this test binary goes through it ----
-// GCC sees the replaced operators inlined into free() and warns of a mismatch that is not one.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "vofleet/formation_shapes.hpp"
+#include "vofleet/reshaping.hpp"
 
 namespace {
 
 using namespace vofleet;
+using vofleet_test::CountAllocations;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-struct CountAllocations {
-  CountAllocations() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~CountAllocations() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
-};
 
 bool within_limits(const Twist& t, const DiffDriveParams& d) {
   const WheelSpeeds w = inverse_kinematics(t, d);
@@ -83,67 +56,123 @@ std::vector<StaticObstacle> many_statics() {
   return s;
 }
 
-TEST(Controller, NoAllocationAcrossThousandsOfCallsInAMovingScene) {
-  ControllerConfig cfg = small_config();
-  // Formation-aware avoidance on, so that its paths are counted too.
-  cfg.vo.weight_slot = 1.0;
-  cfg.leader_slowdown.gain_per_m = 1.0;
+// What a moving scene made the controllers do, besides allocating.
+struct SceneRun {
+  long calls = 0, allocations = 0;
+  int plans[5] = {0, 0, 0, 0, 0};  // by PlanStatus
+  std::uint32_t flags_seen = 0;
+  double leader_x = 0.0;
+};
+
+// A leader and its follower, 5000 cycles each at 100 Hz, among nine moving discs (more than
+// max_neighbours) and nine statics (more than max_statics, one polygon with more vertices than
+// max_polygon_vertices); three of the discs come back every 4 s walking straight at the leader,
+// so that the planner also finds nothing admissible and brakes. The leader's pose goes missing
+// for the follower now and then. Only the calls to update() are counted.
+SceneRun run_moving_scene(const ControllerConfig& cfg) {
   Controller leader = Controller::path_follower(cfg, {{0, 0}, {20, 0}});
   Controller follower = Controller::follower(cfg, v_slot(1.5, 0.5, FormationSide::left));
-  const std::vector<StaticObstacle> statics = many_statics();  // 9 > max_statics: truncated
-  std::vector<MovingDisc> discs(9);                             // 9 > max_neighbours: truncated
+  const std::vector<StaticObstacle> statics = many_statics();
+  std::vector<MovingDisc> discs(9);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-0.2, 0.2);
   Pose2 lp{0, 0, 0}, fp{-1.3, 0.7, 0};
   Twist lv, fv;
-  std::uint32_t flags_seen = 0;
+  SceneRun run;
+  CountAllocations counter;  // (started and read around update() only, below)
   long allocations = 0;
-  {
-    CountAllocations counter;
-    for (int cycle = 0; cycle < 5000; ++cycle) {
-      const double t = cycle * 0.01;
-      for (std::size_t k = 0; k < discs.size(); ++k) {
-        const double phase = t * 0.3 + static_cast<double>(k);
-        discs[k].position = Vec2(2.0 + 2.0 * static_cast<double>(k) + jitter(rng), 2.0 * std::sin(phase));
-        discs[k].velocity = Vec2(-0.3, 0.6 * std::cos(phase));
-        discs[k].radius_m = 0.3;
-        discs[k].id = static_cast<int>(k);
-      }
-      Perception in;
-      in.pose = lp;
-      in.velocity = lv;
-      in.neighbours = discs.data();
-      in.neighbour_count = discs.size();
-      in.statics = statics.data();
-      in.static_count = statics.size();
-      in.dt_s = 0.01;
-      in.followers_error_m = (fp.position() - slot_position(lp, follower.slot())).norm();
-      const ControlOutput lo = leader.update(in);
-      in.pose = fp;
-      in.velocity = fv;
-      in.has_leader = cycle % 500 < 450;  // the leader's pose goes missing now and then
-      in.leader_pose = lp;
-      in.leader_velocity = lv;
-      in.followers_error_m = kNan;
-      const ControlOutput fo = follower.update(in);
-      flags_seen |= lo.flags | fo.flags;
-      lv = lo.command;
-      fv = fo.command;
-      lp = integrate(lp, lv, 0.01);
-      fp = integrate(fp, fv, 0.01);
+  for (int cycle = 0; cycle < 5000; ++cycle) {
+    const double t = cycle * 0.01;
+    for (std::size_t k = 0; k < discs.size(); ++k) {
+      const double phase = t * 0.3 + static_cast<double>(k);
+      discs[k].position = Vec2(2.0 + 2.0 * static_cast<double>(k) + jitter(rng), 2.0 * std::sin(phase));
+      discs[k].velocity = Vec2(-0.3, 0.6 * std::cos(phase));
+      discs[k].radius_m = 0.3;
+      discs[k].id = static_cast<int>(k);
     }
-    allocations = counter.count();
+    // Walkers: for 1.2 s of every 4 s, from 1.6 m away at 1 m/s towards the leader.
+    if (cycle % 400 < 120) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double bearing = 2.1 * static_cast<double>(k) + 0.7, walked = 0.01 * (cycle % 400);
+        const Vec2 towards(-std::cos(bearing), -std::sin(bearing));
+        discs[k].position = lp.position() - 1.6 * towards + walked * towards;
+        discs[k].velocity = towards;
+      }
+    }
+    Perception in;
+    in.pose = lp;
+    in.velocity = lv;
+    in.neighbours = discs.data();
+    in.neighbour_count = discs.size();
+    in.statics = statics.data();
+    in.static_count = statics.size();
+    in.dt_s = 0.01;
+    in.followers_error_m = (fp.position() - slot_position(lp, follower.slot())).norm();
+    const long before_leader = counter.count();
+    const ControlOutput lo = leader.update(in);
+    allocations += counter.count() - before_leader;
+    in.pose = fp;
+    in.velocity = fv;
+    in.has_leader = cycle % 500 < 450;
+    in.leader_pose = lp;
+    in.leader_velocity = lv;
+    in.followers_error_m = kNan;
+    const long before_follower = counter.count();
+    const ControlOutput fo = follower.update(in);
+    allocations += counter.count() - before_follower;
+    run.calls += 2;
+    for (const ControlOutput* out : {&lo, &fo}) {
+      run.flags_seen |= out->flags;
+      ++run.plans[static_cast<int>(out->plan)];
+    }
+    lv = lo.command;
+    fv = fo.command;
+    lp = integrate(lp, lv, 0.01);
+    fp = integrate(fp, fv, 0.01);
   }
-  EXPECT_EQ(allocations, 0) << "heap allocations in 10000 controller calls";
-  // The scene exercised the over-capacity paths and the missing leader.
-  EXPECT_NE(flags_seen & static_cast<std::uint32_t>(ControlFlag::neighbours_truncated), 0u);
-  EXPECT_NE(flags_seen & static_cast<std::uint32_t>(ControlFlag::statics_truncated), 0u);
-  EXPECT_NE(flags_seen & static_cast<std::uint32_t>(ControlFlag::polygon_simplified), 0u);
-  EXPECT_NE(flags_seen & static_cast<std::uint32_t>(ControlFlag::no_leader), 0u);
-  EXPECT_GT(lp.x, 1.0) << "the leader made progress";
+  run.allocations = allocations;
+  run.leader_x = lp.x;
+  return run;
+}
+
+void expect_no_allocation(const char* what, const SceneRun& run) {
+  std::cout << "[ real time ] " << what << ": " << run.calls << " calls to update(), " << run.allocations
+            << " allocations; plans free " << run.plans[0] << ", avoiding " << run.plans[1] << ", no_admissible "
+            << run.plans[2] << ", braking " << run.plans[4] << "\n";
+  EXPECT_EQ(run.calls, 10000);
+  EXPECT_EQ(run.allocations, 0) << "allocations (malloc, calloc, realloc, aligned, operator new) in update()";
+  // The scene took every path that matters: avoiding, nothing admissible, braking, the
+  // over-capacity paths and the missing leader.
+  EXPECT_GT(run.plans[static_cast<int>(PlanStatus::avoiding)], 100);
+  EXPECT_GT(run.plans[static_cast<int>(PlanStatus::no_admissible)], 100);
+  EXPECT_GT(run.plans[static_cast<int>(PlanStatus::braking)], 100);
+  EXPECT_NE(run.flags_seen & static_cast<std::uint32_t>(ControlFlag::neighbours_truncated), 0u);
+  EXPECT_NE(run.flags_seen & static_cast<std::uint32_t>(ControlFlag::statics_truncated), 0u);
+  EXPECT_NE(run.flags_seen & static_cast<std::uint32_t>(ControlFlag::polygon_simplified), 0u);
+  EXPECT_NE(run.flags_seen & static_cast<std::uint32_t>(ControlFlag::no_leader), 0u);
+  EXPECT_GT(run.leader_x, 1.0) << "the leader made progress";
+}
+
+TEST(ControllerRealTime, UpdateAllocatesNothingWithAccelerationLimits) {
+  VOFLEET_REQUIRE_ALLOCATION_COUNTING();
+  ControllerConfig cfg = small_config();  // 1 m/s^2, 2 rad/s^2: the planner's own grid moves
+  cfg.vo.weight_slot = 1.0;  // formation-aware avoidance on, so that its paths are counted too
+  cfg.leader_slowdown.gain_per_m = 1.0;
+  expect_no_allocation("with acceleration limits", run_moving_scene(cfg));
+}
+
+TEST(ControllerRealTime, UpdateAllocatesNothingWithoutAccelerationLimits) {
+  VOFLEET_REQUIRE_ALLOCATION_COUNTING();
+  ControllerConfig cfg = small_config();
+  cfg.drive.accel_max_mps2 = kInf;  // the grid shared between planners, never rebuilt
+  cfg.drive.angular_accel_max_radps2 = kInf;
+  cfg.vo.weight_slot = 1.0;
+  cfg.leader_slowdown.gain_per_m = 1.0;
+  expect_no_allocation("without acceleration limits", run_moving_scene(cfg));
 }
 
 TEST(ControllerRealTime, ReshapingAndSetSlotAllocateNothing) {
+  VOFLEET_REQUIRE_ALLOCATION_COUNTING();
   // The leader's firmware measures the corridor, reshapes and sends the slots every cycle.
   FormationShape v, column;
   column.kind = ShapeKind::column;
@@ -174,18 +203,6 @@ TEST(ControllerRealTime, ReshapingAndSetSlotAllocateNothing) {
   EXPECT_EQ(switches, 2) << "to the column before the doorway and back after it";
   EXPECT_FALSE(follower.set_slot({kNan, 0.0}));
   EXPECT_DOUBLE_EQ(follower.slot().forward_m, formation.slot(0).forward_m);
-}
-
-TEST(Controller, TheCounterSeesAllocations) {
-  // The check above can fail: the same counter sees a vector grow.
-  long allocations = 0;
-  {
-    CountAllocations counter;
-    std::vector<int> grows;
-    for (int k = 0; k < 100; ++k) grows.push_back(k);
-    allocations = counter.count();
-  }
-  EXPECT_GT(allocations, 0);
 }
 
 TEST(Controller, InvalidInputGivesAStopAndSaysSo) {
@@ -302,39 +319,6 @@ TEST(Controller, BadConfigurationThrowsNamingTheField) {
   EXPECT_THROW((void)Controller::path_follower(ControllerConfig{}, {}), ConfigError);
 }
 
-// The paper-like scene run twice: by the Simulation, and by a loop written here that builds
-// each robot's perception and calls its own Controller, as firmware would.
-WorldConfig formation_scene() {
-  WorldConfig w;
-  w.dt_s = 0.1;
-  w.time_limit_s = 45.0;
-  w.linger_s = 2.0;
-  RobotConfig lead;
-  lead.name = "lead";
-  lead.path = {{0, 0}, {14, 0}};
-  w.robots.push_back(lead);
-  for (FormationSide side : {FormationSide::left, FormationSide::right}) {
-    RobotConfig f;
-    f.name = side == FormationSide::left ? "left" : "right";
-    f.leader = "lead";
-    f.slot = v_slot(1.5, 0.5236, side);
-    const Vec2 s = slot_position(lead.start, f.slot);
-    f.start = {s.x(), s.y(), 0};
-    f.drive.v_max_mps = 0.65;
-    w.robots.push_back(f);
-  }
-  HumanConfig h1;
-  h1.start = {12, 0.1};
-  h1.velocity = {-0.5, 0};
-  HumanConfig h2;
-  h2.start = {8, -6};
-  h2.velocity = {0, 0.5};
-  w.humans = {h1, h2};
-  w.statics.push_back(StaticObstacle::make_box({4.0, 0.75}, 0.6, 0.6));
-  w.statics.push_back(StaticObstacle::make_circle({10.5, -0.75}, 0.35));
-  return w;
-}
-
 // The leader's preferred command is scaled by leader_speed_scale of the error it is given, v and
 // w alike (the same path, slower); followers ignore the field.
 TEST(ControllerLeaderSlowdown, ScalesTheLeadersPreferredCommand) {
@@ -406,92 +390,12 @@ TEST(ControllerSymmetryBreaking, ScalesThePreferredCommandByAFactorFixedPerSeed)
   EXPECT_DOUBLE_EQ(scaled.preferred.v, cfg.symmetry_scale() * plain.preferred.v);
   EXPECT_DOUBLE_EQ(scaled.preferred.w, cfg.symmetry_scale() * plain.preferred.w);
 
-  // The simulation seeds each robot from WorldConfig::symmetry_seed and its name, not its index.
-  EXPECT_EQ(robot_symmetry_seed(3, "r1"), robot_symmetry_seed(3, "r1"));
-  EXPECT_NE(robot_symmetry_seed(3, "r1"), robot_symmetry_seed(3, "r2"));
-  EXPECT_NE(robot_symmetry_seed(3, "r1"), robot_symmetry_seed(4, "r1"));
-  WorldConfig world;
-  RobotConfig robot;
-  robot.name = "r1";
-  robot.path = {{0, 0}, {1, 0}};
-  robot.speed_spread = 0.2;
-  world.symmetry_seed = 3;
-  world.robots = {robot};
-  const ControllerConfig built = controller_config(robot, world);
-  EXPECT_EQ(built.speed_spread, 0.2);
-  EXPECT_EQ(built.symmetry_seed, robot_symmetry_seed(3, "r1"));
-
   // Out of [0, 0.5]: a ConfigError naming the field.
   for (double bad : {-0.1, 0.6, kNan}) {
     ControllerConfig c;
     c.speed_spread = bad;
     EXPECT_THROW(c.validate(), ConfigError) << bad;
-    RobotConfig r = robot;
-    r.speed_spread = bad;
-    try {
-      r.validate();
-      ADD_FAILURE() << "speed_spread " << bad << " accepted";
-    } catch (const ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("speed_spread"), std::string::npos) << e.what();
-    }
   }
-}
-
-TEST(Controller, SameCommandsAsTheSimulationStepForStep) {
-  const WorldConfig world = formation_scene();
-  Simulation sim(world);
-  const std::size_t n = world.robots.size();
-  std::vector<Controller> controllers;
-  for (const RobotConfig& rc : world.robots) {
-    const ControllerConfig cc = controller_config(rc, world);
-    controllers.push_back(rc.is_follower() ? Controller::follower(cc, rc.slot)
-                                           : Controller::path_follower(cc, rc.path));
-  }
-  std::vector<Pose2> pose;
-  std::vector<Twist> command(n);
-  for (const RobotConfig& rc : world.robots) pose.push_back(rc.start);
-  std::vector<Human> humans(world.humans.begin(), world.humans.end());
-  int steps = 0, avoiding = 0;
-  while (sim.state() == RunState::running && steps < 400) {
-    std::vector<Twist> next(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::vector<MovingDisc> discs;
-      for (std::size_t j = 0; j < n; ++j) {
-        if (j != i) discs.push_back({pose[j].position(), velocity_vector(pose[j], command[j]), 0.3, static_cast<int>(j)});
-      }
-      for (std::size_t h = 0; h < humans.size(); ++h) {
-        discs.push_back({humans[h].position(), humans[h].velocity(), humans[h].radius_m(), static_cast<int>(n + h)});
-      }
-      Perception in;
-      in.pose = pose[i];
-      in.velocity = command[i];
-      in.dt_s = world.dt_s;
-      in.has_leader = world.robots[i].is_follower();
-      in.leader_pose = pose[0];
-      in.neighbours = discs.data();
-      in.neighbour_count = discs.size();
-      in.statics = world.statics.data();
-      in.static_count = world.statics.size();
-      const ControlOutput out = controllers[i].update(in);
-      next[i] = out.command;
-      if (out.plan != PlanStatus::free) ++avoiding;
-    }
-    sim.step();
-    ++steps;
-    for (std::size_t i = 0; i < n; ++i) {
-      SCOPED_TRACE("step " + std::to_string(steps) + " robot " + std::to_string(i));
-      ASSERT_EQ(next[i].v, sim.robots()[i].command.v);
-      ASSERT_EQ(next[i].w, sim.robots()[i].command.w);
-      command[i] = next[i];
-      pose[i] = integrate(pose[i], command[i], world.dt_s);
-      ASSERT_EQ(pose[i].x, sim.robots()[i].pose.x);
-      ASSERT_EQ(pose[i].y, sim.robots()[i].pose.y);
-    }
-    for (Human& h : humans) h.step(world.dt_s);
-  }
-  EXPECT_EQ(sim.state(), RunState::completed);
-  EXPECT_GT(avoiding, 0) << "the scene made the planners work";
-  EXPECT_EQ(sim.metrics().collisions.total(), 0);
 }
 
 }  // namespace
