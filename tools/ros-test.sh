@@ -4,8 +4,9 @@
 # Builds the catkin package ros1/vofleet_ros in a workspace under build/ (ROS_WS), starts a
 # roscore on a free port of 127.0.0.1 (so that it meets no other master), runs pytest on
 # tests/ros with the venv's python (it sees Debian's rospy and the pip-installed vofleet), and
-# stops the roscore whatever happens. Exits non-zero if anything fails; the last line is
-# pytest's summary. Needs `make install` first (the Makefile's ros-test target does it).
+# stops the roscore whatever happens. Exits non-zero if anything fails, and a test that would
+# be skipped there fails (VOFLEET_REQUIRE_ROS=1); the last line is pytest's summary. Needs
+# `make install` first (the Makefile's ros-test target does it).
 #
 #   tools/ros-test.sh [PYTEST ARGS...]   build, then test (e.g. -k leader_killed -s)
 #   tools/ros-test.sh --build-only       build the workspace only (to run the launch files)
@@ -90,7 +91,10 @@ if ! "$venv/bin/python" -c 'import rosgraph, sys; sys.exit(0 if rosgraph.is_mast
 fi
 echo "ros-test: roscore at $ROS_MASTER_URI (pid $roscore_pid)"
 
-# 4. The tests. The summary line stays the last line of the output.
+# 4. The tests. ROS is expected here (make test, CI): VOFLEET_REQUIRE_ROS=1 makes every test
+# that would be skipped (no generated messages, no master) fail with its reason
+# (tests/ros/conftest.py). The summary line stays the last line of the output.
+export VOFLEET_REQUIRE_ROS=1
 set +e
 "$venv/bin/python" -m pytest tests/ros -q -p no:cacheprovider "$@"
 status=$?

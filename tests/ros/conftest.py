@@ -1,8 +1,10 @@
 """Fixtures of the ROS 1 tests: a probe node in this process, launch files in subprocesses.
 
 tools/ros-test.sh builds the catkin package, sources its devel space, starts a roscore of its
-own on a free port and runs these tests. Without a master (plain ``pytest tests/ros``) the
-tests that need one are skipped and the others (tests/ros/test_control.py, ...) still run.
+own on a free port and runs these tests with ``VOFLEET_REQUIRE_ROS=1``: there every test must
+run, and a test that would be skipped (no generated messages, no master) fails, saying why.
+Without the variable (plain ``pytest tests/ros``) the tests that need ROS are skipped and the
+others (tests/ros/test_control.py, ...) still run.
 """
 
 from __future__ import annotations
@@ -23,12 +25,18 @@ ROOT = Path(__file__).resolve().parents[2]
 PACKAGE = ROOT / "ros1" / "vofleet_ros"
 SCENARIOS = ROOT / "scenarios"
 
+#: Set by tools/ros-test.sh (and so make test and CI): ROS is expected, a skip is a failure.
+REQUIRE_ROS = os.environ.get("VOFLEET_REQUIRE_ROS", "") == "1"
+
 try:  # the devel space of the catkin workspace (messages and the Python package)
     import vofleet_ros.msg  # noqa: F401
     HAVE_DEVEL = True
-except ImportError:  # the ROS-free modules still load from the source tree
+    NO_DEVEL_BECAUSE = ""
+except ImportError as error:  # the ROS-free modules still load from the source tree
     sys.path.insert(0, str(PACKAGE / "src"))
     HAVE_DEVEL = False
+    NO_DEVEL_BECAUSE = (f"vofleet_ros.msg does not import ({error}): the catkin devel space is not sourced or "
+                        "its messages were not generated (tools/ros-test.sh builds and sources it)")
 
 
 def pytest_configure(config: pytest.Config) -> None:
@@ -36,16 +44,43 @@ def pytest_configure(config: pytest.Config) -> None:
     config.addinivalue_line("filterwarnings", "ignore:notifyAll:DeprecationWarning")
 
 
-def master_online() -> bool:
-    if not HAVE_DEVEL or not os.environ.get("ROS_MASTER_URI"):
-        return False
+def _no_master_because() -> str:
+    """Why the tests cannot reach a master ('' when they can)."""
+    if not HAVE_DEVEL:
+        return NO_DEVEL_BECAUSE
+    uri = os.environ.get("ROS_MASTER_URI")
+    if not uri:
+        return "ROS_MASTER_URI is not set (tools/ros-test.sh starts a roscore and sets it)"
     import rosgraph
 
-    return rosgraph.is_master_online()
+    if not rosgraph.is_master_online():
+        return f"no ROS master answers at ROS_MASTER_URI={uri}"
+    return ""
 
 
-needs_master = pytest.mark.skipif(not master_online(), reason="needs tools/ros-test.sh (a roscore and the "
-                                                            "catkin devel space)")
+NO_MASTER_BECAUSE = _no_master_because()
+needs_devel = pytest.mark.skipif(not HAVE_DEVEL, reason=NO_DEVEL_BECAUSE)
+needs_master = pytest.mark.skipif(bool(NO_MASTER_BECAUSE), reason=NO_MASTER_BECAUSE)
+
+
+def pytest_report_header(config: pytest.Config) -> str:
+    ros = "the devel space and a master" if not NO_MASTER_BECAUSE else NO_MASTER_BECAUSE
+    return f"ROS: {ros}; VOFLEET_REQUIRE_ROS={'1: a skip fails' if REQUIRE_ROS else 'unset: tests may skip'}"
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo) -> Any:
+    """With VOFLEET_REQUIRE_ROS=1 a skipped test is reported as failed, with the skip's reason:
+    a run that expects ROS must not pass with the ROS tests left out."""
+    outcome = yield
+    report = outcome.get_result()
+    if REQUIRE_ROS and report.skipped and not hasattr(report, "wasxfail"):
+        longrepr = report.longrepr
+        reason = longrepr[2] if isinstance(longrepr, tuple) and len(longrepr) == 3 else str(longrepr)
+        reason = reason.removeprefix("Skipped: ")
+        report.outcome = "failed"
+        report.longrepr = (f"VOFLEET_REQUIRE_ROS=1 (tools/ros-test.sh, make test): {item.nodeid} must run, "
+                           f"but it would be skipped: {reason}")
 
 
 @pytest.fixture(scope="session")

@@ -8,7 +8,7 @@ import time
 
 import pytest
 
-from conftest import HAVE_DEVEL, SCENARIOS, finite, needs_master, wait_for
+from conftest import SCENARIOS, finite, needs_devel, needs_master, wait_for
 
 SCENARIO = SCENARIOS / "paper_0deg.yaml"
 
@@ -60,7 +60,7 @@ def test_nan_twist_is_ignored_and_odometry_stays_finite(launch, recorder) -> Non
     assert len(warnings) <= 2, [w.msg for w in warnings]  # throttled: 15 bad messages in under 2 s
 
 
-@pytest.mark.skipif(not HAVE_DEVEL, reason="needs the generated messages (tools/ros-test.sh)")
+@needs_devel
 def test_conversions_refuse_non_finite_values() -> None:
     from geometry_msgs.msg import Point, Twist
     from nav_msgs.msg import Odometry
@@ -88,7 +88,7 @@ def test_conversions_refuse_non_finite_values() -> None:
             convert.obstacles_from_msg(ObstacleArray(obstacles=[broken]))
 
 
-@pytest.mark.skipif(not HAVE_DEVEL, reason="needs the generated messages (tools/ros-test.sh)")
+@needs_devel
 def test_obstacles_round_trip_through_the_message() -> None:
     import rospy
     from vofleet import _core

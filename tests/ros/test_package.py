@@ -8,7 +8,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from conftest import HAVE_DEVEL, PACKAGE, ROOT, SCENARIOS
+from conftest import PACKAGE, ROOT, SCENARIOS, needs_devel
 
 PAPER = ["paper_0deg", "paper_m45deg", "paper_m90deg"]
 
@@ -38,7 +38,7 @@ def test_a_launch_file_per_paper_scenario(name: str) -> None:
     assert (PACKAGE / "scenarios" / f"{name}.yaml").resolve() == (SCENARIOS / f"{name}.yaml").resolve()
 
 
-@pytest.mark.skipif(not HAVE_DEVEL, reason="needs the catkin devel space (tools/ros-test.sh)")
+@needs_devel
 def test_roslaunch_resolves_the_paper_launch() -> None:
     out = subprocess.run(["roslaunch", "--nodes", "vofleet_ros", "paper_0deg.launch"], capture_output=True,
                          text=True, timeout=60)
