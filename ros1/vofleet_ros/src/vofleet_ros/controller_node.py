@@ -166,7 +166,8 @@ class ControllerNode:
     def _wait_inputs(self, now: rospy.Time) -> None:
         """With simulated time, waits (briefly, wall clock) for the inputs stamped at ``now``, so
         that every robot plans from the same instant, as in ``vofleet run``. An input that does
-        not come is not waited for again until it is heard."""
+        not come is not waited for again until it is heard, and the tick says so in a warning:
+        it plans from older inputs than the Simulation would."""
         limit = self.p["input_sync_s"]
         if not self.sim_time or limit <= 0:
             return
@@ -194,8 +195,21 @@ class ControllerNode:
                 if remaining <= 0:
                     for key in late:
                         self._sync.discard(key)
+                    topics = ", ".join(sorted(self._input_topic(key) for key in late))
+                    warn_throttled("input sync", 5.0, f"{self.name}: t = {now.to_sec():.1f} s: no {topics} stamped "
+                                                      f"at the tick within input_sync_s {limit:g} s (wall): "
+                                                      "planning from older inputs")
                     return
-                self._cond.wait(remaining)
+                # In slices, so that a shutdown does not wait for a long ~input_sync_s.
+                self._cond.wait(min(remaining, 0.1))
+
+    def _input_topic(self, key) -> str:
+        """The topic of an input a tick waits for (a key of self._sync)."""
+        if key == "obstacles":
+            return "/obstacles"
+        if isinstance(key, tuple):
+            return self.state_subs[key[1]].resolved_name
+        return self.subs[key].resolved_name
 
     def _age(self, latest: _Latest, now: rospy.Time) -> Optional[float]:
         return None if latest.stamp is None else (now - latest.stamp).to_sec()

@@ -4,7 +4,7 @@ A launch file can not loop over the robots of a scenario file, so formation.laun
 node, which reads the scenario and starts ``/<name>/leader`` for every robot that follows a
 path and ``/<name>/follower`` for every robot with a leader, as child processes with their
 parameters set on the parameter server: ``~scenario``, ``~robot``, and the fleet's own
-``~rate_hz``, ``~odom_timeout_s`` and ``~leader_timeout_s`` (followers). A child that
+``~rate_hz``, ``~odom_timeout_s``, ``~input_sync_s`` and ``~leader_timeout_s`` (followers). A child that
 dies is reported and not restarted. On shutdown the children are interrupted, then killed.
 """
 
@@ -24,6 +24,7 @@ PARAMS = [
     Param("scenario", None, "str", doc="path of a scenario file"),
     Param("rate_hz", 0.0, "float", "non_negative", "passed to every controller"),
     Param("odom_timeout_s", 0.5, "float", "positive", "passed to every controller"),
+    Param("input_sync_s", 0.2, "float", "non_negative", "passed to every controller"),
     Param("leader_timeout_s", 0.5, "float", "positive", "passed to every follower"),
 ]
 
@@ -61,7 +62,7 @@ def main() -> int:
             rospy.delete_param(node)
         rospy.set_param(f"{node}/scenario", os.path.abspath(params["scenario"]))
         rospy.set_param(f"{node}/robot", robot.name)
-        for key in ("rate_hz", "odom_timeout_s") + (("leader_timeout_s",) if role == "follower" else ()):
+        for key in ("rate_hz", "odom_timeout_s", "input_sync_s") + (("leader_timeout_s",) if role == "follower" else ()):
             rospy.set_param(f"{node}/{key}", params[key])
         command = [executables[role], f"__name:={role}", f"__ns:=/{robot.name}"]
         children.append((node, subprocess.Popen(command, preexec_fn=_die_with_parent)))

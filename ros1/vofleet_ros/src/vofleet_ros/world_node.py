@@ -70,6 +70,9 @@ class WorldNode:
         self._answered = [False] * n
         self._plans: list = [None] * n  # (stamp, Plan) of the latest controller_state
         self._reports = [False] * n  # the controller's state came with its command at the last step
+        # Steps at which a controller did not answer in time: the run is then no longer the
+        # lockstep run of `vofleet run` (each is also a warning, and counted at the end).
+        self.lockstep_timeouts = 0
         self.odom_pubs = [rospy.Publisher(f"/{name}/odom", convert.Odometry, queue_size=10) for name in self.names]
         self.tf_pub = rospy.Publisher("/tf", TFMessage, queue_size=10)
         self.tf_static_pub = rospy.Publisher("/tf_static", TFMessage, queue_size=1, latch=True)
@@ -259,8 +262,10 @@ class WorldNode:
                 now = time.monotonic()
                 if now >= deadline:
                     late = [self.names[i] for i, want in enumerate(awaited) if want and not self._has_answered(i)]
-                    rospy.logwarn(f"t = {self.model.time_s:.1f} s: no cmd_vel from {', '.join(late)} within "
-                                  f"{timeout_s:g} s (wall): stepping without waiting for them until they answer")
+                    self.lockstep_timeouts += 1
+                    rospy.logwarn(f"lockstep timeout at t = {self.model.time_s:.1f} s: no cmd_vel (with its "
+                                  f"controller_state) from {', '.join(late)} within {timeout_s:g} s (wall): "
+                                  "stepping without waiting for them until they answer")
                     return
                 if now >= next_republish:
                     self._cond.release()
@@ -316,8 +321,9 @@ class WorldNode:
         result = m.result()
         text = result.to_json()
         self.metrics_pub.publish(String(data=text))
+        timeouts = f", {self.lockstep_timeouts} lockstep timeouts" if self.p["lockstep"] else ""
         rospy.loginfo(f"{self.scenario.name}: {result.state} after {m.time_s:.1f} s (simulated) in "
-                      f"{time.monotonic() - wall_start:.1f} s (wall)\n{format_table(result.to_dict())}")
+                      f"{time.monotonic() - wall_start:.1f} s (wall){timeouts}\n{format_table(result.to_dict())}")
         if self.p["metrics_path"]:
             try:
                 result.write_json(self.p["metrics_path"])
