@@ -175,6 +175,16 @@ class Launch:
         self.handle.flush()
         return self.log.read_text(errors="replace")
 
+    def warnings(self) -> list[str]:
+        """The lines every node of the launch logged at WARN or above (rospy writes them all to
+        the screen: the launch files start the nodes with output="screen")."""
+        return [line for line in self.output().splitlines() if line.lstrip().startswith(("[WARN]", "[ERROR]",
+                                                                                          "[FATAL]"))]
+
+    def lockstep_timeouts(self) -> list[str]:
+        """The world's warnings that a controller did not answer a step in time."""
+        return [line for line in self.warnings() if "lockstep timeout at t = " in line]
+
 
 @pytest.fixture
 def launch(tmp_path: Path):

@@ -14,59 +14,24 @@ import math
 import pytest
 
 from conftest import SCENARIOS
+from lockstep import lockstep_run
 from vofleet import _core
 from vofleet.scenario import load_scenario
-from vofleet_ros.control import HumanView, RobotController, RobotView, followers_error
-from vofleet_ros.world_model import Plan, WorldModel
-
-
-def _lockstep_run(scenario, leader_velocity: bool = True, followers_error_m: bool = True) -> dict:
-    """The run of the nodes' step, with what each node hears: every robot's odometry (pose and
-    executed twist; a follower's leader_velocity is its leader's twist) and, for a leader, the
-    formation errors its followers report at the same tick (their own formation_error_m: what a
-    leader node hears as distance_to_target of their controller_state). ``followers_error_m`` or
-    ``leader_velocity`` False leaves that input out."""
-    model = WorldModel(scenario)
-    world = scenario.world
-    names = [r.name for r in world.robots]
-    leader = [names.index(r.leader) if r.leader else -1 for r in world.robots]
-    controllers = [RobotController(world, i) for i in range(len(world.robots))]
-    # The followers first: a leader node waits for its followers' states of the tick.
-    order = sorted(range(len(controllers)), key=lambda i: not controllers[i].is_follower)
-    while model.running:
-        poses, executing = model.poses, model.commands
-        humans = [HumanView(h.position, h.velocity, h.radius_m) for h in model.humans]
-        outputs: dict = {}
-        for i in order:
-            others = [RobotView(j, poses[j], executing[j], world.robots[j].radius_m)
-                      for j in range(len(controllers)) if j != i]
-            leader_pose = poses[leader[i]] if leader[i] >= 0 else None
-            velocity = executing[leader[i]] if leader[i] >= 0 and leader_velocity else None
-            error = math.nan  # also for followers: their controller does not use it
-            if not controllers[i].is_follower:
-                followers = [j for j in range(len(controllers)) if leader[j] == i]
-                if followers_error_m:
-                    error = followers_error(outputs[j].formation_error_m for j in followers)
-            outputs[i] = controllers[i].step(poses[i], executing[i], world.dt_s, leader_pose, others, humans,
-                                             world.statics, leader_velocity=velocity, followers_error_m=error)
-        commands = [outputs[i].command for i in range(len(controllers))]
-        plans = [Plan(outputs[i].preferred, outputs[i].samples_evaluated, outputs[i].plan)
-                 for i in range(len(controllers))]
-        model.step(commands, plans)
-    return model.result().to_dict()
+from vofleet_ros.control import RobotController, followers_error
+from vofleet_ros.world_model import WorldModel
 
 
 @pytest.mark.parametrize("name", ["paper_0deg", "paper_m45deg", "paper_m90deg"])
 def test_nodes_step_gives_the_simulations_run(name: str) -> None:
     scenario = load_scenario(SCENARIOS / f"{name}.yaml")
-    ours = _lockstep_run(scenario)
+    ours = lockstep_run(scenario)
     theirs = scenario.run(record=False).to_dict()
     assert json.dumps(ours, sort_keys=True) == json.dumps(theirs, sort_keys=True)
 
 
 def test_no_avoidance_also_matches() -> None:
     scenario = load_scenario(SCENARIOS / "paper_0deg.yaml").without_avoidance()
-    ours = _lockstep_run(scenario)
+    ours = lockstep_run(scenario)
     theirs = scenario.run(record=False).to_dict()
     assert ours == theirs
     assert ours["collisions"]["total"] > 0  # the control case: the planner is what prevents them
@@ -81,7 +46,7 @@ def test_formation_aware_avoidance_matches(name: str) -> None:
     # followers_error_m: both are on in these files. The errors the followers report are the
     # ones the Simulation gives the leader, to the bit.
     scenario = load_scenario(SCENARIOS / f"{name}.yaml")
-    ours = _lockstep_run(scenario)
+    ours = lockstep_run(scenario)
     theirs = scenario.run(record=False).to_dict()
     assert json.dumps(ours, sort_keys=True) == json.dumps(theirs, sort_keys=True)
 
@@ -91,7 +56,7 @@ def test_formation_aware_run_needs_both_inputs(left_out: str) -> None:
     # The control case of the test above: without either input the run is another one, so the
     # scenario does test that the nodes pass it.
     scenario = load_scenario(SCENARIOS / "paper_0deg_formation_aware.yaml")
-    ours = _lockstep_run(scenario, **({"leader_velocity": False} if left_out == "leader_velocity"
+    ours = lockstep_run(scenario, **({"leader_velocity": False} if left_out == "leader_velocity"
                                       else {"followers_error_m": False}))
     theirs = scenario.run(record=False).to_dict()
     assert json.dumps(ours, sort_keys=True) != json.dumps(theirs, sort_keys=True)
@@ -144,7 +109,7 @@ STALL = {
 @pytest.mark.parametrize("data", [CROWD, STALL], ids=["crowd", "stall"])
 def test_crowded_and_stuck_scenes_match_too(data: dict) -> None:
     scenario = load_scenario(data, name=data["name"])
-    ours = _lockstep_run(scenario)
+    ours = lockstep_run(scenario)
     theirs = scenario.run(record=False).to_dict()
     assert json.dumps(ours, sort_keys=True) == json.dumps(theirs, sort_keys=True)
     if data is STALL:

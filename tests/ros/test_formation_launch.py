@@ -1,73 +1,125 @@
-"""The 0-degree paper scenario through formation.launch, with a real roscore, faster than real
-time: every cmd_vel at the configured rate, no collision, the leader at its goal, and the
-leader's time to target within 10% of ``vofleet run`` of the same file."""
+"""The three paper scenarios through formation.launch, with a real roscore, faster than real
+time and in lockstep: the world's metrics JSON is, every field of every robot and every total,
+
+- exactly the lockstep run of the nodes' controllers in this process with each robot's heading
+  passed through an Odometry quaternion, as the nodes hear it (tests/ros/lockstep.py), and
+- within 1e-9 (relative) of ``vofleet run`` of the same file. Not exactly: a heading crosses ROS
+  as the quaternion (0, 0, sin(theta / 2), cos(theta / 2)) of nav_msgs/Odometry, and the yaw
+  read back from it is off by up to 4.4e-16 rad for about one heading in five, so the
+  controllers plan from headings an ulp away from the Simulation's and the metrics differ from
+  about the 14th digit on (the first comparison shows that this is the only difference).
+
+A lockstep timeout (a controller that did not answer a step in time) or any other warning of a
+node fails the test: the run would then no longer be the lockstep run, and the test says so
+rather than report a difference of the metrics.
+"""
 
 from __future__ import annotations
 
 import json
+import math
 import time
 from pathlib import Path
+from typing import Any
 
 import pytest
 
 from conftest import SCENARIOS, needs_master, wait_for
+from lockstep import lockstep_run
 from vofleet.scenario import load_scenario
 
-SCENARIO = SCENARIOS / "paper_0deg.yaml"
+PAPER = ["paper_0deg", "paper_m45deg", "paper_m90deg"]
+# Wall-clock safety nets only: in lockstep the world waits for every controller's command and
+# each controller's tick for the inputs stamped at it, on messages. On a loaded machine a wait
+# may be long; one that ran out would change the run (and is a warning the test fails on), so
+# these bound a hung node, not the speed of a working one.
+LOCKSTEP_TIMEOUT_S = 30.0
+INPUT_SYNC_S = 30.0
+LAUNCH_TIMEOUT_S = 300.0
 
 
-@pytest.fixture(scope="module")
-def python_run() -> dict:
-    return load_scenario(SCENARIO).run(record=False).to_dict()
+def differences(ours: Any, theirs: Any, rel_tol: float = 0.0, path: str = "") -> list[str]:
+    """Every leaf where two metrics JSON documents differ, as 'path: ours != theirs'; numbers
+    (not counts) within ``rel_tol`` (relative, with an absolute floor of rel_tol * 1e-3 for
+    values near zero) count as equal."""
+    if isinstance(ours, dict) and isinstance(theirs, dict):
+        out = [f"{path}.{k}: only in {'ROS' if k in ours else 'the other'}" for k in sorted(set(ours) ^ set(theirs))]
+        for k in sorted(set(ours) & set(theirs)):
+            out += differences(ours[k], theirs[k], rel_tol, f"{path}.{k}")
+        return out
+    if isinstance(ours, list) and isinstance(theirs, list):
+        if len(ours) != len(theirs):
+            return [f"{path}: {len(ours)} items != {len(theirs)}"]
+        return [d for k, (a, b) in enumerate(zip(ours, theirs)) for d in differences(a, b, rel_tol, f"{path}[{k}]")]
+    if isinstance(ours, float) and isinstance(theirs, float):
+        same = math.isclose(ours, theirs, rel_tol=rel_tol, abs_tol=rel_tol * 1e-3) or (math.isnan(ours)
+                                                                                       and math.isnan(theirs))
+    else:
+        same = ours == theirs and type(ours) is type(theirs)
+    return [] if same else [f"{path}: {ours!r} != {theirs!r}"]
+
+
+def heading_through_odometry(theta: float) -> float:
+    """A heading (rad) as a node reads it from the world's nav_msgs/Odometry."""
+    from vofleet_ros import convert
+
+    return convert.yaw_from_quaternion(convert.quaternion_from_yaw(theta))
 
 
 @needs_master
-def test_paper_0deg_through_ros(launch, recorder, tmp_path: Path, python_run: dict) -> None:
+@pytest.mark.parametrize("name", PAPER)
+def test_paper_scenario_through_ros_gives_vofleet_runs_metrics(name: str, launch, recorder, tmp_path: Path) -> None:
     from geometry_msgs.msg import Twist
     from std_msgs.msg import String
     from vofleet_ros.msg import ControllerState
 
+    scenario = str(SCENARIOS / f"{name}.yaml")  # the same string as the world's ~scenario: the "source" field
+    python_run = load_scenario(scenario).run(record=False).to_dict()
     robots = [r["name"] for r in python_run["robots"]]
-    for name in robots:
-        recorder.record(f"/{name}/cmd_vel", Twist)
-        recorder.record(f"/{name}/controller_state", ControllerState)
+    for robot in robots:
+        recorder.record(f"/{robot}/cmd_vel", Twist)
+        recorder.record(f"/{robot}/controller_state", ControllerState)
     recorder.record("/world/metrics", String)
     metrics_path = tmp_path / "metrics.json"
     started = time.monotonic()
-    run = launch("formation.launch", scenario=SCENARIO, real_time_factor=0, exit_when_done="true",
-                 metrics_path=metrics_path)
-    code = run.wait(120)
+    run = launch("formation.launch", scenario=scenario, real_time_factor=0, exit_when_done="true",
+                 metrics_path=metrics_path, lockstep_timeout_s=LOCKSTEP_TIMEOUT_S, input_sync_s=INPUT_SYNC_S)
+    code = run.wait(LAUNCH_TIMEOUT_S)
     wall_s = time.monotonic() - started
     assert code == 0, run.output()[-4000:]
-    wait_for(lambda: recorder.get("/world/metrics"), 10, "the metrics on /world/metrics")
+    assert not run.lockstep_timeouts(), run.lockstep_timeouts()
+    assert not run.warnings(), "\n".join(run.warnings())
+    assert f"{name}: completed after" in run.output() and ", 0 lockstep timeouts" in run.output()
 
     ros = json.loads(metrics_path.read_text())
+    wait_for(lambda: recorder.get("/world/metrics"), 30, "the metrics on /world/metrics")
     assert json.loads(recorder.get("/world/metrics")[-1][1].data) == ros
-    assert set(ros) == set(python_run)  # the JSON of `vofleet run`
-    leader, py_leader = ros["robots"][0], python_run["robots"][0]
-    print(f"\nROS: leader time to target {leader['time_to_target']} s, collisions {ros['collisions']['total']}, "
-          f"{ros['duration']:.1f} s simulated in {wall_s:.1f} s wall; Python: {py_leader['time_to_target']} s, "
-          f"collisions {python_run['collisions']['total']}")
+    # How fast is printed, not asserted: a loaded machine may be slow, and that is no defect.
+    print(f"\n{name}: ROS {ros['duration']:.1f} s simulated in {wall_s:.1f} s wall (with the start of the nodes); "
+          f"leader's time to target {ros['robots'][0]['time_to_target']} s, vofleet run "
+          f"{python_run['robots'][0]['time_to_target']} s")
+    # Exactly the nodes' lockstep run, with the headings they hear.
+    nodes_run = lockstep_run(load_scenario(scenario), heading=heading_through_odometry)
+    diff = differences(ros, nodes_run)
+    assert not diff, f"{len(diff)} metrics differ from the nodes' lockstep run's:\n" + "\n".join(diff[:40])
+    # vofleet run within 1e-9: the headings' quaternion (above) is the only difference.
+    diff = differences(ros, python_run, rel_tol=1e-9)
+    assert not diff, f"{len(diff)} metrics differ from vofleet run's by more than 1e-9:\n" + "\n".join(diff[:40])
+    assert ros["state"] == "completed" and ros["collisions"]["total"] == 0  # what the paper scenarios show
 
-    assert ros["state"] == "completed" and ros["completed"]
-    assert ros["collisions"]["total"] == 0, ros["collisions"]
-    assert all(r["collisions"]["total"] == 0 for r in ros["robots"])
-    assert leader["role"] == "leader" and leader["time_to_target"] is not None  # reached its goal
-    assert leader["time_to_target"] == pytest.approx(py_leader["time_to_target"], rel=0.10)
-    assert wall_s < ros["duration"], "not faster than real time"
-
-    # Every controller published one command per period of the scenario's dt_s, on time.
+    # Every controller ticked once per period of the scenario's dt_s, on the ticks. The probe
+    # may connect to a node some ticks late: from the first state it heard, every tick to the
+    # last step's (the world needed it to step; the tick at the end may not come before the
+    # launch ends), which may still be on its way to the probe.
     dt = ros["dt"]
-    for name in robots:
-        stamps = [m.header.stamp.to_sec() for _, m in recorder.get(f"/{name}/controller_state")]
-        commands = recorder.get(f"/{name}/cmd_vel")
-        assert stamps[0] <= dt + 1e-6, (name, stamps[0])
-        steps = [b - a for a, b in zip(stamps, stamps[1:])]
-        assert all(s == pytest.approx(dt, abs=1e-6) for s in steps), (name, sorted(set(round(s, 6) for s in steps)))
-        # A tick at t = 0 and one per step; the controllers may tick once more at the end.
-        assert ros["steps"] - 1 <= len(stamps) <= ros["steps"] + 2, (name, len(stamps), ros["steps"])
-        # One command a tick. The cmd_vel probe may connect some ticks late on a loaded machine
-        # (its messages carry no stamp): count from the clock of the first one it heard.
-        heard_from = commands[0][0]
-        ticks = [t for t in stamps if t >= heard_from - 1e-6]
-        assert abs(len(ticks) - len(commands)) <= 1, (name, heard_from, len(ticks), len(commands))
+    last_step_s = ros["duration"] - dt - 1e-6
+    for robot in robots:
+        def heard_the_last_step() -> bool:
+            return any(m.header.stamp.to_sec() >= last_step_s for _, m in recorder.get(f"/{robot}/controller_state"))
+
+        wait_for(heard_the_last_step, 30, f"{robot}'s controller_state of the last step")
+        stamps = [m.header.stamp.to_sec() for _, m in recorder.get(f"/{robot}/controller_state")]
+        steps = [round((b - a) / dt, 6) for a, b in zip(stamps, stamps[1:])]
+        assert set(steps) <= {1.0}, (robot, sorted(set(steps)))
+        # One command a tick, never more (a tick at t = 0, one a step, maybe one after the end).
+        assert len(recorder.get(f"/{robot}/cmd_vel")) <= ros["steps"] + 2, robot
