@@ -172,7 +172,8 @@ class Launch:
         self.handle.close()
 
     def output(self) -> str:
-        self.handle.flush()
+        if not self.handle.closed:  # also after stop()
+            self.handle.flush()
         return self.log.read_text(errors="replace")
 
     def warnings(self) -> list[str]:
@@ -228,7 +229,7 @@ def finite(*values: float) -> bool:
     return all(math.isfinite(v) for v in values)
 
 
-def run_node(node_type: str, *args: str, timeout_s: float = 30.0,
+def run_node(node_type: str, *args: str, timeout_s: float = 120.0,
              env: Optional[dict] = None) -> subprocess.CompletedProcess:
     """Runs a node of the package like rosrun would, to its end."""
     return subprocess.run([str(PACKAGE / "scripts" / node_type), *args], capture_output=True, text=True,

@@ -4,7 +4,6 @@ throttled warning and the odometry stays finite; the conversions refuse NaN ever
 from __future__ import annotations
 
 import math
-import time
 
 import pytest
 
@@ -13,51 +12,68 @@ from conftest import SCENARIOS, finite, needs_devel, needs_master, wait_for
 SCENARIO = SCENARIOS / "paper_0deg.yaml"
 
 
+#: The world's cmd_vel_timeout_s (s of ROS time) and how long the test sends only bad commands:
+#: the robot must keep its last valid command throughout. The difference is slack for a loaded
+#: machine (a delay of the messages), not a race: the phases are counted on /clock.
+CMD_VEL_TIMEOUT_S = 3.0
+BAD_FOR_S = 1.0
+
+
 @needs_master
 def test_nan_twist_is_ignored_and_odometry_stays_finite(launch, recorder) -> None:
     import rospy
     from geometry_msgs.msg import Twist
     from nav_msgs.msg import Odometry
-    from rosgraph_msgs.msg import Log
 
     recorder.record("/robot1/odom", Odometry)
-    recorder.record("/rosout", Log)
-    # The world alone, at real time, driven by hand; robot1's command times out after 1 s.
-    run = launch("world.launch", scenario=SCENARIO, real_time_factor=1.0, cmd_vel_timeout_s=1.0)
-    cmd = rospy.Publisher("/robot1/cmd_vel", Twist, queue_size=10)
-    wait_for(lambda: cmd.get_num_connections() > 0 and recorder.get("/robot1/odom"), 30, "the world")
+    # The world alone, at real time, driven by this test on its /clock.
+    run = launch("world.launch", scenario=SCENARIO, real_time_factor=1.0, cmd_vel_timeout_s=CMD_VEL_TIMEOUT_S)
+    cmd = rospy.Publisher("/robot1/cmd_vel", Twist, queue_size=100)
+    wait_for(lambda: cmd.get_num_connections() > 0 and recorder.get("/robot1/odom"), 60, "the world")
+
+    def publish_on_each_tick(make, for_s: float) -> tuple[float, float]:
+        """Publishes make(k) once for each /clock tick heard, for ``for_s`` of ROS time."""
+        start = last = recorder.clock
+        k = 0
+        while last < start + for_s:
+            wait_for(lambda: recorder.clock > last, 30, "the next /clock tick")
+            last = recorder.clock
+            cmd.publish(make(k))
+            k += 1
+        return start, last
 
     good = Twist()
     good.linear.x = 0.3
-    for _ in range(10):  # 0.5 s of a valid command
-        cmd.publish(good)
-        time.sleep(0.05)
     bad = [Twist() for _ in range(3)]
     bad[0].linear.x = math.nan
     bad[1].angular.z = math.nan
     bad[2].linear.x, bad[2].linear.y = 0.3, math.inf
-    nan_from = recorder.clock
-    for k in range(15):  # 0.75 s of nothing but NaN: shorter than the command timeout
-        cmd.publish(bad[k % 3])
-        time.sleep(0.05)
-    nan_until = recorder.clock
-    time.sleep(0.3)
+    publish_on_each_tick(lambda k: good, 1.0)
+    nan_from, nan_until = publish_on_each_tick(lambda k: bad[k % 3], BAD_FOR_S)
+    _, good_until = publish_on_each_tick(lambda k: good, 0.5)
+    # The odometry of the steps until then (what the world published after those commands).
+    wait_for(lambda: recorder.get("/robot1/odom")[-1][1].header.stamp.to_sec() >= good_until + 0.2, 30,
+             "the odometry of the last commands")
     cmd.unregister()
     run.stop()
 
-    odom = recorder.get("/robot1/odom")
-    for _, m in odom:
+    odom = [m for _, m in recorder.get("/robot1/odom")]
+    for m in odom:
         p, q, t = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist
         assert finite(p.x, p.y, p.z, q.x, q.y, q.z, q.w, t.linear.x, t.linear.y, t.angular.z), m
-    during = [m.twist.twist.linear.x for clock, m in odom if nan_from + 0.2 <= clock <= nan_until]
-    assert during and all(v == pytest.approx(0.3) for v in during), "the NaN commands were not ignored"
-    x = [m.pose.pose.position.x for _, m in odom]
+    # From the first valid command on, the robot drives at 0.3 m/s, through the bad commands.
+    driving = [m for m in odom if m.header.stamp.to_sec() <= good_until]
+    first = next(k for k, m in enumerate(driving) if m.twist.twist.linear.x > 0.0)
+    speeds = [m.twist.twist.linear.x for m in driving[first:]]
+    assert speeds and all(v == pytest.approx(0.3) for v in speeds), "the bad commands were not ignored"
+    assert driving[first].header.stamp.to_sec() < nan_from < nan_until < driving[-1].header.stamp.to_sec()
+    x = [m.pose.pose.position.x for m in odom]
     assert x[-1] > x[0] + 0.2  # it drove on the valid command
 
-    warnings = [m for _, m in recorder.get("/rosout") if m.level == Log.WARN and m.name == "/world"
-                and "non-finite" in m.msg]
-    assert warnings, "no warning about the NaN commands"
-    assert len(warnings) <= 2, [w.msg for w in warnings]  # throttled: 15 bad messages in under 2 s
+    # One warning (throttled to one per 2 s of ROS time) for the bad commands of 1 s; a second
+    # one at most should their arrival spread over more than 2 s on a loaded machine.
+    warnings = [line for line in run.warnings() if "/robot1/cmd_vel" in line and "non-finite" in line]
+    assert 1 <= len(warnings) <= 2, warnings
 
 
 @needs_devel

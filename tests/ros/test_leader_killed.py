@@ -1,5 +1,13 @@
 """The leader's node is killed in mid-run: the followers brake to a stop within their
-leader_timeout_s plus 0.5 s, and nothing collides while they stop."""
+leader_timeout_s plus 0.5 s (of simulated time), stay stopped, and nothing collides.
+
+Everything the test waits for is an event: the leader's node up, the /clock reaching the kill
+time, the launch ending, the last messages arriving; the deadlines are safety nets only. The run
+is in lockstep, so the world steps only once every controller that answers has answered: a slow
+machine makes the run slower, not different. Only where the kill lands depends on how fast the
+signal goes out from the probe's clock callback while the world steps on (a few steps at most;
+the assertions are relative to the leader's last tick, and hold anywhere between the humans'
+passing and the leader's arrival)."""
 
 from __future__ import annotations
 
@@ -10,12 +18,21 @@ import threading
 from pathlib import Path
 
 from conftest import SCENARIOS, needs_master, node_pid, wait_for
+from vofleet.scenario import load_scenario
 
 SCENARIO = SCENARIOS / "paper_0deg.yaml"
 LEADER_TIMEOUT_S = 0.5
 # Late enough that both humans have passed the robots they meet (at 12 s and 22.6 s), so that no
-# human walks into a robot standing still afterwards; early enough that the leader still drives.
+# human walks into a robot standing still afterwards; before the leader's arrival (30.9 s).
 KILL_AT_S = 26.0
+# The world waits this long (wall) for the dead leader once, then steps without it; for the live
+# controllers it is a safety net. input_sync_s: the controllers' ticks wait for their inputs.
+LOCKSTEP_TIMEOUT_S = 5.0
+INPUT_SYNC_S = 30.0
+
+
+def _command(twist) -> tuple[float, float]:
+    return (twist.linear.x, twist.angular.z)
 
 
 @needs_master
@@ -23,6 +40,7 @@ def test_followers_stop_when_the_leader_node_dies(launch, recorder, probe_node: 
     from geometry_msgs.msg import Twist
     from vofleet_ros.msg import ControllerState
 
+    arrival_s = load_scenario(SCENARIO).run(record=False).to_dict()["robots"][0]["time_to_target"]
     followers = ["robot2", "robot3"]
     for name in ["robot1"] + followers:
         recorder.record(f"/{name}/controller_state", ControllerState)
@@ -38,7 +56,8 @@ def test_followers_stop_when_the_leader_node_dies(launch, recorder, probe_node: 
 
     metrics_path = tmp_path / "metrics.json"
     run = launch("formation.launch", scenario=SCENARIO, real_time_factor=0, exit_when_done="true",
-                 metrics_path=metrics_path, leader_timeout_s=LEADER_TIMEOUT_S)
+                 metrics_path=metrics_path, leader_timeout_s=LEADER_TIMEOUT_S, lockstep_timeout_s=LOCKSTEP_TIMEOUT_S,
+                 input_sync_s=INPUT_SYNC_S)
 
     def leader_up() -> bool:
         try:
@@ -47,34 +66,65 @@ def test_followers_stop_when_the_leader_node_dies(launch, recorder, probe_node: 
         except (LookupError, OSError):
             return False
 
-    wait_for(leader_up, 60, "/robot1/leader to come up")
+    # The world waits for every controller before its first step: the leader is up before t = 0.
+    wait_for(leader_up, 120, "/robot1/leader to come up")
     recorder.listeners.append(kill_when_due)
-    assert run.wait(180) == 0, run.output()[-4000:]
+    assert run.wait(300) == 0, run.output()[-4000:]
     assert killed.is_set(), "the run ended before the leader could be killed"
+    ros = json.loads(metrics_path.read_text())
 
     leader_states = recorder.get("/robot1/controller_state")
     last = max(m.header.stamp.to_sec() for _, m in leader_states)
-    # It may die before its tick at the kill, or some ticks after it: the world runs as fast as it
-    # can while the signal goes out from the recorder's clock callback (on a busy machine the
-    # leader got to 27.4 s). Before 29 s it still drives (alone it arrives at 30.9 s).
-    assert KILL_AT_S - 0.25 <= last < KILL_AT_S + 3.0, last
+    print(f"\nthe leader's last state at {last:.1f} s (the kill at the probe's clock of {KILL_AT_S:g} s)")
+    # It may die before its tick at the kill, or some ticks after it (see the docstring).
+    assert last >= KILL_AT_S - 0.25, last
+    assert last < arrival_s - 1.0, f"the kill came too late ({last:.1f} s): the leader had (nearly) arrived"
+    # The dead leader cost the world one lockstep wait, and only it (the warning the formation
+    # test fails on, seen here to be given).
+    timeouts = run.lockstep_timeouts()
+    assert len(timeouts) == 1 and "from robot1 within" in timeouts[0], timeouts
+
+    last_step_s = ros["duration"] - ros["dt"] - 1e-6
     for name in followers:
-        states = [(m.header.stamp.to_sec(), m) for _, m in recorder.get(f"/{name}/controller_state")]
+        def states_() -> list:
+            return sorted(((m.header.stamp.to_sec(), m) for _, m in recorder.get(f"/{name}/controller_state")),
+                          key=lambda tm: tm[0])
+
+        # The world needed the state of the last step; it may still be on its way to the probe.
+        wait_for(lambda: states_()[-1][0] >= last_step_s, 30, f"{name}'s controller_state of the last step")
+        states = states_()
         before = [m for t, m in states if last - 1.0 <= t <= last]
         assert any(m.command.linear.x > 0.05 for m in before), f"{name} was not moving before the kill"
         after = [(t, m) for t, m in states if t > last]
         # From its first zero command on, the follower stays stopped and says why.
         moving = [t for t, m in after if m.command.linear.x != 0.0 or m.command.angular.z != 0.0]
         stopped_at = min(t for t, m in after if t > max(moving, default=last))
-        print(f"\n{name}: leader's last state at {last:.1f} s, stopped at {stopped_at:.1f} s")
+        print(f"{name}: stopped at {stopped_at:.1f} s")
         assert stopped_at - last <= LEADER_TIMEOUT_S + 0.5, (name, last, stopped_at)
         assert all(m.status == ControllerState.STOPPED and "robot1" in m.reason for t, m in after if t >= stopped_at)
-        # What was on cmd_vel agrees: only zeros once the follower stopped (the recorder's
-        # clock lags the tick by at most a step).
-        late = [m for clock, m in recorder.get(f"/{name}/cmd_vel") if clock >= stopped_at + 0.2]
-        assert late and all(m.linear.x == 0.0 and m.angular.z == 0.0 for m in late), name
+        # What was on cmd_vel agrees: the node sends each state's command on cmd_vel, so the
+        # commands heard are a run of the states' commands (the probe may have connected to the
+        # two topics at different ticks); those from stopped_at on are zeros. The last ones
+        # may still be on their way: wait until the commands of the last step are in.
+        commands = [_command(m.command) for _, m in states]
+        first_stopped = next(k for k, (t, _) in enumerate(states) if t >= stopped_at)
+        last_step = next(k for k, (t, _) in enumerate(states) if t >= last_step_s)
+        match: dict = {}
 
-    ros = json.loads(metrics_path.read_text())
+        def heard_up_to_the_last_step() -> bool:
+            heard = [_command(m) for _, m in recorder.get(f"/{name}/cmd_vel")]
+            # The first tick from which the commands heard are the states' commands (while the
+            # follower drives, its commands differ from tick to tick: one start fits); a command
+            # of a tick after the states taken (the one at the end) is not compared.
+            start = next((k for k in range(len(commands))
+                          if heard and commands[k:k + len(heard)] == heard[:len(commands) - k]), -1)
+            match.update(start=start, heard=heard)
+            return start >= 0 and start + len(heard) > last_step
+
+        wait_for(heard_up_to_the_last_step, 30, f"{name}'s commands on cmd_vel, as its states', to the last step")
+        assert match["start"] < first_stopped, (name, match["start"], first_stopped)
+        assert all(c == (0.0, 0.0) for c in match["heard"][first_stopped - match["start"]:]), name
+
     assert ros["state"] == "time_limit"  # the leader never arrives
     assert ros["collisions"]["total"] == 0, ros["collisions"]
     assert all(r["collisions"]["total"] == 0 for r in ros["robots"]), ros["robots"]

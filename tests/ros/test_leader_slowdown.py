@@ -19,6 +19,10 @@ from conftest import PACKAGE, SCENARIOS, needs_master, wait_for
 SCENARIO = SCENARIOS / "paper_0deg_formation_aware.yaml"
 DT_NS = 100_000_000  # the scenario's dt_s
 ODOM_TIMEOUT_S = 0.5
+# The leader's tick waits (wall) for the inputs this test stamps at it: long enough that a loaded
+# machine cannot make it plan from the inputs of the tick before. It waits so long once, for the
+# follower that goes quiet below (then it no longer waits for it).
+INPUT_SYNC_S = 5.0
 
 
 @needs_master
@@ -40,7 +44,8 @@ def test_leader_slows_down_for_its_followers_error(recorder, probe_node: str, tm
     rospy.set_param("/use_sim_time", True)
     if rospy.has_param("/robot1/leader"):  # what an earlier launch left there
         rospy.delete_param("/robot1/leader")
-    for key, value in {"scenario": str(SCENARIO), "robot": "robot1", "odom_timeout_s": ODOM_TIMEOUT_S}.items():
+    for key, value in {"scenario": str(SCENARIO), "robot": "robot1", "odom_timeout_s": ODOM_TIMEOUT_S,
+                       "input_sync_s": INPUT_SYNC_S}.items():
         rospy.set_param(f"/robot1/leader/{key}", value)
     clock = rospy.Publisher("/clock", Clock, queue_size=10)
     odom = [rospy.Publisher(f"/{n}/odom", Odometry, queue_size=10) for n in names]
@@ -72,13 +77,15 @@ def test_leader_slows_down_for_its_followers_error(recorder, probe_node: str, tm
         def tick(errors: dict):
             step[0] += 1
             stamp = publish(step[0], errors)
-            wait_for(lambda: leader_state(stamp) is not None, 5, f"the leader's state at tick {step[0]}")
+            wait_for(lambda: leader_state(stamp) is not None, 60, f"the leader's state at tick {step[0]}")
             return leader_state(stamp)
 
         small = {"robot2": (ControllerState.FREE, 0.2), "robot3": (ControllerState.FREE, 0.3)}
-        # Until the node is up (it waits for its odometry, then ticks on the clock) and heard.
+        # Until the node is up (it waits for its odometry, then ticks on the clock) and heard:
+        # the inputs of a tick again every 0.5 s, for the subscriptions that connect late (not a
+        # deadline: a tick the node answers late is followed by the next).
         step = [0]
-        deadline = time.monotonic() + 30
+        deadline = time.monotonic() + 120
         while True:
             stamp = publish(step[0], small)
             heard = time.monotonic() + 0.5
