@@ -1,5 +1,6 @@
-"""The three paper scenarios through formation.launch, with a real roscore, faster than real
-time and in lockstep: the world's metrics JSON is, every field of every robot and every total,
+"""The three paper scenarios (and the formation-aware 0-degree one) through formation.launch,
+with a real roscore, faster than real time and in lockstep: the world's metrics JSON is, every
+field of every robot and every total,
 
 - exactly the lockstep run of the nodes' controllers in this process with each robot's heading
   passed through an Odometry quaternion, as the nodes hear it (tests/ros/lockstep.py), and
@@ -29,6 +30,9 @@ from lockstep import lockstep_run
 from vofleet.scenario import load_scenario
 
 PAPER = ["paper_0deg", "paper_m45deg", "paper_m90deg"]
+# And one with formation-aware avoidance: a follower's leader_velocity and a leader's
+# followers_error_m cross ROS too (the odometry's twist, the followers' controller_state).
+FORMATION_AWARE = ["paper_0deg_formation_aware"]
 # Wall-clock safety nets only: in lockstep the world waits for every controller's command and
 # each controller's tick for the inputs stamped at it, on messages. On a loaded machine a wait
 # may be long; one that ran out would change the run (and is a warning the test fails on), so
@@ -67,7 +71,7 @@ def heading_through_odometry(theta: float) -> float:
 
 
 @needs_master
-@pytest.mark.parametrize("name", PAPER)
+@pytest.mark.parametrize("name", PAPER + FORMATION_AWARE)
 def test_paper_scenario_through_ros_gives_vofleet_runs_metrics(name: str, launch, recorder, tmp_path: Path) -> None:
     from geometry_msgs.msg import Twist
     from std_msgs.msg import String
