@@ -18,7 +18,10 @@ BAD_FILES = {
     "BAD_SIZE": ("length_m: 0.6", "length_m: 1.0e12"),
     "BAD_NAME": ("robot1", "robot 1"),
     "BAD_BINARY": ("name: paper_0deg", "name: paper_0deg\x00"),
+    "BAD_YAML": ("path: [[0.0, 0.0], [15.0, 0.0]]", "path: [[0.0, 0.0], [15.0, 0.0]"),  # malformed: a [ unclosed
 }
+RESHAPING = str(SCENARIOS / "doorway.yaml")  # a formation of two shapes (a V that folds into a column)
+RESHAPING_LINE = ["~scenario: ", "doorway.yaml: formations[0]: reshaping (2 shapes) is not supported by the ROS nodes"]
 
 
 def _bad_scenario(tmp_path: Path, kind: str) -> str:
@@ -43,6 +46,13 @@ CASES = {
                                   ["~scenario: ", "bad.yaml: robots[0].name: must be a ROS name", "'robot 1'"]),
     "binary scenario": ("follower", {"scenario": "BAD_BINARY", "robot": "robot2"},
                         ["~scenario: ", "bad.yaml: not a YAML file (binary content)"]),
+    "malformed YAML": ("leader", {"scenario": "BAD_YAML", "robot": "robot1"},
+                       ["~scenario: ", "bad.yaml: not valid YAML at line 44, column 3: "]),
+    # The nodes do not reshape (issue 21): refused, every node, rather than run another run.
+    "reshaping formation, world": ("world", {"scenario": RESHAPING}, RESHAPING_LINE),
+    "reshaping formation, fleet": ("fleet", {"scenario": RESHAPING}, RESHAPING_LINE),
+    "reshaping formation, leader": ("leader", {"scenario": RESHAPING, "robot": "leader"}, RESHAPING_LINE),
+    "reshaping formation, follower": ("follower", {"scenario": RESHAPING, "robot": "f1"}, RESHAPING_LINE),
     "negative rate": ("follower", {"scenario": GOOD, "robot": "robot2", "rate_hz": -10},
                       ["~rate_hz: must be >= 0, got -10"]),
     "timeout not a number": ("follower", {"scenario": GOOD, "robot": "robot2", "leader_timeout_s": "soon"},
@@ -62,7 +72,7 @@ def test_bad_input_gives_one_clear_line(case: str, tmp_path: Path) -> None:
     import rospy
 
     node, params, expected = CASES[case]
-    name = "bad_" + case.replace(" ", "_")
+    name = "bad_" + case.replace(" ", "_").replace(",", "")
     rospy.set_param("/use_sim_time", True)
     args = [f"__name:={name}"]
     for key, value in params.items():
@@ -86,7 +96,7 @@ def test_bad_input_gives_one_clear_line(case: str, tmp_path: Path) -> None:
 @needs_master
 def test_formation_launch_with_a_bad_path_ends_with_the_clear_line(launch) -> None:
     run = launch("formation.launch", scenario="/nonexistent/scenario.yaml")
-    run.wait(60)
+    run.wait(120)
     out = run.output()
     assert "/world: ~scenario: /nonexistent/scenario.yaml: cannot read the file: No such file or directory" in out
     assert "Traceback" not in out

@@ -12,6 +12,7 @@ import json
 import math
 
 import pytest
+import yaml
 
 from conftest import SCENARIOS
 from lockstep import lockstep_run
@@ -114,6 +115,35 @@ def test_crowded_and_stuck_scenes_match_too(data: dict) -> None:
     assert json.dumps(ours, sort_keys=True) == json.dumps(theirs, sort_keys=True)
     if data is STALL:
         assert theirs["stalls"] >= 1  # the case this scene is for
+
+
+def _doorway_with_shapes(keep: slice):
+    data = yaml.safe_load((SCENARIOS / "doorway.yaml").read_text())
+    formation = data["formations"][0]
+    formation["shapes"] = formation["shapes"][keep]
+    if len(formation["shapes"]) == 1:
+        del formation["reshape"]
+    return load_scenario(data, name="doorway")
+
+
+@pytest.mark.parametrize("keep", [slice(0, 1), slice(1, 2)], ids=["v", "column"])
+def test_a_formation_of_one_shape_matches(keep: slice) -> None:
+    # The followers' slots are the shape's (the scenario loader gives them config.slot), and
+    # there is nothing to reshape: the nodes run it as vofleet run does, so they accept it.
+    scenario = _doorway_with_shapes(keep)
+    assert json.dumps(lockstep_run(scenario), sort_keys=True) == \
+        json.dumps(scenario.run(record=False).to_dict(), sort_keys=True)
+
+
+def test_a_reshaping_formation_is_not_what_the_nodes_run() -> None:
+    # Why the nodes refuse a formation of several shapes (tests/ros/test_bad_input.py): they
+    # keep the first shape's slots and never reshape, so the run would be another one. When the
+    # nodes reshape (issue 21), this fails: lift the refusal in vofleet_ros.params then.
+    scenario = _doorway_with_shapes(slice(None))
+    theirs = scenario.run(record=False).to_dict()
+    ours = lockstep_run(scenario)
+    assert len(theirs["reshapes"]) >= 1 and ours["reshapes"] == []
+    assert ours != theirs
 
 
 def test_world_limits_what_it_is_sent() -> None:
