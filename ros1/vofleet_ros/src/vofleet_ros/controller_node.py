@@ -56,6 +56,8 @@ def params_for(role: str) -> list[Param]:
               "with /use_sim_time: wall s a tick waits for inputs stamped at its time"),
         Param("use_scenario_obstacles", False, "bool",
               doc="take the static obstacles from the scenario file instead of /obstacles"),
+        Param("startup_timeout_s", 60.0, "float", "positive",
+              "with /use_sim_time: wall s to wait at the start for a publisher on every input"),
     ]
     if role == "follower":
         params.append(Param("leader_timeout_s", 0.5, "float", "positive",
@@ -100,8 +102,11 @@ class ControllerNode:
         # Inputs a tick waits for (sim time): odometry by index, "obstacles", ("state", j).
         self._sync = set(range(len(self.names))) | {"obstacles"} | {("state", j) for j in self.follower_indices}
         self._stopped_because = ""
-        self.cmd_pub = rospy.Publisher("cmd_vel", convert.Twist, queue_size=10)
+        # cmd_vel is advertised once the inputs are connected (run()): the world starts stepping
+        # when every robot's cmd_vel has a publisher. controller_state is advertised first, so
+        # that a leader can connect to its followers' and the world see that this node reports.
         self.state_pub = rospy.Publisher("controller_state", ControllerState, queue_size=10)
+        self.cmd_pub: Optional[rospy.Publisher] = None
         self.subs = []
         for i, name in enumerate(self.names):
             topic = "odom" if i == index else f"/{name}/odom"
@@ -310,7 +315,31 @@ class ControllerNode:
         msg.header.frame_id = FIXED_FRAME
         return msg
 
+    def _wait_for_input_publishers(self) -> None:
+        """With simulated time, waits (at most ~startup_timeout_s, wall) until every input has a
+        connected publisher: a message of the first tick sent before its subscriber connected
+        would be lost, and the tick would wait for it in vain and plan without it."""
+        subs = self.subs + list(self.state_subs.values())
+        deadline = time.monotonic() + self.p["startup_timeout_s"]
+        next_note = time.monotonic() + 5.0
+        while not rospy.is_shutdown():
+            missing = [s.resolved_name for s in subs if s.get_num_connections() == 0]
+            if not missing:
+                return
+            now = time.monotonic()
+            if now > deadline:
+                rospy.logwarn(f"{self.name}: no publisher on {', '.join(missing)} after "
+                              f"{self.p['startup_timeout_s']:g} s: starting anyway")
+                return
+            if now > next_note:
+                rospy.loginfo(f"{self.name}: waiting for a publisher on {', '.join(missing)}")
+                next_note = now + 5.0
+            time.sleep(0.02)
+
     def run(self) -> int:
+        if self.sim_time:
+            self._wait_for_input_publishers()
+        self.cmd_pub = rospy.Publisher("cmd_vel", convert.Twist, queue_size=10)
         own = self.subs[self.index].resolved_name
         rospy.loginfo(f"{self.name} ({self.role_name}): waiting for {own}")
         next_note = time.monotonic() + 5.0

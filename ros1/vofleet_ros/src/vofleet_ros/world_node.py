@@ -22,6 +22,7 @@ import threading
 import time
 from typing import Optional
 
+import rosgraph
 import rospy
 from geometry_msgs.msg import TransformStamped
 from rosgraph_msgs.msg import Clock
@@ -69,7 +70,7 @@ class WorldNode:
         self._command_time: list[Optional[float]] = [None] * n  # world time (s) a command arrived
         self._answered = [False] * n
         self._plans: list = [None] * n  # (stamp, Plan) of the latest controller_state
-        self._reports = [False] * n  # the controller's state came with its command at the last step
+        self._reports = [False] * n  # the controller's state comes with its command (it is connected)
         # Steps at which a controller did not answer in time: the run is then no longer the
         # lockstep run of `vofleet run` (each is also a warning, and counted at the end).
         self.lockstep_timeouts = 0
@@ -222,16 +223,30 @@ class WorldNode:
 
     # ---- the loop ---------------------------------------------------------------------------
 
+    def _reporting(self) -> set[str]:
+        """The robots whose controller_state has a publisher registered with the master."""
+        topics = {topic for topic, _ in rosgraph.Master(rospy.get_name()).getPublishedTopics("/")}
+        return {name for name in self.names if f"/{name}/controller_state" in topics}
+
     def wait_for_controllers(self) -> list[bool]:
-        """Waits until every robot's cmd_vel has a publisher; returns who has one."""
+        """Waits until every robot's cmd_vel has a publisher, and its controller_state too where
+        a node publishes one (the controller nodes advertise it before cmd_vel): the state of
+        the first step must not be lost. Returns whose cmd_vel has one."""
         deadline = time.monotonic() + self.p["startup_timeout_s"]
         next_note = time.monotonic() + 5.0
         while not rospy.is_shutdown():
             connected = [s.get_num_connections() > 0 for s in self.cmd_subs]
-            if all(connected) or not self.p["wait_for_controllers"]:
+            if not self.p["wait_for_controllers"]:
                 return connected
+            missing_topics = [f"/{n}/cmd_vel" for n, c in zip(self.names, connected) if not c]
+            if not missing_topics:
+                reporting = self._reporting()
+                missing_topics = [f"/{n}/controller_state" for n, sub in zip(self.names, self.state_subs)
+                                  if n in reporting and sub.get_num_connections() == 0]
+                if not missing_topics:
+                    return connected
             now = time.monotonic()
-            missing = ", ".join(f"/{n}/cmd_vel" for n, c in zip(self.names, connected) if not c)
+            missing = ", ".join(missing_topics)
             if now > deadline:
                 rospy.logwarn(f"no publisher on {missing} after {self.p['startup_timeout_s']:g} s: starting anyway")
                 return connected
@@ -295,13 +310,14 @@ class WorldNode:
                     time.sleep(delay)
             with self._cond:
                 self._answered = [False] * len(self.names)
+                # A controller whose controller_state is connected sends one with each command.
+                self._reports = [s.get_num_connections() > 0 for s in self.state_subs]
             self.publish_state()
             if self.p["lockstep"]:
                 first = m.steps == 0
                 self._wait_for_answers(awaited, self.p["startup_timeout_s"] if first else self.p["lockstep_timeout_s"])
                 with self._cond:
                     awaited = list(self._answered)
-                    self._reports = [self._plan_now(i) is not None for i in range(len(self.names))]
             with self._cond:
                 commands = []
                 for i, name in enumerate(self.names):
