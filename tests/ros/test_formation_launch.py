@@ -99,9 +99,10 @@ def test_paper_scenario_through_ros_gives_vofleet_runs_metrics(name: str, launch
     wait_for(lambda: recorder.get("/world/metrics"), 30, "the metrics on /world/metrics")
     assert json.loads(recorder.get("/world/metrics")[-1][1].data) == ros
     # How fast is printed, not asserted: a loaded machine may be slow, and that is no defect.
-    print(f"\n{name}: ROS {ros['duration']:.1f} s simulated in {wall_s:.1f} s wall (with the start of the nodes); "
-          f"leader's time to target {ros['robots'][0]['time_to_target']} s, vofleet run "
-          f"{python_run['robots'][0]['time_to_target']} s")
+    stepping = next(line for line in run.output().splitlines() if f"{name}: completed after" in line)
+    print(f"\n{name}: {wall_s:.1f} s wall with the start of the nodes; the world: "
+          f"{stepping.split(': ', 2)[-1]}; leader's time to target {ros['robots'][0]['time_to_target']} s, "
+          f"vofleet run {python_run['robots'][0]['time_to_target']} s")
     # Exactly the nodes' lockstep run, with the headings they hear.
     nodes_run = lockstep_run(load_scenario(scenario), heading=heading_through_odometry)
     diff = differences(ros, nodes_run)
