@@ -26,9 +26,11 @@ LEADER_TIMEOUT_S = 0.5
 # human walks into a robot standing still afterwards; before the leader's arrival (30.9 s).
 KILL_AT_S = 26.0
 # The world waits this long (wall) for the dead leader once, then steps without it; for the live
-# controllers it is a safety net. input_sync_s: the controllers' ticks wait for their inputs.
+# controllers it is a safety net. input_sync_s: a controller's tick waits for its inputs, and a
+# follower once, after the kill, for its leader's state in vain: shorter than the world's wait,
+# so that the world still waits for the followers then.
 LOCKSTEP_TIMEOUT_S = 5.0
-INPUT_SYNC_S = 30.0
+INPUT_SYNC_S = 2.0
 
 
 def _command(twist) -> tuple[float, float]:

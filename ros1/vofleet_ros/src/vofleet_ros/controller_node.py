@@ -99,8 +99,11 @@ class ControllerNode:
         self.follower_indices = [] if self.config.is_follower() else [
             j for j, r in enumerate(self.world.robots) if r.leader == self.name]
         self.follower_states = {j: _Latest() for j in self.follower_indices}
-        # Inputs a tick waits for (sim time): odometry by index, "obstacles", ("state", j).
+        # Inputs a tick waits for (sim time): odometry by index, "obstacles", ("state", j), and a
+        # follower's "leader state" of the tick before (the leader's of this tick waits for ours).
         self._sync = set(range(len(self.names))) | {"obstacles"} | {("state", j) for j in self.follower_indices}
+        if self.leader_index >= 0:
+            self._sync.add("leader state")
         self._stopped_because = ""
         # cmd_vel is advertised once the inputs are connected (run()): the world starts stepping
         # when every robot's cmd_vel has a publisher. controller_state is advertised first, so
@@ -114,8 +117,9 @@ class ControllerNode:
         self.subs.append(rospy.Subscriber("/obstacles", ObstacleArray, self._on_obstacles, queue_size=10))
         if self.leader_index >= 0:
             leader = self.names[self.leader_index]
-            self.subs.append(rospy.Subscriber(f"/{leader}/controller_state", ControllerState, self._on_leader_state,
-                                              queue_size=10))
+            self.leader_state_sub = rospy.Subscriber(f"/{leader}/controller_state", ControllerState,
+                                                     self._on_leader_state, queue_size=10)
+            self.subs.append(self.leader_state_sub)
         self.state_subs = {j: rospy.Subscriber(f"/{self.names[j]}/controller_state", ControllerState,
                                                self._on_follower_state, j, queue_size=10)
                            for j in self.follower_indices}
@@ -152,6 +156,8 @@ class ControllerNode:
     def _on_leader_state(self, msg) -> None:
         with self._cond:
             self.leader_state.stamp = msg.header.stamp
+            self._sync.add("leader state")
+            self._cond.notify_all()
 
     def _on_follower_state(self, msg, j: int) -> None:
         distance = msg.distance_to_target
@@ -170,17 +176,25 @@ class ControllerNode:
 
     def _wait_inputs(self, now: rospy.Time) -> None:
         """With simulated time, waits (briefly, wall clock) for the inputs stamped at ``now``, so
-        that every robot plans from the same instant, as in ``vofleet run``. An input that does
-        not come is not waited for again until it is heard, and the tick says so in a warning:
-        it plans from older inputs than the Simulation would."""
+        that every robot plans from the same instant, as in ``vofleet run``; a follower also for
+        its leader's controller_state of the tick before (in lockstep the leader sent it before
+        the world stepped, but it may still be on its way: without it the follower would take
+        its leader for silent). An input that does not come is not waited for again until it is
+        heard, and the tick says so in a warning: it plans from older inputs than the Simulation
+        would."""
         limit = self.p["input_sync_s"]
         if not self.sim_time or limit <= 0:
             return
         deadline = time.monotonic() + limit
+        before = now - rospy.Duration(0, self.period_ns) if now.to_nsec() >= self.period_ns else None
 
         def missing() -> list:
             out = []
             for key in self._sync:
+                if key == "leader state":
+                    if before is not None and (self.leader_state.stamp is None or self.leader_state.stamp < before):
+                        out.append(key)
+                    continue
                 if key == "obstacles":
                     latest = self.obstacles
                 elif isinstance(key, tuple):
@@ -212,6 +226,8 @@ class ControllerNode:
         """The topic of an input a tick waits for (a key of self._sync)."""
         if key == "obstacles":
             return "/obstacles"
+        if key == "leader state":
+            return self.leader_state_sub.resolved_name
         if isinstance(key, tuple):
             return self.state_subs[key[1]].resolved_name
         return self.subs[key].resolved_name
