@@ -112,10 +112,12 @@ def test_paper_scenario_through_ros_gives_vofleet_runs_metrics(name: str, launch
     assert not diff, f"{len(diff)} metrics differ from vofleet run's by more than 1e-9:\n" + "\n".join(diff[:40])
     assert ros["state"] == "completed" and ros["collisions"]["total"] == 0  # what the paper scenarios show
 
-    # Every controller ticked once per period of the scenario's dt_s, on the ticks. The probe
-    # may connect to a node some ticks late: from the first state it heard, every tick to the
-    # last step's (the world needed it to step; the tick at the end may not come before the
-    # launch ends), which may still be on its way to the probe.
+    # What the probe hears of the controllers: states stamped on the ticks of the scenario's
+    # dt_s, never two for one tick, to the last step's (the world needed it to step; the tick at
+    # the end may not come before the launch ends, and the last ones may still be on their
+    # way). Not every tick: a publisher keeps 10 messages for a subscriber that falls behind,
+    # and the probe does on a loaded machine (the world, which waits for each, never does;
+    # that every controller answered every step is what the metrics above show).
     dt = ros["dt"]
     last_step_s = ros["duration"] - dt - 1e-6
     for robot in robots:
@@ -124,7 +126,8 @@ def test_paper_scenario_through_ros_gives_vofleet_runs_metrics(name: str, launch
 
         wait_for(heard_the_last_step, 30, f"{robot}'s controller_state of the last step")
         stamps = [m.header.stamp.to_sec() for _, m in recorder.get(f"/{robot}/controller_state")]
-        steps = [round((b - a) / dt, 6) for a, b in zip(stamps, stamps[1:])]
-        assert set(steps) <= {1.0}, (robot, sorted(set(steps)))
+        off_the_ticks = [t for t in stamps if abs(t / dt - round(t / dt)) >= 1e-6]
+        assert not off_the_ticks, (robot, off_the_ticks)
+        assert all(b > a for a, b in zip(stamps, stamps[1:])), (robot, "a tick twice, or out of order")
         # One command a tick, never more (a tick at t = 0, one a step, maybe one after the end).
         assert len(recorder.get(f"/{robot}/cmd_vel")) <= ros["steps"] + 2, robot

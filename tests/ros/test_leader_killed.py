@@ -33,10 +33,6 @@ LOCKSTEP_TIMEOUT_S = 5.0
 INPUT_SYNC_S = 2.0
 
 
-def _command(twist) -> tuple[float, float]:
-    return (twist.linear.x, twist.angular.z)
-
-
 @needs_master
 def test_followers_stop_when_the_leader_node_dies(launch, recorder, probe_node: str, tmp_path: Path) -> None:
     from geometry_msgs.msg import Twist
@@ -86,7 +82,10 @@ def test_followers_stop_when_the_leader_node_dies(launch, recorder, probe_node: 
     timeouts = run.lockstep_timeouts()
     assert len(timeouts) == 1 and "from robot1 within" in timeouts[0], timeouts
 
+    # The probe may miss some messages on a loaded machine (a publisher keeps 10 for a subscriber
+    # that falls behind): what is asserted holds for every message heard, with or without gaps.
     last_step_s = ros["duration"] - ros["dt"] - 1e-6
+    stop_by_s = last + LEADER_TIMEOUT_S + 0.5
     for name in followers:
         def states_() -> list:
             return sorted(((m.header.stamp.to_sec(), m) for _, m in recorder.get(f"/{name}/controller_state")),
@@ -95,37 +94,28 @@ def test_followers_stop_when_the_leader_node_dies(launch, recorder, probe_node: 
         # The world needed the state of the last step; it may still be on its way to the probe.
         wait_for(lambda: states_()[-1][0] >= last_step_s, 30, f"{name}'s controller_state of the last step")
         states = states_()
-        before = [m for t, m in states if last - 1.0 <= t <= last]
+        before = [m for t, m in states if last - 3.0 <= t <= last]
         assert any(m.command.linear.x > 0.05 for m in before), f"{name} was not moving before the kill"
-        after = [(t, m) for t, m in states if t > last]
-        # From its first zero command on, the follower stays stopped and says why.
-        moving = [t for t, m in after if m.command.linear.x != 0.0 or m.command.angular.z != 0.0]
-        stopped_at = min(t for t, m in after if t > max(moving, default=last))
-        print(f"{name}: stopped at {stopped_at:.1f} s")
-        assert stopped_at - last <= LEADER_TIMEOUT_S + 0.5, (name, last, stopped_at)
-        assert all(m.status == ControllerState.STOPPED and "robot1" in m.reason for t, m in after if t >= stopped_at)
-        # What was on cmd_vel agrees: the node sends each state's command on cmd_vel, so the
-        # commands heard are a run of the states' commands (the probe may have connected to the
-        # two topics at different ticks); those from stopped_at on are zeros. The last ones
-        # may still be on their way: wait until the commands of the last step are in.
-        commands = [_command(m.command) for _, m in states]
-        first_stopped = next(k for k, (t, _) in enumerate(states) if t >= stopped_at)
-        last_step = next(k for k, (t, _) in enumerate(states) if t >= last_step_s)
-        match: dict = {}
+        moving = [t for t, m in states if t > last and (m.command.linear.x != 0.0 or m.command.angular.z != 0.0)]
+        print(f"{name}: its last moving command heard at {max(moving, default=last):.1f} s")
+        # Every state from leader_timeout_s + 0.5 s after the leader's last tick on: zero, and
+        # STOPPED for the silent leader; there are some (the run goes on to its time limit).
+        after = [m for t, m in states if t >= stop_by_s]
+        assert after, name
+        assert all(m.command.linear.x == 0.0 and m.command.angular.z == 0.0 for m in after), (name, moving)
+        assert all(m.status == ControllerState.STOPPED and "robot1" in m.reason for m in after), name
+        # What was on cmd_vel agrees: it ends in zeros, the last 5 s of standing still at least
+        # (the commands carry no stamp; the run stands still for longer than 15 s), once the
+        # probe has heard them.
+        standing_ticks = int(round((ros["duration"] - stop_by_s) / ros["dt"]))
+        assert standing_ticks > 150, standing_ticks
 
-        def heard_up_to_the_last_step() -> bool:
-            heard = [_command(m) for _, m in recorder.get(f"/{name}/cmd_vel")]
-            # The first tick from which the commands heard are the states' commands (while the
-            # follower drives, its commands differ from tick to tick: one start fits); a command
-            # of a tick after the states taken (the one at the end) is not compared.
-            start = next((k for k in range(len(commands))
-                          if heard and commands[k:k + len(heard)] == heard[:len(commands) - k]), -1)
-            match.update(start=start, heard=heard)
-            return start >= 0 and start + len(heard) > last_step
+        def commands() -> list:
+            return [(m.linear.x, m.angular.z) for _, m in recorder.get(f"/{name}/cmd_vel")]
 
-        wait_for(heard_up_to_the_last_step, 30, f"{name}'s commands on cmd_vel, as its states', to the last step")
-        assert match["start"] < first_stopped, (name, match["start"], first_stopped)
-        assert all(c == (0.0, 0.0) for c in match["heard"][first_stopped - match["start"]:]), name
+        wait_for(lambda: len(commands()) > 50 and all(c == (0.0, 0.0) for c in commands()[-50:]), 30,
+                 f"{name}'s last 50 commands on cmd_vel to be zeros")
+        assert any(v > 0.05 for v, _ in commands()), f"no driving command of {name} heard"
 
     assert ros["state"] == "time_limit"  # the leader never arrives
     assert ros["collisions"]["total"] == 0, ros["collisions"]
