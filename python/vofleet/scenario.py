@@ -10,7 +10,6 @@ from __future__ import annotations
 import copy
 import math
 import os
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Optional, Union
@@ -71,13 +70,6 @@ def _construct_mapping(loader: _UniqueKeyLoader, node: yaml.MappingNode, deep: b
 
 
 _UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
-# PyYAML reads YAML 1.1, where a float's exponent needs a sign and a dot: 1e6, 1.0e12 and 5e-3
-# would be strings, and "must be a number, got '1e6'" a riddle. They are floats in YAML 1.2 (and
-# JSON, and the limits of docs/scenarios.md are written so). The YAML 1.1 forms still resolve.
-_UniqueKeyLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
-    list("-+0123456789."))
 
 
 def read_yaml(path: Union[str, Path]) -> Any:

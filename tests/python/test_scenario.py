@@ -303,19 +303,6 @@ def test_files_empty_binary_not_yaml_not_mapping(tmp_path: Path) -> None:
         load_scenario(tmp_path / "missing.yaml")
 
 
-def test_a_number_with_an_exponent_is_a_number(tmp_path: Path) -> None:
-    # YAML 1.2 floats that YAML 1.1 (PyYAML) reads as strings: no sign in the exponent, no dot.
-    path = tmp_path / "exponents.yaml"
-    path.write_text("dt_s: 1e-1\ntime_limit_s: 2.0e2\nname: 1e3x\n"
-                    "robots:\n  - {name: a, start: {x: 0, y: 0, theta_deg: 0}, path: [[0, 0], [1E+0, 0]]}\n")
-    s = load_scenario(path)
-    assert (s.world.dt_s, s.world.time_limit_s, s.name) == (0.1, 200.0, "1e3x")
-    assert list(s.world.robots[0].path[1]) == [1.0, 0.0]
-    path.write_text(path.read_text().replace("2.0e2", "1.0e12"))
-    with pytest.raises(ScenarioError, match=r"time_limit_s: must be <= "):  # a number out of range, not a string
-        load_scenario(path)
-
-
 def test_scenario_error_is_the_project_exception() -> None:
     assert issubclass(ScenarioError, vofleet.ConfigError)
     assert issubclass(ScenarioError, ValueError)

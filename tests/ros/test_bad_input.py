@@ -15,7 +15,7 @@ GOOD = str(SCENARIOS / "paper_0deg.yaml")
 #: Bad scenario files: (text replaced, by what) in paper_0deg.yaml.
 BAD_FILES = {
     "BAD": ("v_max_mps: 0.5 ", "v_max_mps: -0.5 "),
-    "BAD_SIZE": ("length_m: 0.6", "length_m: 1.0e12"),
+    "BAD_SIZE": ("length_m: 0.6", "length_m: 1.0e+12"),
     "BAD_NAME": ("robot1", "robot 1"),
     "BAD_BINARY": ("name: paper_0deg", "name: paper_0deg\x00"),
     "BAD_YAML": ("path: [[0.0, 0.0], [15.0, 0.0]]", "path: [[0.0, 0.0], [15.0, 0.0]"),  # malformed: a [ unclosed
