@@ -107,8 +107,10 @@ class ControllerNode:
         self._stopped_because = ""
         # cmd_vel is advertised once the inputs are connected (run()): the world starts stepping
         # when every robot's cmd_vel has a publisher. controller_state is advertised first, so
-        # that a leader can connect to its followers' and the world see that this node reports.
-        self.state_pub = rospy.Publisher("controller_state", ControllerState, queue_size=10)
+        # that a leader can connect to its followers' and the world see that this node reports,
+        # and latched: a subscriber whose connection this node adds only after it has sent the
+        # state of a tick (a subscriber counts it a little before) still gets that state.
+        self.state_pub = rospy.Publisher("controller_state", ControllerState, queue_size=10, latch=True)
         self.cmd_pub: Optional[rospy.Publisher] = None
         self.subs = []
         for i, name in enumerate(self.names):
@@ -153,13 +155,27 @@ class ControllerNode:
             self._sync.add("obstacles")
             self._cond.notify_all()
 
+    def _from_another_run(self, msg, topic: str) -> bool:
+        """With simulated time, a state stamped more than two periods past this node's clock
+        (the latched one of a node of an earlier run, met at the start): not used."""
+        if not self.sim_time or msg.header.stamp <= rospy.get_rostime() + rospy.Duration(0, 2 * self.period_ns):
+            return False
+        warn_throttled(topic, 5.0, f"{topic}: ignored a ControllerState stamped {msg.header.stamp.to_sec():.1f} s, "
+                                   f"ahead of this node's clock (from an earlier run?)")
+        return True
+
     def _on_leader_state(self, msg) -> None:
+        # (Topic names from the scenario: a latched message may come before the subscriber is stored.)
+        if self._from_another_run(msg, f"/{self.names[self.leader_index]}/controller_state"):
+            return
         with self._cond:
             self.leader_state.stamp = msg.header.stamp
             self._sync.add("leader state")
             self._cond.notify_all()
 
     def _on_follower_state(self, msg, j: int) -> None:
+        if self._from_another_run(msg, f"/{self.names[j]}/controller_state"):
+            return
         distance = msg.distance_to_target
         if not np.isfinite(distance) or distance < 0.0:
             topic = self.state_subs[j].resolved_name
