@@ -199,6 +199,36 @@ def launch(tmp_path: Path):
     yield start
     for lf in started:
         lf.stop()
+    if started and not NO_MASTER_BECAUSE:
+        wait_for_nodes_gone()
+
+
+def wait_for_nodes_gone(timeout_s: float = 60.0) -> None:
+    """Waits until the master lists no node but rosout and this process's probe, or only nodes
+    that no longer answer: the next test's nodes must not meet this one's (they have the same
+    names, and a late one could still answer a subscriber)."""
+    import xmlrpc.client
+
+    import rosgraph
+
+    me = "/vofleet_test_conftest"
+    master = rosgraph.Master(me)
+
+    def alive_nodes() -> list[str]:
+        publishers, subscribers, services = master.getSystemState()
+        nodes = {n for _, ns in publishers + subscribers + services for n in ns}
+        out = []
+        for node in sorted(nodes - {"/rosout"}):
+            if node.startswith("/vofleet_test_probe"):
+                continue
+            try:
+                xmlrpc.client.ServerProxy(master.lookupNode(node)).getPid(me)
+                out.append(node)
+            except (rosgraph.MasterError, OSError):
+                pass  # unregistered meanwhile, or registered but dead: gone
+        return out
+
+    wait_for(lambda: not alive_nodes(), timeout_s, "the nodes of the test to end")
 
 
 def node_pid(node: str, probe: str) -> int:

@@ -125,9 +125,13 @@ def test_paper_scenario_through_ros_gives_vofleet_runs_metrics(name: str, launch
             return any(m.header.stamp.to_sec() >= last_step_s for _, m in recorder.get(f"/{robot}/controller_state"))
 
         wait_for(heard_the_last_step, 30, f"{robot}'s controller_state of the last step")
-        stamps = [m.header.stamp.to_sec() for _, m in recorder.get(f"/{robot}/controller_state")]
+        states = [m for _, m in recorder.get(f"/{robot}/controller_state")]
+        # controller_state is latched: a subscriber may get the latest state once more as its
+        # connection is added. The same message twice is that; two for one tick are not.
+        states = [m for k, m in enumerate(states) if k == 0 or m != states[k - 1]]
+        stamps = [m.header.stamp.to_sec() for m in states]
         off_the_ticks = [t for t in stamps if abs(t / dt - round(t / dt)) >= 1e-6]
         assert not off_the_ticks, (robot, off_the_ticks)
-        assert all(b > a for a, b in zip(stamps, stamps[1:])), (robot, "a tick twice, or out of order")
+        assert all(b > a for a, b in zip(stamps, stamps[1:])), (robot, "two states for a tick, or out of order")
         # One command a tick, never more (a tick at t = 0, one a step, maybe one after the end).
         assert len(recorder.get(f"/{robot}/cmd_vel")) <= ros["steps"] + 2, robot
