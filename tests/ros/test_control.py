@@ -12,61 +12,27 @@ import json
 import math
 
 import pytest
+import yaml
 
 from conftest import SCENARIOS
+from lockstep import lockstep_run
 from vofleet import _core
 from vofleet.scenario import load_scenario
-from vofleet_ros.control import HumanView, RobotController, RobotView, followers_error
-from vofleet_ros.world_model import Plan, WorldModel
-
-
-def _lockstep_run(scenario, leader_velocity: bool = True, followers_error_m: bool = True) -> dict:
-    """The run of the nodes' step, with what each node hears: every robot's odometry (pose and
-    executed twist; a follower's leader_velocity is its leader's twist) and, for a leader, the
-    formation errors its followers report at the same tick (their own formation_error_m: what a
-    leader node hears as distance_to_target of their controller_state). ``followers_error_m`` or
-    ``leader_velocity`` False leaves that input out."""
-    model = WorldModel(scenario)
-    world = scenario.world
-    names = [r.name for r in world.robots]
-    leader = [names.index(r.leader) if r.leader else -1 for r in world.robots]
-    controllers = [RobotController(world, i) for i in range(len(world.robots))]
-    # The followers first: a leader node waits for its followers' states of the tick.
-    order = sorted(range(len(controllers)), key=lambda i: not controllers[i].is_follower)
-    while model.running:
-        poses, executing = model.poses, model.commands
-        humans = [HumanView(h.position, h.velocity, h.radius_m) for h in model.humans]
-        outputs: dict = {}
-        for i in order:
-            others = [RobotView(j, poses[j], executing[j], world.robots[j].radius_m)
-                      for j in range(len(controllers)) if j != i]
-            leader_pose = poses[leader[i]] if leader[i] >= 0 else None
-            velocity = executing[leader[i]] if leader[i] >= 0 and leader_velocity else None
-            error = math.nan  # also for followers: their controller does not use it
-            if not controllers[i].is_follower:
-                followers = [j for j in range(len(controllers)) if leader[j] == i]
-                if followers_error_m:
-                    error = followers_error(outputs[j].formation_error_m for j in followers)
-            outputs[i] = controllers[i].step(poses[i], executing[i], world.dt_s, leader_pose, others, humans,
-                                             world.statics, leader_velocity=velocity, followers_error_m=error)
-        commands = [outputs[i].command for i in range(len(controllers))]
-        plans = [Plan(outputs[i].preferred, outputs[i].samples_evaluated, outputs[i].plan)
-                 for i in range(len(controllers))]
-        model.step(commands, plans)
-    return model.result().to_dict()
+from vofleet_ros.control import RobotController, followers_error
+from vofleet_ros.world_model import WorldModel
 
 
 @pytest.mark.parametrize("name", ["paper_0deg", "paper_m45deg", "paper_m90deg"])
 def test_nodes_step_gives_the_simulations_run(name: str) -> None:
     scenario = load_scenario(SCENARIOS / f"{name}.yaml")
-    ours = _lockstep_run(scenario)
+    ours = lockstep_run(scenario)
     theirs = scenario.run(record=False).to_dict()
     assert json.dumps(ours, sort_keys=True) == json.dumps(theirs, sort_keys=True)
 
 
 def test_no_avoidance_also_matches() -> None:
     scenario = load_scenario(SCENARIOS / "paper_0deg.yaml").without_avoidance()
-    ours = _lockstep_run(scenario)
+    ours = lockstep_run(scenario)
     theirs = scenario.run(record=False).to_dict()
     assert ours == theirs
     assert ours["collisions"]["total"] > 0  # the control case: the planner is what prevents them
@@ -81,7 +47,7 @@ def test_formation_aware_avoidance_matches(name: str) -> None:
     # followers_error_m: both are on in these files. The errors the followers report are the
     # ones the Simulation gives the leader, to the bit.
     scenario = load_scenario(SCENARIOS / f"{name}.yaml")
-    ours = _lockstep_run(scenario)
+    ours = lockstep_run(scenario)
     theirs = scenario.run(record=False).to_dict()
     assert json.dumps(ours, sort_keys=True) == json.dumps(theirs, sort_keys=True)
 
@@ -91,7 +57,7 @@ def test_formation_aware_run_needs_both_inputs(left_out: str) -> None:
     # The control case of the test above: without either input the run is another one, so the
     # scenario does test that the nodes pass it.
     scenario = load_scenario(SCENARIOS / "paper_0deg_formation_aware.yaml")
-    ours = _lockstep_run(scenario, **({"leader_velocity": False} if left_out == "leader_velocity"
+    ours = lockstep_run(scenario, **({"leader_velocity": False} if left_out == "leader_velocity"
                                       else {"followers_error_m": False}))
     theirs = scenario.run(record=False).to_dict()
     assert json.dumps(ours, sort_keys=True) != json.dumps(theirs, sort_keys=True)
@@ -144,11 +110,40 @@ STALL = {
 @pytest.mark.parametrize("data", [CROWD, STALL], ids=["crowd", "stall"])
 def test_crowded_and_stuck_scenes_match_too(data: dict) -> None:
     scenario = load_scenario(data, name=data["name"])
-    ours = _lockstep_run(scenario)
+    ours = lockstep_run(scenario)
     theirs = scenario.run(record=False).to_dict()
     assert json.dumps(ours, sort_keys=True) == json.dumps(theirs, sort_keys=True)
     if data is STALL:
         assert theirs["stalls"] >= 1  # the case this scene is for
+
+
+def _doorway_with_shapes(keep: slice):
+    data = yaml.safe_load((SCENARIOS / "doorway.yaml").read_text())
+    formation = data["formations"][0]
+    formation["shapes"] = formation["shapes"][keep]
+    if len(formation["shapes"]) == 1:
+        del formation["reshape"]
+    return load_scenario(data, name="doorway")
+
+
+@pytest.mark.parametrize("keep", [slice(0, 1), slice(1, 2)], ids=["v", "column"])
+def test_a_formation_of_one_shape_matches(keep: slice) -> None:
+    # The followers' slots are the shape's (the scenario loader gives them config.slot), and
+    # there is nothing to reshape: the nodes run it as vofleet run does, so they accept it.
+    scenario = _doorway_with_shapes(keep)
+    assert json.dumps(lockstep_run(scenario), sort_keys=True) == \
+        json.dumps(scenario.run(record=False).to_dict(), sort_keys=True)
+
+
+def test_a_reshaping_formation_is_not_what_the_nodes_run() -> None:
+    # Why the nodes refuse a formation of several shapes (tests/ros/test_bad_input.py): they
+    # keep the first shape's slots and never reshape, so the run would be another one. When the
+    # nodes reshape (issue 21), this fails: lift the refusal in vofleet_ros.params then.
+    scenario = _doorway_with_shapes(slice(None))
+    theirs = scenario.run(record=False).to_dict()
+    ours = lockstep_run(scenario)
+    assert len(theirs["reshapes"]) >= 1 and ours["reshapes"] == []
+    assert ours != theirs
 
 
 def test_world_limits_what_it_is_sent() -> None:

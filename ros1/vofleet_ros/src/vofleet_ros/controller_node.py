@@ -56,6 +56,8 @@ def params_for(role: str) -> list[Param]:
               "with /use_sim_time: wall s a tick waits for inputs stamped at its time"),
         Param("use_scenario_obstacles", False, "bool",
               doc="take the static obstacles from the scenario file instead of /obstacles"),
+        Param("startup_timeout_s", 60.0, "float", "positive",
+              "with /use_sim_time: wall s to wait at the start for a publisher on every input"),
     ]
     if role == "follower":
         params.append(Param("leader_timeout_s", 0.5, "float", "positive",
@@ -97,11 +99,19 @@ class ControllerNode:
         self.follower_indices = [] if self.config.is_follower() else [
             j for j, r in enumerate(self.world.robots) if r.leader == self.name]
         self.follower_states = {j: _Latest() for j in self.follower_indices}
-        # Inputs a tick waits for (sim time): odometry by index, "obstacles", ("state", j).
+        # Inputs a tick waits for (sim time): odometry by index, "obstacles", ("state", j), and a
+        # follower's "leader state" of the tick before (the leader's of this tick waits for ours).
         self._sync = set(range(len(self.names))) | {"obstacles"} | {("state", j) for j in self.follower_indices}
+        if self.leader_index >= 0:
+            self._sync.add("leader state")
         self._stopped_because = ""
-        self.cmd_pub = rospy.Publisher("cmd_vel", convert.Twist, queue_size=10)
-        self.state_pub = rospy.Publisher("controller_state", ControllerState, queue_size=10)
+        # cmd_vel is advertised once the inputs are connected (run()): the world starts stepping
+        # when every robot's cmd_vel has a publisher. controller_state is advertised first, so
+        # that a leader can connect to its followers' and the world see that this node reports,
+        # and latched: a subscriber whose connection this node adds only after it has sent the
+        # state of a tick (a subscriber counts it a little before) still gets that state.
+        self.state_pub = rospy.Publisher("controller_state", ControllerState, queue_size=10, latch=True)
+        self.cmd_pub: Optional[rospy.Publisher] = None
         self.subs = []
         for i, name in enumerate(self.names):
             topic = "odom" if i == index else f"/{name}/odom"
@@ -109,8 +119,9 @@ class ControllerNode:
         self.subs.append(rospy.Subscriber("/obstacles", ObstacleArray, self._on_obstacles, queue_size=10))
         if self.leader_index >= 0:
             leader = self.names[self.leader_index]
-            self.subs.append(rospy.Subscriber(f"/{leader}/controller_state", ControllerState, self._on_leader_state,
-                                              queue_size=10))
+            self.leader_state_sub = rospy.Subscriber(f"/{leader}/controller_state", ControllerState,
+                                                     self._on_leader_state, queue_size=10)
+            self.subs.append(self.leader_state_sub)
         self.state_subs = {j: rospy.Subscriber(f"/{self.names[j]}/controller_state", ControllerState,
                                                self._on_follower_state, j, queue_size=10)
                            for j in self.follower_indices}
@@ -144,11 +155,27 @@ class ControllerNode:
             self._sync.add("obstacles")
             self._cond.notify_all()
 
+    def _from_another_run(self, msg, topic: str) -> bool:
+        """With simulated time, a state stamped more than two periods past this node's clock
+        (the latched one of a node of an earlier run, met at the start): not used."""
+        if not self.sim_time or msg.header.stamp <= rospy.get_rostime() + rospy.Duration(0, 2 * self.period_ns):
+            return False
+        warn_throttled(topic, 5.0, f"{topic}: ignored a ControllerState stamped {msg.header.stamp.to_sec():.1f} s, "
+                                   f"ahead of this node's clock (from an earlier run?)")
+        return True
+
     def _on_leader_state(self, msg) -> None:
+        # (Topic names from the scenario: a latched message may come before the subscriber is stored.)
+        if self._from_another_run(msg, f"/{self.names[self.leader_index]}/controller_state"):
+            return
         with self._cond:
             self.leader_state.stamp = msg.header.stamp
+            self._sync.add("leader state")
+            self._cond.notify_all()
 
     def _on_follower_state(self, msg, j: int) -> None:
+        if self._from_another_run(msg, f"/{self.names[j]}/controller_state"):
+            return
         distance = msg.distance_to_target
         if not np.isfinite(distance) or distance < 0.0:
             topic = self.state_subs[j].resolved_name
@@ -165,16 +192,25 @@ class ControllerNode:
 
     def _wait_inputs(self, now: rospy.Time) -> None:
         """With simulated time, waits (briefly, wall clock) for the inputs stamped at ``now``, so
-        that every robot plans from the same instant, as in ``vofleet run``. An input that does
-        not come is not waited for again until it is heard."""
+        that every robot plans from the same instant, as in ``vofleet run``; a follower also for
+        its leader's controller_state of the tick before (in lockstep the leader sent it before
+        the world stepped, but it may still be on its way: without it the follower would take
+        its leader for silent). An input that does not come is not waited for again until it is
+        heard, and the tick says so in a warning: it plans from older inputs than the Simulation
+        would."""
         limit = self.p["input_sync_s"]
         if not self.sim_time or limit <= 0:
             return
         deadline = time.monotonic() + limit
+        before = now - rospy.Duration(0, self.period_ns) if now.to_nsec() >= self.period_ns else None
 
         def missing() -> list:
             out = []
             for key in self._sync:
+                if key == "leader state":
+                    if before is not None and (self.leader_state.stamp is None or self.leader_state.stamp < before):
+                        out.append(key)
+                    continue
                 if key == "obstacles":
                     latest = self.obstacles
                 elif isinstance(key, tuple):
@@ -194,8 +230,23 @@ class ControllerNode:
                 if remaining <= 0:
                     for key in late:
                         self._sync.discard(key)
+                    topics = ", ".join(sorted(self._input_topic(key) for key in late))
+                    warn_throttled("input sync", 5.0, f"{self.name}: t = {now.to_sec():.1f} s: no {topics} stamped "
+                                                      f"at the tick within input_sync_s {limit:g} s (wall): "
+                                                      "planning from older inputs")
                     return
-                self._cond.wait(remaining)
+                # In slices, so that a shutdown does not wait for a long ~input_sync_s.
+                self._cond.wait(min(remaining, 0.1))
+
+    def _input_topic(self, key) -> str:
+        """The topic of an input a tick waits for (a key of self._sync)."""
+        if key == "obstacles":
+            return "/obstacles"
+        if key == "leader state":
+            return self.leader_state_sub.resolved_name
+        if isinstance(key, tuple):
+            return self.state_subs[key[1]].resolved_name
+        return self.subs[key].resolved_name
 
     def _age(self, latest: _Latest, now: rospy.Time) -> Optional[float]:
         return None if latest.stamp is None else (now - latest.stamp).to_sec()
@@ -296,7 +347,31 @@ class ControllerNode:
         msg.header.frame_id = FIXED_FRAME
         return msg
 
+    def _wait_for_input_publishers(self) -> None:
+        """With simulated time, waits (at most ~startup_timeout_s, wall) until every input has a
+        connected publisher: a message of the first tick sent before its subscriber connected
+        would be lost, and the tick would wait for it in vain and plan without it."""
+        subs = self.subs + list(self.state_subs.values())
+        deadline = time.monotonic() + self.p["startup_timeout_s"]
+        next_note = time.monotonic() + 5.0
+        while not rospy.is_shutdown():
+            missing = [s.resolved_name for s in subs if s.get_num_connections() == 0]
+            if not missing:
+                return
+            now = time.monotonic()
+            if now > deadline:
+                rospy.logwarn(f"{self.name}: no publisher on {', '.join(missing)} after "
+                              f"{self.p['startup_timeout_s']:g} s: starting anyway")
+                return
+            if now > next_note:
+                rospy.loginfo(f"{self.name}: waiting for a publisher on {', '.join(missing)}")
+                next_note = now + 5.0
+            time.sleep(0.02)
+
     def run(self) -> int:
+        if self.sim_time:
+            self._wait_for_input_publishers()
+        self.cmd_pub = rospy.Publisher("cmd_vel", convert.Twist, queue_size=10)
         own = self.subs[self.index].resolved_name
         rospy.loginfo(f"{self.name} ({self.role_name}): waiting for {own}")
         next_note = time.monotonic() + 5.0
