@@ -420,7 +420,7 @@ def _build_world(reader: _Reader, data: Any) -> Optional[_core.WorldConfig]:
         raw_robots.append(rd)
     if robots_data is not None and not robots_data:
         reader.error("robots", "needs at least one robot")
-    _check_names(reader, robots)
+    _check_leaders(reader, robots)
     formations = []
     if "formations" in top:
         for i, item in enumerate(reader.sequence(top["formations"], "formations") or []):
@@ -468,11 +468,9 @@ def _check_scene_names(reader: _Reader, robots: list[_core.RobotConfig], humans:
         if not name:
             continue
         if name in first:
-            if not (path.startswith("robots") and first[name].startswith("robots")):  # _check_names has these
-                reader.error(path, f"must be unique among robots, humans and obstacles, got {name!r} "
-                                   f"(also {first[name]})")
-            continue
-        first[name] = path
+            reader.error(path, f"must be unique among robots, humans and obstacles, got {name!r} (also {first[name]})")
+        else:
+            first[name] = path
 
 
 def _check_run_size(reader: _Reader, world: _core.WorldConfig) -> None:
@@ -722,13 +720,9 @@ def _build_slot(reader: _Reader, value: Any, path: str) -> Optional[_core.SlotOf
     return _core.SlotOffset(forward_m=fwd, left_m=left)
 
 
-def _check_names(reader: _Reader, robots: list[_core.RobotConfig]) -> None:
-    """Unique names and known leaders (the core checks them too, but one at a time)."""
-    seen: set[str] = set()
-    for i, robot in enumerate(robots):
-        if robot.name and robot.name in seen:
-            reader.error(f"robots[{i}].name", f"must be unique, got {robot.name!r} again")
-        seen.add(robot.name)
+def _check_leaders(reader: _Reader, robots: list[_core.RobotConfig]) -> None:
+    """Known leaders (the core checks them too, but one at a time); unique names: _check_scene_names."""
+    seen = {robot.name for robot in robots}
     for i, robot in enumerate(robots):
         if robot.leader and robot.leader not in seen:
             reader.error(f"robots[{i}].leader", f"must name a robot of this scenario, got {robot.leader!r}")
