@@ -63,6 +63,13 @@ def canonical(value: Any) -> Any:
     return value
 
 
+def without_timings(value: Any) -> Any:
+    """A bench row without its measurements of time, at every depth."""
+    if isinstance(value, dict):
+        return {k: without_timings(v) for k, v in value.items() if not _TIMING.search(k)}
+    return value
+
+
 def digest(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()[:16]
 
@@ -124,7 +131,7 @@ def run_bench(vofleet_exe: str, sizes: str, tmp: Path) -> list[str]:
     subprocess.run(cmd, check=True, capture_output=True, cwd=ROOT)
     lines = []
     for row in json.loads(out.read_text())["rows"]:
-        kept = {k: v for k, v in row.items() if not _TIMING.search(k)}
+        kept = without_timings(row)
         head = f"bench {row['scene']} n={row['n']} {row['impl']} {row.get('driver', '-')}"
         lines.append(head + ": " + json.dumps(canonical(kept), sort_keys=True))
     return lines
