@@ -59,50 +59,6 @@ if(NOT VOFLEET_CONTROL_ONLY)
   find_package(Threads REQUIRED)  # the simulation's control phase (WorldConfig::threads)
 endif()
 
-configure_file(cpp/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/vofleet/version.hpp @ONLY)
-
-# vofleet::control: what a robot's own computer runs (kinematics, Pure Pursuit, formations,
-# detours, the VO planner). Eigen and the standard library only: it builds for an ARM board
-# without FCL.
-# Every source of cpp/src but the two of the simulation part below.
-set(VOFLEET_SIMULATION_SOURCES
-  ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/collision_world.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/simulation.cpp)
-file(GLOB VOFLEET_CONTROL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
-list(REMOVE_ITEM VOFLEET_CONTROL_SOURCES ${VOFLEET_SIMULATION_SOURCES})
-add_library(vofleet_control ${VOFLEET_CONTROL_SOURCES})
-add_library(vofleet::control ALIAS vofleet_control)
-target_compile_features(vofleet_control PUBLIC cxx_std_17)
-set_target_properties(vofleet_control PROPERTIES
-  CXX_EXTENSIONS OFF
-  POSITION_INDEPENDENT_CODE ON
-  EXPORT_NAME control)
-target_include_directories(vofleet_control PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(vofleet_control PUBLIC Eigen3::Eigen)
-# The planner's pass over every sample at once (VoPlanner::cone_filter) vectorises only when
-# GCC may evaluate a comparison whether or not its branch is taken. Nothing here reads the
-# floating-point exception flags, and no computed value changes (Clang assumes this already).
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(vofleet_control PRIVATE -fno-trapping-math)
-endif()
-
-# vofleet::vofleet: the controllers plus the simulation and the FCL collision world. The
-# public headers need Eigen only; FCL is private to the collision world.
-set(VOFLEET_INSTALL_TARGETS vofleet_control)
-if(NOT VOFLEET_CONTROL_ONLY)
-  add_library(vofleet ${VOFLEET_SIMULATION_SOURCES})
-  add_library(vofleet::vofleet ALIAS vofleet)
-  set_target_properties(vofleet PROPERTIES
-    CXX_EXTENSIONS OFF
-    POSITION_INDEPENDENT_CODE ON
-    EXPORT_NAME vofleet)
-  target_link_libraries(vofleet PUBLIC vofleet_control PRIVATE fcl Threads::Threads)
-  list(APPEND VOFLEET_INSTALL_TARGETS vofleet)
-endif()
-
 # Warnings on our own targets only, never pushed on the directory.
 function(vofleet_warnings target)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -113,9 +69,17 @@ function(vofleet_warnings target)
     endif()
   endif()
 endfunction()
-foreach(target IN LISTS VOFLEET_INSTALL_TARGETS)
-  vofleet_warnings(${target})
-endforeach()
+
+# The two libraries, each in its folder (headers in include/vofleet/ there):
+# vofleet::control (cpp/control): what a robot's own computer runs; Eigen and the standard library.
+# vofleet::vofleet (cpp/sim): humans, sensing, the neighbour index, the FCL collision world and
+# the simulation, on top of vofleet::control; headers vofleet/sim/*.hpp.
+set(VOFLEET_INSTALL_TARGETS vofleet_control)
+add_subdirectory(cpp/control)
+if(NOT VOFLEET_CONTROL_ONLY)
+  add_subdirectory(cpp/sim)
+  list(APPEND VOFLEET_INSTALL_TARGETS vofleet)
+endif()
 
 if(VOFLEET_BUILD_TESTS)
   enable_testing()
@@ -131,14 +95,7 @@ if(VOFLEET_BUILD_BENCHMARKS)
 endif()
 
 if(VOFLEET_BUILD_PYTHON)
-  find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
-  find_package(pybind11 2.10 CONFIG REQUIRED)
-  file(GLOB VOFLEET_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/src/*.cpp)
-  pybind11_add_module(_core ${VOFLEET_BINDING_SOURCES})
-  target_link_libraries(_core PRIVATE vofleet::vofleet)
-  target_compile_definitions(_core PRIVATE VOFLEET_VERSION_STRING="${PROJECT_VERSION}")
-  vofleet_warnings(_core)
-  install(TARGETS _core LIBRARY DESTINATION vofleet COMPONENT python)
+  add_subdirectory(python/src)
 endif()
 
 # The C++ package for firmware: find_package(vofleet) + vofleet::vofleet.
@@ -147,7 +104,10 @@ if(NOT SKBUILD)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  install(DIRECTORY cpp/include/vofleet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY cpp/control/include/vofleet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  if(NOT VOFLEET_CONTROL_ONLY)
+    install(DIRECTORY cpp/sim/include/vofleet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endif()
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/vofleet/version.hpp
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vofleet)
   set(VOFLEET_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vofleet)

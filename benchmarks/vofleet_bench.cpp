@@ -38,8 +38,8 @@
 #include <string>
 #include <vector>
 
-#include "vofleet/neighbours.hpp"
-#include "vofleet/simulation.hpp"
+#include "vofleet/sim/neighbours.hpp"
+#include "vofleet/sim/simulation.hpp"
 #include "vofleet/vo_planner.hpp"
 
 namespace {

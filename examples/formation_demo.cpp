@@ -3,7 +3,7 @@
 // touched anything. Its Python twin is formation_demo.py.
 #include <cstdio>
 
-#include <vofleet/vofleet.hpp>
+#include <vofleet/sim.hpp>
 
 int main() {
   using namespace vofleet;

@@ -26,7 +26,6 @@ if(GTest_FOUND)
     test_diff_drive.cpp
     test_formation.cpp
     test_geometry.cpp
-    test_neighbours.cpp
     test_pure_pursuit.cpp
     test_vo_fallback.cpp
     test_vo_planner.cpp)

@@ -18,7 +18,7 @@ export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktra
 # The nested builds (installed package, cross compiler) test packaging, not memory.
 (cd "$BUILD" && ctest -j "$(nproc)" --output-on-failure -E "install_and_build_example|cross_build_control")
 pkg="$BUILD/pkg"
-rm -rf "$pkg" && mkdir -p "$pkg" && cp -r python/vofleet "$pkg/" && cp "$BUILD"/_core*.so "$pkg/vofleet/"
+rm -rf "$pkg" && mkdir -p "$pkg" && cp -r python/vofleet "$pkg/" && cp "$BUILD"/python/src/_core*.so "$pkg/vofleet/"
 preload="$(g++ -print-file-name=libasan.so):$(g++ -print-file-name=libubsan.so)"
 LD_PRELOAD="$preload" PYTHONPATH="$pkg" "$PY" - <<'PYEOF'
 from vofleet.scenario import load_scenario

@@ -1207,15 +1207,15 @@ class SensingParams:
     latency_s: float
     """The others are seen as they were this long ago (s), in whole control periods; >= 0."""
     seed: int
-    """Seed of the noise; robot i draws from mt19937_64(sensing_stream_seed(seed, i))."""
+    """Seed of the noise; robot i draws from mt19937_64(stream_seed(seed, i))."""
     def __init__(self) -> None: ...
     def latency_steps(self, dt_s: _Float) -> int: ...
     def validate(self, dt_s: _Float, prefix: str = "sensing") -> None: ...
     def __getstate__(self, /) -> dict[str, Any]: ...
     def __setstate__(self, state: dict[str, Any], /) -> None: ...
 
-def sensing_stream_seed(seed: _Int, robot: _Int) -> int:
-    """SplitMix64 of seed + (robot + 1) * golden gamma: robot ``robot``'s noise seed."""
+def stream_seed(seed: _Int, stream: _Int) -> int:
+    """SplitMix64 of seed + (stream + 1) * golden gamma: the seed of stream ``stream`` of ``seed``."""
 
 class WorldConfig:
     """A world of robots, humans and static obstacles; its lists are copies."""

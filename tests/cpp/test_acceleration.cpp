@@ -7,7 +7,7 @@
 
 #include "test_support.hpp"
 #include "vofleet/diff_drive.hpp"
-#include "vofleet/simulation.hpp"
+#include "vofleet/sim/simulation.hpp"
 
 namespace {
 

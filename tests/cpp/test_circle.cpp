@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "vofleet/error.hpp"
-#include "vofleet/simulation.hpp"
+#include "vofleet/sim/simulation.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 // clearance comes from FCL's GJK at a 1e-8 m tolerance and is checked to 1e-6 m. Exactly
 // touching bodies may or may not be in contact, so no test puts a body on that boundary:
 // the random scenes skip pairs within 1e-6 m of it.
-#include "vofleet/collision_world.hpp"
+#include "vofleet/sim/collision_world.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,8 +10,8 @@
 
 #include "vofleet/controller.hpp"
 #include "vofleet/error.hpp"
-#include "vofleet/human.hpp"
-#include "vofleet/simulation.hpp"
+#include "vofleet/sim/human.hpp"
+#include "vofleet/sim/simulation.hpp"
 
 namespace {
 

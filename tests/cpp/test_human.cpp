@@ -12,8 +12,8 @@
 #include "test_support.hpp"
 #include "vofleet/error.hpp"
 #include "vofleet/geometry.hpp"
-#include "vofleet/human.hpp"
-#include "vofleet/simulation.hpp"
+#include "vofleet/sim/human.hpp"
+#include "vofleet/sim/simulation.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "vofleet/neighbours.hpp"
+#include "vofleet/sim/neighbours.hpp"
 
 namespace {
 

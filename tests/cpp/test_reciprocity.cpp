@@ -13,7 +13,7 @@
 
 #include "test_support.hpp"
 #include "vofleet/error.hpp"
-#include "vofleet/simulation.hpp"
+#include "vofleet/sim/simulation.hpp"
 #include "vofleet/vo_planner.hpp"
 
 namespace {

@@ -14,7 +14,7 @@
 #include "vofleet/error.hpp"
 #include "vofleet/formation_shapes.hpp"
 #include "vofleet/reshaping.hpp"
-#include "vofleet/simulation.hpp"
+#include "vofleet/sim/simulation.hpp"
 
 namespace {
 

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "vofleet/error.hpp"
-#include "vofleet/simulation.hpp"
+#include "vofleet/sim/simulation.hpp"
 
 #include <limits>
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "vofleet/error.hpp"
-#include "vofleet/sensing.hpp"
-#include "vofleet/simulation.hpp"
+#include "vofleet/sim/sensing.hpp"
+#include "vofleet/sim/simulation.hpp"
 #include "vofleet/vo_planner.hpp"
 
 namespace {
@@ -178,7 +178,7 @@ TEST(Sensing, TheSameSeedGivesTheSameRunAnotherSeedAnotherPerception) {
   EXPECT_EQ(a.perceived(0)[0].position, b.perceived(0)[0].position);
   EXPECT_NE(a.perceived(0)[0].position, c.perceived(0)[0].position);
   // The robots draw from their own streams.
-  EXPECT_NE(vofleet::sensing_stream_seed(5, 0), vofleet::sensing_stream_seed(5, 1));
+  EXPECT_NE(vofleet::stream_seed(5, 0), vofleet::stream_seed(5, 1));
   a.run();
   b.run();
   c.run();

@@ -12,7 +12,7 @@
 #include "test_support.hpp"
 #include "vofleet/error.hpp"
 #include "vofleet/formation.hpp"
-#include "vofleet/simulation.hpp"
+#include "vofleet/sim/simulation.hpp"
 
 // Readable gtest messages for the library's enums (found by argument-dependent lookup).
 namespace vofleet {

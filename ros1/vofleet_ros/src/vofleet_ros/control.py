@@ -3,7 +3,7 @@
 The control step is the core's ``vofleet::Controller`` (``vofleet.Controller``), the object
 ``vofleet::Simulation::step()`` calls for each of its robots: the preferred command (Pure
 Pursuit or the slot tracker), the detour, the VO planner and the drive's limits. This module
-only builds it as cpp/src/simulation.cpp does (``controller_config``) and turns what a node
+only builds it as cpp/sim/src/simulation.cpp does (``controller_config``) and turns what a node
 perceives into its inputs (``MovingDisc`` ids: robots by index, humans after them), so what a
 node computes is, by construction, what the Simulation computes. tests/ros/test_control.py
 checks it run for run.
@@ -65,7 +65,7 @@ def followers_error(errors_m: Iterable[float]) -> float:
 
 def controller_config(world: _core.WorldConfig, index: int) -> _core.ControllerConfig:
     """Robot ``index``'s ControllerConfig, as the Simulation builds it (controller_config() in
-    cpp/src/simulation.cpp): capacities that never truncate what the scenario holds."""
+    cpp/sim/src/simulation.cpp): capacities that never truncate what the scenario holds."""
     return _core.controller_config(robot=world.robots[index], world=world)
 
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "vofleet/error.hpp"
-#include "vofleet/sensing.hpp"
+#include "vofleet/seed.hpp"
 
 namespace vofleet {
 
@@ -45,7 +45,7 @@ void ControllerConfig::validate_speed_spread(const std::string& field, double va
 double ControllerConfig::symmetry_scale() const {
   if (speed_spread == 0.0) return 1.0;
   // A 53-bit uniform in [0, 1) from one SplitMix64 step of the seed.
-  const double u = static_cast<double>(sensing_stream_seed(symmetry_seed, 0) >> 11) * 0x1.0p-53;
+  const double u = static_cast<double>(stream_seed(symmetry_seed, 0) >> 11) * 0x1.0p-53;
   return 1.0 - speed_spread * u;
 }
 

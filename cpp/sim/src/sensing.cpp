@@ -1,4 +1,4 @@
-#include "vofleet/sensing.hpp"
+#include "vofleet/sim/sensing.hpp"
 
 #include <cmath>
 
@@ -26,15 +26,7 @@ void SensingParams::validate(double dt_s, const std::string& prefix) const {
   }
 }
 
-std::uint64_t sensing_stream_seed(std::uint64_t seed, std::size_t robot) {
-  // SplitMix64: one step from the state seed + (robot + 1) * gamma.
-  std::uint64_t z = seed + (static_cast<std::uint64_t>(robot) + 1) * 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-SensingNoise::SensingNoise(std::uint64_t seed, std::size_t robot) : engine_(sensing_stream_seed(seed, robot)) {}
+SensingNoise::SensingNoise(std::uint64_t seed, std::size_t robot) : engine_(stream_seed(seed, robot)) {}
 
 Vec2 SensingNoise::normal_pair() noexcept {
   constexpr double two_pi = 6.283185307179586476925286766559;

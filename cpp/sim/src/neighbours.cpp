@@ -1,4 +1,4 @@
-#include "vofleet/neighbours.hpp"
+#include "vofleet/sim/neighbours.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "vofleet/human.hpp"
+#include "vofleet/sim/human.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,12 +3,17 @@
 
 #include "bind_common.hpp"
 #include "vofleet/controller.hpp"
+#include "vofleet/seed.hpp"
 
 namespace vofleet_py {
 
 using namespace vofleet;
 
 void init_controller(py::module_& m) {
+  m.def("stream_seed", &stream_seed, py::arg("seed"), py::arg("stream"),
+        "SplitMix64 of seed + (stream + 1) * golden gamma: the seed of stream `stream` of `seed` "
+        "(robot i's sensing noise is stream i).");
+
   const ControllerConfig c0{};
   py::class_<ControllerConfig> config(m, "ControllerConfig",
                                       "Everything one robot's controller needs, with its capacities.");

@@ -20,7 +20,7 @@
 // - clearances use FCL's own GJK (GST_INDEP) at a tolerance of 1e-8 m: it agrees with the
 //   exact distance to about 1e-7 m; libccd's GJK is off by up to 2e-4 m between cylinders.
 // - bodies that exactly touch may or may not be reported in contact.
-#include "vofleet/collision_world.hpp"
+#include "vofleet/sim/collision_world.hpp"
 
 #include <algorithm>
 #include <cassert>

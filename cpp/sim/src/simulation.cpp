@@ -1,4 +1,4 @@
-#include "vofleet/simulation.hpp"
+#include "vofleet/sim/simulation.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -12,7 +12,8 @@
 
 #include "vofleet/controller.hpp"
 #include "vofleet/error.hpp"
-#include "vofleet/neighbours.hpp"
+#include "vofleet/seed.hpp"
+#include "vofleet/sim/neighbours.hpp"
 
 namespace vofleet {
 
@@ -76,7 +77,7 @@ std::uint64_t robot_symmetry_seed(std::uint64_t seed, const std::string& name) {
     hash ^= static_cast<unsigned char>(ch);
     hash *= 0x100000001b3ull;
   }
-  return sensing_stream_seed(seed, static_cast<std::size_t>(hash));
+  return stream_seed(seed, static_cast<std::size_t>(hash));
 }
 
 ControllerConfig controller_config(const RobotConfig& rc, const WorldConfig& world) {

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "bind_common.hpp"
-#include "vofleet/collision_world.hpp"
-#include "vofleet/human.hpp"
-#include "vofleet/simulation.hpp"
+#include "vofleet/sim/collision_world.hpp"
+#include "vofleet/sim/human.hpp"
+#include "vofleet/sim/simulation.hpp"
 
 namespace vofleet_py {
 
@@ -518,14 +518,12 @@ void bind_configs(py::module_& m) {
                      "The others are seen as they were this long ago (s), rounded to whole control "
                      "periods; >= 0, at most 1000 periods")
       .def_readwrite("seed", &SensingParams::seed,
-                     "Seed of the noise; robot i draws from mt19937_64(sensing_stream_seed(seed, i))")
+                     "Seed of the noise; robot i draws from mt19937_64(stream_seed(seed, i))")
       .def("latency_steps", &SensingParams::latency_steps, py::arg("dt_s"),
            "Whole control periods of latency: round(latency_s / dt_s).")
       .def("validate", &SensingParams::validate, py::arg("dt_s"), py::arg("prefix") = "sensing",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
   add_struct_protocols(sensing, {"position_sigma_m", "velocity_sigma_mps", "range_m", "latency_s", "seed"});
-  m.def("sensing_stream_seed", &sensing_stream_seed, py::arg("seed"), py::arg("robot"),
-        "SplitMix64 of seed + (robot + 1) * golden gamma: the seed of robot `robot`'s noise stream.");
 
   const WorldConfig w0{};
   py::class_<WorldConfig> world(m, "WorldConfig",

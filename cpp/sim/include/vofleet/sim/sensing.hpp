@@ -14,6 +14,7 @@
 #include <string>
 
 #include "vofleet/types.hpp"
+#include "vofleet/seed.hpp"
 #include "vofleet/vo_planner.hpp"
 
 namespace vofleet {
@@ -37,7 +38,7 @@ struct SensingParams {
   /// >= 0, at most 1000 control periods.
   double latency_s = 0.0;
   /// Seed of the noise. Robot i draws from std::mt19937_64 seeded with
-  /// sensing_stream_seed(seed, i) (a SplitMix64 of the two), so the same seed gives
+  /// stream_seed(seed, i) (a SplitMix64 of the two), so the same seed gives
   /// bit-identical runs and robots draw independently of each other.
   std::uint64_t seed = 0;
 
@@ -47,10 +48,6 @@ struct SensingParams {
   /// The field names are `prefix.position_sigma_m` and so on; `dt_s` bounds the latency.
   void validate(double dt_s, const std::string& prefix = "sensing") const;
 };
-
-/// SplitMix64 (Steele, Lea and Flood 2014) of seed + (robot + 1) * golden gamma: the seed of
-/// robot `robot`'s noise stream.
-std::uint64_t sensing_stream_seed(std::uint64_t seed, std::size_t robot);
 
 /// One robot's noise stream: standard normal pairs by the Box-Muller transform of two 53-bit
 /// uniforms, so that the numbers are the same with every standard library.

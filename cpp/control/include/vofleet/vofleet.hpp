@@ -1,7 +1,7 @@
-// Everything of the vofleet core in one include.
+// The controllers of vofleet::control in one include: what a robot's firmware links (Eigen and
+// the standard library only). The simulation is <vofleet/sim.hpp>.
 #pragma once
 
-#include "vofleet/collision_world.hpp"
 #include "vofleet/controller.hpp"
 #include "vofleet/detour.hpp"
 #include "vofleet/diff_drive.hpp"
@@ -9,11 +9,9 @@
 #include "vofleet/formation.hpp"
 #include "vofleet/formation_shapes.hpp"
 #include "vofleet/geometry.hpp"
-#include "vofleet/human.hpp"
 #include "vofleet/pure_pursuit.hpp"
 #include "vofleet/reshaping.hpp"
-#include "vofleet/sensing.hpp"
-#include "vofleet/simulation.hpp"
+#include "vofleet/seed.hpp"
 #include "vofleet/types.hpp"
 #include "vofleet/version.hpp"
 #include "vofleet/vo_planner.hpp"

@@ -8,16 +8,16 @@
 #include <string>
 #include <vector>
 
-#include "vofleet/collision_world.hpp"
+#include "vofleet/sim/collision_world.hpp"
 #include "vofleet/controller.hpp"
 #include "vofleet/detour.hpp"
 #include "vofleet/diff_drive.hpp"
 #include "vofleet/formation.hpp"
 #include "vofleet/geometry.hpp"
-#include "vofleet/human.hpp"
+#include "vofleet/sim/human.hpp"
 #include "vofleet/pure_pursuit.hpp"
 #include "vofleet/reshaping.hpp"
-#include "vofleet/sensing.hpp"
+#include "vofleet/sim/sensing.hpp"
 #include "vofleet/types.hpp"
 #include "vofleet/vo_planner.hpp"
 
@@ -112,7 +112,7 @@ struct WorldConfig {
   void validate() const;
 };
 
-/// The seed of a robot's symmetry breaking: SplitMix64 (sensing_stream_seed) of `seed` and the
+/// The seed of a robot's symmetry breaking: SplitMix64 (stream_seed) of `seed` and the
 /// 64-bit FNV-1a hash of its name, so that it does not depend on the robot's index.
 std::uint64_t robot_symmetry_seed(std::uint64_t seed, const std::string& name);
 

@@ -1,0 +1,10 @@
+// Everything of vofleet in one include: the controllers (<vofleet/vofleet.hpp>) and the
+// simulation of vofleet::vofleet (humans, sensing, the neighbour index, the FCL collision world).
+#pragma once
+
+#include "vofleet/sim/collision_world.hpp"
+#include "vofleet/sim/human.hpp"
+#include "vofleet/sim/neighbours.hpp"
+#include "vofleet/sim/sensing.hpp"
+#include "vofleet/sim/simulation.hpp"
+#include "vofleet/vofleet.hpp"
