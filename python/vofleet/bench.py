@@ -49,7 +49,7 @@ from typing import Any, Iterable, Optional, Sequence
 import numpy as np
 
 from . import _core
-from .results import write_atomic
+from .files import write_atomic
 
 __all__ = ["Scene", "circle_scene", "rvo_circle_scene", "crowd_scene", "run_benchmark", "IMPLS"]
 

@@ -159,7 +159,7 @@ def _cmd_paper(args: argparse.Namespace) -> int:
                 result, aware, out / f"{scenario.name}_formation_error.png")]
     command = "vofleet paper " + " ".join(sys.argv[2:]) if len(sys.argv) > 1 else "vofleet paper"
     report = render_report(results, controls, figures, out, command.strip(), _core.__version__, pairs)
-    from .results import write_atomic
+    from .files import write_atomic
 
     report_path = write_atomic(out / "REPORT.md", report)
     print(report)
@@ -277,7 +277,7 @@ def _cmd_schema(args: argparse.Namespace) -> int:
 
     text = markdown()
     if args.out:
-        from .results import write_atomic
+        from .files import write_atomic
 
         write_atomic(args.out, text + "\n")
         print(f"wrote {args.out}")

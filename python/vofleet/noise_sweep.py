@@ -20,7 +20,7 @@ import json
 from pathlib import Path
 from typing import Any, Callable, Optional, Sequence
 
-from .results import write_atomic
+from .files import write_atomic
 from .scenario import load_scenario
 from .sweep import run_sweep, summarise
 

@@ -7,7 +7,7 @@ session nor register figures with it (a figure is freed with its last reference,
 do not accumulate open figures). matplotlib (>= 3.7) is imported only when a plot is made.
 
 Every file is written whole or not at all: PNGs are rendered to memory and written with
-:func:`vofleet.results.write_atomic`; an animation is written to a temporary file beside its
+:func:`vofleet.files.write_atomic`; an animation is written to a temporary file beside its
 destination and renamed over it.
 """
 
@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING, Any, Callable, Optional, Sequence, Union
 import numpy as np
 
 from . import _core
-from .results import new_file_mode, write_atomic
+from .files import new_file_mode, write_atomic
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
