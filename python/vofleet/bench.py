@@ -49,6 +49,7 @@ from typing import Any, Iterable, Optional, Sequence
 import numpy as np
 
 from . import _core
+from .figures import new_figure, save_png
 from .files import write_atomic
 
 __all__ = ["Scene", "circle_scene", "rvo_circle_scene", "crowd_scene", "run_benchmark", "IMPLS"]
@@ -1042,9 +1043,7 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
 
 def plot_cost(rows: Sequence[dict], path: Path) -> Path:
     """Log-log cost per agent-step against N on the Circle, one line an implementation."""
-    from .plots import _figure, _save_png
-
-    fig = _figure((6.4, 4.2), dpi=100)
+    fig = new_figure((6.4, 4.2), dpi=100)
     ax = fig.add_subplot(1, 1, 1)
     series: dict = {}
     for r in rows:
@@ -1063,7 +1062,7 @@ def plot_cost(rows: Sequence[dict], path: Path) -> Path:
     ax.grid(True, which="both", alpha=0.3)
     if series:
         ax.legend(fontsize="small")
-    return _save_png(fig, path)
+    return save_png(fig, path)
 
 
 def write_outputs(rows: Sequence[dict], command: str, seconds: float, md_path: Optional[Path],

@@ -20,6 +20,7 @@ import json
 from pathlib import Path
 from typing import Any, Callable, Optional, Sequence
 
+from .figures import new_figure, save_png
 from .files import write_atomic
 from .scenario import load_scenario
 from .sweep import run_sweep, summarise
@@ -91,9 +92,7 @@ def noise_table(results: Sequence[dict]) -> str:
 def plot_noise_sweep(results: Sequence[dict], path: Path, title: str) -> Path:
     """Collisions (total, at fault, passive) and the followers' mean formation error against the
     noise level, one colour per setting."""
-    from .plots import _figure, _save_png
-
-    fig = _figure((10.0, 4.2))
+    fig = new_figure((10.0, 4.2))
     axes = fig.subplots(1, 2)
     colours = {False: "tab:red", True: "tab:blue"}
     for inflate in SETTINGS:
@@ -116,7 +115,7 @@ def plot_noise_sweep(results: Sequence[dict], path: Path, title: str) -> Path:
     for ax in axes:
         ax.grid(alpha=0.3)
     fig.suptitle(f"{title}: sensing noise, with and without inflated cones")
-    return _save_png(fig, path)
+    return save_png(fig, path)
 
 
 def write_summary(results: Sequence[dict], out_dir: Path, header: dict[str, Any]) -> Path:

@@ -13,7 +13,6 @@ destination and renamed over it.
 
 from __future__ import annotations
 
-import io
 import math
 import os
 import re
@@ -21,24 +20,22 @@ import shutil
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable, Optional, Sequence, Union
+from typing import TYPE_CHECKING, Any, Callable, Optional, Sequence
 
 import numpy as np
 
 from . import _core
-from .files import new_file_mode, write_atomic
+from .figures import DPI, PathLike, figure_legend, legend_lines, line_handle, new_figure, patch_handle, save_png
+from .files import new_file_mode
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
-    from matplotlib.figure import Figure
 
     from .results import RunResult
 
 __all__ = ["plot_snapshots", "plot_formation_error", "plot_formation_error_comparison", "plot_velocities", "animate",
-           "write_figures"]
+           "write_figures", "DPI", "ANIMATION_DPI"]
 
-#: Resolution of the PNG figures (dots per inch).
-DPI = 120
 #: Resolution of animation frames (dots per inch); lower than DPI to keep GIFs small.
 ANIMATION_DPI = 100
 
@@ -48,45 +45,6 @@ _HUMAN_COLOURS = ("tab:red", "tab:pink", "crimson", "magenta", "salmon", "darkre
 _STATIC_FACE = "0.62"
 _STATIC_EDGE = "0.3"
 _PAD_M = 0.6  # margin round the scene in the world views (m)
-
-PathLike = Union[str, "os.PathLike[str]"]
-
-
-# --------------------------------------------------------------------------------------------
-# matplotlib without pyplot
-
-
-def _figure(figsize: tuple[float, float], dpi: int = DPI) -> "Figure":
-    """A figure on its own Agg canvas, laid out by constrained layout."""
-    try:
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
-    except ImportError as error:  # pragma: no cover - depends on the environment
-        raise ImportError("vofleet.plots needs matplotlib >= 3.7: pip install matplotlib") from error
-    fig = Figure(figsize=figsize, dpi=dpi, layout="constrained")
-    FigureCanvasAgg(fig)
-    return fig
-
-
-def _save_png(fig: "Figure", path: PathLike) -> Path:
-    """Renders `fig` to PNG in memory and writes it atomically."""
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=fig.dpi)
-    fig.clear()  # drop the artists now rather than at garbage collection
-    return write_atomic(path, buffer.getvalue())
-
-
-def _line_handle(**kwargs: Any) -> Any:
-    from matplotlib.lines import Line2D
-
-    return Line2D([], [], **kwargs)
-
-
-def _patch_handle(**kwargs: Any) -> Any:
-    from matplotlib.patches import Patch
-
-    return Patch(**kwargs)
-
 
 # --------------------------------------------------------------------------------------------
 # The run as plain numpy arrays (the binding copies a series on every attribute access)
@@ -373,21 +331,21 @@ class _WorldView:
         from matplotlib.colors import to_rgba
 
         scene = self.scene
-        robots = [(_line_handle(color=r.colour, linewidth=1.3, marker="o", markersize=9,
+        robots = [(line_handle(color=r.colour, linewidth=1.3, marker="o", markersize=9,
                                 markerfacecolor=to_rgba(r.colour, 0.45), markeredgecolor=r.colour),
                    f"{r.label} and trail") for r in scene.robots]
-        humans = [(_line_handle(color=h.colour, linestyle="--", linewidth=1.1, marker="o", markersize=9,
+        humans = [(line_handle(color=h.colour, linestyle="--", linewidth=1.1, marker="o", markersize=9,
                                 markerfacecolor=to_rgba(h.colour, 0.55), markeredgecolor=h.colour),
                    f"{h.name}{h.note} and path walked") for h in scene.humans]
-        rest: list[tuple[Any, str]] = [(_line_handle(color="black", linewidth=1.4), "heading")]
+        rest: list[tuple[Any, str]] = [(line_handle(color="black", linewidth=1.4), "heading")]
         if any(r.is_follower for r in scene.robots):
-            rest.append((_line_handle(color="0.2", linestyle="none", marker="x", markersize=6,
+            rest.append((line_handle(color="0.2", linestyle="none", marker="x", markersize=6,
                                       markeredgewidth=1.5), "follower's tracked slot (eq 5, 6)"))
         for robot, _ in scene.paths():
-            rest.append((_line_handle(color=robot.colour, linestyle=":", linewidth=1.0, marker="+",
+            rest.append((line_handle(color=robot.colour, linestyle=":", linewidth=1.0, marker="+",
                                       markersize=6), f"path of {robot.name} (waypoints)"))
         if scene.statics:
-            rest.append((_patch_handle(facecolor=_STATIC_FACE, edgecolor=_STATIC_EDGE), "static obstacle"))
+            rest.append((patch_handle(facecolor=_STATIC_FACE, edgecolor=_STATIC_EDGE), "static obstacle"))
         return [row for row in (robots, humans, rest) if row]
 
 
@@ -570,11 +528,11 @@ class _ConeOverlay:
 
     def legend_rows(self) -> list[list[tuple[Any, str]]]:
         name = self.robot.name
-        return [[(_patch_handle(facecolor=(0.5, 0.5, 0.5, 0.2), edgecolor=(0.3, 0.3, 0.3, 0.75)),
+        return [[(patch_handle(facecolor=(0.5, 0.5, 0.5, 0.2), edgecolor=(0.3, 0.3, 0.3, 0.75)),
                   f"VO cones of {name} (velocities × horizon, {self.horizon_s:g} s)"),
-                 (_line_handle(color="0.4", linewidth=0.8, linestyle=(0, (2, 2)), marker="o", markevery=[1],
+                 (line_handle(color="0.4", linewidth=0.8, linestyle=(0, (2, 2)), marker="o", markevery=[1],
                                markersize=3), "cone apex and legs up to the cap"),
-                 (_line_handle(color="black", linewidth=1.6, marker=">", markersize=6),
+                 (line_handle(color="black", linewidth=1.6, marker=">", markersize=6),
                   f"command of {name} (velocity × horizon)")]]
 
 
@@ -599,44 +557,6 @@ def _panel_layout(n: int, width_m: float, height_m: float) -> tuple[int, int, fl
         if score > best_score:
             best, best_score = (rows, cols, scale), score
     return best
-
-
-def _legend_lines(row_lengths: Sequence[int], max_columns: int = 4) -> int:
-    """How many lines `_figure_legend` takes for rows of these lengths."""
-    return sum(math.ceil(n / max_columns) for n in row_lengths if n)
-
-
-def _figure_legend(fig: "Figure", rows: list[list[tuple[Any, str]]], max_columns: int = 4) -> None:
-    """One legend below the axes, each group of entries on its own line(s).
-
-    A legend outside the axes is not squeezed by the layout, so the number of columns is the
-    largest (up to `max_columns`) whose legend, as measured, fits across the figure.
-    """
-    renderer = fig.canvas.get_renderer()
-    for columns in range(max_columns, 0, -1):
-        legend = _grid_legend(fig, rows, columns)
-        if legend is None:
-            return
-        if columns == 1 or legend.get_window_extent(renderer).width <= 0.98 * fig.bbox.width:
-            return
-        legend.remove()
-
-
-def _grid_legend(fig: "Figure", rows: list[list[tuple[Any, str]]], columns: int) -> Any:
-    # Rows longer than `columns` wrap; short rows are padded with blank entries.
-    lines: list[list[tuple[Any, str]]] = []
-    for row in rows:
-        for i in range(0, len(row), columns):
-            lines.append(row[i:i + columns])
-    if not lines:
-        return None
-    width = max(len(line) for line in lines)
-    blank = (_line_handle(linestyle="none"), "")
-    padded = [line + [blank] * (width - len(line)) for line in lines]
-    # matplotlib fills a legend column by column.
-    entries = [padded[r][c] for c in range(width) for r in range(len(padded))]
-    return fig.legend([h for h, _ in entries], [label for _, label in entries], loc="outside lower center",
-                      ncols=width, frameon=False, fontsize="small", handlelength=2.2)
 
 
 def plot_snapshots(result: "RunResult", path: PathLike,
@@ -683,8 +603,8 @@ def plot_snapshots(result: "RunResult", path: PathLike,
     x0, x1, y0, y1 = scene.limits()
     rows, cols, scale = _panel_layout(len(indices), x1 - x0, y1 - y0)
     width_in = cols * (x1 - x0) * scale + 0.9
-    legend_in = 0.22 * _legend_lines(_WorldView.legend_shape(scene), 4 if width_in >= 10.0 else 3) + 0.2
-    fig = _figure((width_in, rows * ((y1 - y0) * scale + 0.55) + 0.6 + legend_in))
+    legend_in = 0.22 * legend_lines(_WorldView.legend_shape(scene), 4 if width_in >= 10.0 else 3) + 0.2
+    fig = new_figure((width_in, rows * ((y1 - y0) * scale + 0.55) + 0.6 + legend_in))
     axes = fig.subplots(rows, cols, sharex=True, sharey=True, squeeze=False).ravel()
     view = None
     for ax, k in zip(axes, indices):
@@ -701,9 +621,9 @@ def plot_snapshots(result: "RunResult", path: PathLike,
         if col == 0:
             ax.set_ylabel("y (m)")
     assert view is not None
-    _figure_legend(fig, view.legend_rows())
+    figure_legend(fig, view.legend_rows())
     fig.suptitle(f"{scene.name}: robots, humans and obstacles")
-    return _save_png(fig, path)
+    return save_png(fig, path)
 
 
 # --------------------------------------------------------------------------------------------
@@ -729,7 +649,7 @@ def plot_formation_error(result: "RunResult", path: PathLike) -> Path:
         `path`.
     """
     scene = _Scene(result)
-    fig = _figure((7.5, 4.2))
+    fig = new_figure((7.5, 4.2))
     ax = fig.subplots()
     followers = [r for r in scene.robots if r.is_follower]
     for robot in followers:
@@ -759,7 +679,7 @@ def plot_formation_error(result: "RunResult", path: PathLike) -> Path:
     ax.grid(True, color="0.9", linewidth=0.6)
     if followers:
         ax.legend(loc="best", fontsize="small")
-    return _save_png(fig, path)
+    return save_png(fig, path)
 
 
 def plot_formation_error_comparison(baseline: "RunResult", variant: "RunResult", path: PathLike,
@@ -785,7 +705,7 @@ def plot_formation_error_comparison(baseline: "RunResult", variant: "RunResult",
         `path`.
     """
     scenes = (_Scene(baseline), _Scene(variant))
-    fig = _figure((7.5, 4.2))
+    fig = new_figure((7.5, 4.2))
     ax = fig.subplots()
     end = 0.0
     for scene, label, style in zip(scenes, labels, ("-", "--")):
@@ -801,7 +721,7 @@ def plot_formation_error_comparison(baseline: "RunResult", variant: "RunResult",
     ax.set_title(f"{scenes[0].name}: formation error, {labels[0]} (solid) and {labels[1]} (dashed)")
     ax.grid(True, color="0.9", linewidth=0.6)
     ax.legend(loc="best", fontsize="small")
-    return _save_png(fig, path)
+    return save_png(fig, path)
 
 
 # --------------------------------------------------------------------------------------------
@@ -846,7 +766,7 @@ def plot_velocities(result: "RunResult", path: PathLike) -> Path:
     """
     scene = _Scene(result)
     n = len(scene.robots)
-    fig = _figure((8.5, 6.2 + 0.18 * n))
+    fig = new_figure((8.5, 6.2 + 0.18 * n))
     ax_v, ax_w, ax_s = fig.subplots(3, 1, sharex=True,
                                     gridspec_kw={"height_ratios": [1.0, 1.0, 0.12 + 0.09 * n]})
     # The leader last, so that its line is on top.
@@ -877,14 +797,14 @@ def plot_velocities(result: "RunResult", path: PathLike) -> Path:
         ax.grid(True, color="0.9", linewidth=0.6)
         ax.axhline(0.0, color="0.5", linewidth=0.6)
     ax_s.grid(True, axis="x", color="0.9", linewidth=0.6)
-    robots = [(_line_handle(color=r.colour, linewidth=1.4), r.label) for r in scene.robots]
-    styles = [(_line_handle(color="0.2", linewidth=1.4), "executed command"),
-              (_line_handle(color="0.2", linestyle="--", alpha=0.55), "preferred command"),
-              (_patch_handle(facecolor="0.2", alpha=0.45), "avoiding"),
-              (_patch_handle(facecolor="0.2"), "no admissible sample / braking / invalid input")]
-    _figure_legend(fig, [robots, styles])
+    robots = [(line_handle(color=r.colour, linewidth=1.4), r.label) for r in scene.robots]
+    styles = [(line_handle(color="0.2", linewidth=1.4), "executed command"),
+              (line_handle(color="0.2", linestyle="--", alpha=0.55), "preferred command"),
+              (patch_handle(facecolor="0.2", alpha=0.45), "avoiding"),
+              (patch_handle(facecolor="0.2"), "no admissible sample / braking / invalid input")]
+    figure_legend(fig, [robots, styles])
     fig.suptitle(f"{scene.name}: velocities of the robots")
-    return _save_png(fig, path)
+    return save_png(fig, path)
 
 
 # --------------------------------------------------------------------------------------------
@@ -982,9 +902,9 @@ def animate(result: "RunResult", path: PathLike, cones: Optional[str] = None, fp
     x0, x1, y0, y1 = scene.limits()
     width_in = 9.0
     axes_height = width_in * (y1 - y0) / (x1 - x0)
-    legend_lines = _legend_lines(_WorldView.legend_shape(scene) + ([3] if cones is not None else []), 3)
-    height_in = float(np.clip(axes_height, 2.5, 9.0)) + 1.0 + 0.22 * legend_lines
-    fig = _figure((width_in + 0.8, height_in), dpi=ANIMATION_DPI)
+    legend_height = legend_lines(_WorldView.legend_shape(scene) + ([3] if cones is not None else []), 3)
+    height_in = float(np.clip(axes_height, 2.5, 9.0)) + 1.0 + 0.22 * legend_height
+    fig = new_figure((width_in + 0.8, height_in), dpi=ANIMATION_DPI)
     ax = fig.subplots()
     view = _WorldView(ax, scene)
     overlay = _ConeOverlay(ax, scene, robot_index) if robot_index >= 0 else None
@@ -993,7 +913,7 @@ def animate(result: "RunResult", path: PathLike, cones: Optional[str] = None, fp
     rows = view.legend_rows()
     if overlay is not None:
         rows += overlay.legend_rows()
-    _figure_legend(fig, rows)
+    figure_legend(fig, rows)
     title = ax.set_title(f"{scene.name}: t = {scene.t[frames[0]]:.1f} s")
 
     path.parent.mkdir(parents=True, exist_ok=True)

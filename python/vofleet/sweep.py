@@ -30,6 +30,7 @@ from typing import Any, Callable, Iterable, Optional, Sequence
 
 import numpy as np
 
+from .figures import new_figure, save_png
 from .scenario import Scenario, ScenarioError, _describe, _Reader, load_scenario, read_yaml
 from .schema import sweep_bound
 
@@ -408,13 +409,11 @@ def format_summary(s: dict, title: str) -> str:
 
 def plot_summary(rows: Sequence[dict], path: Path, title: str) -> Path:
     """Histograms of the followers' mean and maximum formation error over the sweep's runs."""
-    from .plots import _figure, _save_png
-
     fe = [r["formation_error"]["mean"] for row in rows if row.get("ok") for r in row["metrics"]["robots"]
           if r["formation_error"]]
     fm = [r["formation_error"]["max"] for row in rows if row.get("ok") for r in row["metrics"]["robots"]
           if r["formation_error"]]
-    fig = _figure((9.0, 4.0))
+    fig = new_figure((9.0, 4.0))
     axes = fig.subplots(1, 2)
     for ax, values, label in ((axes[0], fe, "mean over the run"), (axes[1], fm, "maximum over the run")):
         ax.hist(values, bins=30, color="tab:blue", alpha=0.8)
@@ -422,7 +421,7 @@ def plot_summary(rows: Sequence[dict], path: Path, title: str) -> Path:
         ax.set_ylabel("followers x runs")
         ax.grid(alpha=0.3)
     fig.suptitle(f"{title}: formation error over {len(rows)} runs")
-    return _save_png(fig, path)
+    return save_png(fig, path)
 
 
 def timed(fn: Callable[[], Any]) -> tuple[Any, float]:

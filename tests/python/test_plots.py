@@ -19,6 +19,7 @@ pytest.importorskip("matplotlib")
 Image = pytest.importorskip("PIL.Image")
 
 from vofleet import _core, plots  # noqa: E402
+from vofleet.figures import new_figure  # noqa: E402
 from vofleet.scenario import load_scenario  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -333,14 +334,14 @@ def test_snapshot_slot_markers_are_the_tracked_slots_through_the_reshapes(doorwa
     t = np.asarray(doorway.recording.t)
     colours = _follower_colours(doorway)
     panels = []
-    save = plots._save_png
+    save = plots.save_png
 
     def keep_panels(fig, path):
         # Before the figure is written (and cleared): the slot markers of every panel drawn.
         panels.extend((ax.get_title(), _drawn_slots(ax, colours)) for ax in fig.axes if ax.get_visible())
         return save(fig, path)
 
-    monkeypatch.setattr(plots, "_save_png", keep_panels)
+    monkeypatch.setattr(plots, "save_png", keep_panels)
     plots.plot_snapshots(doorway, tmp_path / "snap.png", times=[float(t[k]) for k in instants.values()])
     assert len(panels) == len(instants)
     misplaced = []
@@ -387,7 +388,7 @@ def test_animation_slot_markers_are_the_tracked_slots_through_the_reshapes(doorw
 
 
 def test_the_legend_names_the_tracked_slot(doorway):
-    fig = plots._figure((6.0, 4.0))
+    fig = new_figure((6.0, 4.0))
     view = plots._WorldView(fig.subplots(), plots._Scene(doorway))
     labels = [label for row in view.legend_rows() for _, label in row]
     assert "follower's tracked slot (eq 5, 6)" in labels, labels
