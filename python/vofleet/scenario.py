@@ -20,6 +20,7 @@ from . import _core
 from .schema import (ANGLE_MAX_DEG, COORDINATE_MAX_M, DETOUR, DRIVE, HUMAN, INT_MAX, LEADER_SLOWDOWN, MAX_BODY_STEPS,
                      MAX_STEPS, PURSUIT, RADIUS_MAX_M, RESHAPE, ROBOT, ROBOT_SECTIONS, SENSING, SHAPE, SOCIAL,
                      SPEED_MAX_MPS, TRACKER, VO, WORLD, Field, Section, check_number)
+from .suggest import closest
 
 __all__ = ["Scenario", "ScenarioError", "load_scenario", "read_yaml"]
 
@@ -150,8 +151,8 @@ class _Reader:
         allowed = set(allowed)
         for key in mapping:
             if key not in allowed:
-                close = sorted(a for a in allowed if _similar(str(key), a))
-                hint = f" (did you mean {close[0]!r}?)" if close else ""
+                close = closest(str(key), allowed)
+                hint = f" (did you mean {close!r}?)" if close else ""
                 self.error(_join(path, str(key)), f"unknown key{hint}")
 
     def number(self, value: Any, path: str, check: str = "", integer: bool = False,
@@ -264,20 +265,6 @@ def _describe(value: Any) -> str:
         return f"{value:g}"  # 1e+12, not 1000000000000.0
     text = repr(value)
     return text if len(text) <= 40 else text[:37] + "..."
-
-
-def _similar(a: str, b: str) -> bool:
-    """Typos worth a hint: one edit apart, or the same once case and separators are ignored."""
-    norm = lambda s: s.lower().replace("_", "").replace("-", "")  # noqa: E731
-    if norm(a) == norm(b):
-        return True
-    if abs(len(a) - len(b)) > 1:
-        return False
-    # One substitution, insertion or deletion.
-    i = 0
-    while i < min(len(a), len(b)) and a[i] == b[i]:
-        i += 1
-    return a[i + 1:] == b[i + 1:] or a[i:] == b[i + 1:] or a[i + 1:] == b[i:]
 
 
 _SECTION_CLASSES = {DRIVE.name: "drive", PURSUIT.name: "pursuit", TRACKER.name: "tracker", VO.name: "vo",

@@ -15,6 +15,7 @@ from typing import Any, Callable, NoReturn, Optional, Sequence
 import rosgraph.names
 import rospy
 from vofleet.scenario import ScenarioError, load_scenario
+from vofleet.suggest import closest
 
 EXIT_BAD_INPUT = 2
 
@@ -101,24 +102,12 @@ def read_params(params: Sequence[Param]) -> dict[str, Any]:
         name = full[len(prefix):].split("/", 1)[0]
         if name in known:
             continue
-        close = [k for k in sorted(known) if _similar(name, k)]
-        hint = f" (did you mean ~{close[0]}?)" if close else f" (known: {', '.join('~' + k for k in sorted(known))})"
+        close = closest(name, known)
+        hint = f" (did you mean ~{close}?)" if close else f" (known: {', '.join('~' + k for k in sorted(known))})"
         problems.append(f"~{name}: unknown parameter{hint}")
     if problems:
         raise BadInput(*dict.fromkeys(problems))
     return values
-
-
-def _similar(a: str, b: str) -> bool:
-    norm = lambda s: s.lower().replace("_", "")  # noqa: E731
-    if norm(a) == norm(b) or a in b or b in a:
-        return True
-    if abs(len(a) - len(b)) > 1:
-        return False
-    i = 0
-    while i < min(len(a), len(b)) and a[i] == b[i]:
-        i += 1
-    return a[i + 1:] == b[i + 1:] or a[i:] == b[i + 1:] or a[i + 1:] == b[i:]
 
 
 def fail(error: BadInput) -> NoReturn:
