@@ -6,17 +6,28 @@ import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable, Optional, Union
+from typing import Any, Callable, Optional, Protocol, Union
 
 import numpy as np
 
 from . import _core
 from .files import new_file_mode, write_atomic  # noqa: F401 - re-exported: they were defined here
 
-if TYPE_CHECKING:
-    from .scenario import Scenario
+__all__ = ["RunResult", "RunnableScenario", "run_scenario", "write_atomic", "new_file_mode", "format_table"]
 
-__all__ = ["RunResult", "run_scenario", "write_atomic", "new_file_mode", "format_table"]
+
+class RunnableScenario(Protocol):
+    """What a run and its result need of a scenario; :class:`vofleet.scenario.Scenario` is one.
+
+    vofleet.scenario builds on this module (Scenario.run), so this module names no class of it.
+    """
+
+    name: str
+    source: str
+    world: _core.WorldConfig
+
+    @property
+    def robot_names(self) -> list[str]: ...
 
 
 def _finite_or_none(x: float) -> Optional[float]:
@@ -40,7 +51,7 @@ def _collisions_dict(c: Any) -> dict:
 class RunResult:
     """One run: the scenario, the core's metrics and recording, and the final state."""
 
-    scenario: "Scenario"
+    scenario: RunnableScenario
     metrics: Any  # _core.RunMetrics
     recording: Any  # _core.Recording
     state: str
@@ -118,7 +129,7 @@ class RunResult:
         return format_table(self.to_dict())
 
 
-def run_scenario(scenario: "Scenario", record: bool = True,
+def run_scenario(scenario: RunnableScenario, record: bool = True,
                  progress: Optional[Callable[[float, float], None]] = None,
                  chunk_steps: int = 100, max_steps: Optional[int] = None) -> RunResult:
     """Runs a scenario to its end in the C++ core.

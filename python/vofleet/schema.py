@@ -422,6 +422,17 @@ STRUCTURED = {
 }
 
 
+#: The keys of a ``sweep:`` section: (kind, unit, meaning). Ranges are [low, high] lists.
+SWEEP_KEYS: dict[str, tuple[str, str, str]] = {
+    "human_speed_mps": ("range", "m/s", "each human's speed, uniform in [low, high]; >= 0"),
+    "human_heading_deg": ("range", "deg", "added to each human's walking direction, uniform"),
+    "human_start_m": ("jitter", "m", "each human's start moves by up to this in x and in y; >= 0"),
+    "obstacle_position_m": ("jitter", "m", "each static obstacle moves by up to this in x and y; >= 0"),
+    "formation_distance_m": ("range", "m", "the V's distance d of followers with a V slot; > 0"),
+    "formation_angle_deg": ("range", "deg", "the V's angle phi of followers with a V slot"),
+}
+
+
 def _default_text(section: Section, f: Field) -> str:
     value = section.default(f)
     if value is None:
@@ -562,8 +573,6 @@ def markdown() -> str:
     prose("Shapes", {"kind": "v, line, column, wedge, diamond or offsets (required)",
                      "offsets": "`kind: offsets` only: [[forward_m, left_m], ...] (m), one per follower"})
     table(RESHAPE)
-    from .sweep import SWEEP_KEYS
-
     lines.extend(["## `sweep`", "", "For `vofleet sweep`: each run draws these from its own seeded generator. "
                   "Ranges are `[low, high]`; jitters move a position by up to the value in x and in y.", "",
                   "| key | unit | meaning |", "| --- | --- | --- |"])

@@ -24,71 +24,18 @@ import json
 import math
 import os
 import time
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Optional, Sequence
 
 import numpy as np
 
 from .figures import new_figure, save_png
-from .scenario import Scenario, ScenarioError, _describe, _Reader, load_scenario, read_yaml
-from .schema import sweep_bound
+from .reader import ScenarioError, read_yaml
+from .scenario import Scenario, load_scenario
+from .schema import SWEEP_KEYS
+from .sweep_spec import SweepSpec
 
 __all__ = ["SweepSpec", "variant", "run_variant", "run_sweep", "summarise", "read_rows", "SWEEP_KEYS"]
-
-#: The keys of a ``sweep:`` section: (kind, unit, meaning). Ranges are [low, high] lists.
-SWEEP_KEYS: dict[str, tuple[str, str, str]] = {
-    "human_speed_mps": ("range", "m/s", "each human's speed, uniform in [low, high]; >= 0"),
-    "human_heading_deg": ("range", "deg", "added to each human's walking direction, uniform"),
-    "human_start_m": ("jitter", "m", "each human's start moves by up to this in x and in y; >= 0"),
-    "obstacle_position_m": ("jitter", "m", "each static obstacle moves by up to this in x and y; >= 0"),
-    "formation_distance_m": ("range", "m", "the V's distance d of followers with a V slot; > 0"),
-    "formation_angle_deg": ("range", "deg", "the V's angle phi of followers with a V slot"),
-}
-
-
-@dataclass(frozen=True)
-class SweepSpec:
-    """A validated ``sweep:`` section; an empty one varies nothing."""
-
-    ranges: dict[str, tuple[float, float]]
-    jitters: dict[str, float]
-
-    @staticmethod
-    def parse(section: Any, source: str) -> "SweepSpec":
-        reader = _Reader()
-        ranges: dict[str, tuple[float, float]] = {}
-        jitters: dict[str, float] = {}
-        if section is not None:
-            m = reader.mapping(section, "sweep")
-            if m is not None:
-                reader.known_keys(m, "sweep", SWEEP_KEYS)
-                for key, (kind, _unit, _doc) in SWEEP_KEYS.items():
-                    if key not in m:
-                        continue
-                    path = f"sweep.{key}"
-                    if kind == "jitter":
-                        value = reader.number(m[key], path, "non_negative", bound=sweep_bound(_unit))
-                        if value is not None:
-                            jitters[key] = value
-                        continue
-                    pair = m[key]
-                    if not isinstance(pair, list) or len(pair) != 2:
-                        reader.error(path, f"must be a range [low, high], got {_describe(pair)}")
-                        continue
-                    check = "positive" if key == "formation_distance_m" else (
-                        "non_negative" if key == "human_speed_mps" else "")
-                    bound = sweep_bound(_unit)
-                    lo = reader.number(pair[0], f"{path}[0]", check, bound=bound)
-                    hi = reader.number(pair[1], f"{path}[1]", check, bound=bound)
-                    if lo is not None and hi is not None:
-                        if lo > hi:
-                            reader.error(path, f"low must not exceed high, got [{pair[0]}, {pair[1]}]")
-                        else:
-                            ranges[key] = (lo, hi)
-        if reader.problems:
-            raise ScenarioError(source, reader.problems)
-        return SweepSpec(ranges, jitters)
 
 
 def _uniform(rng: np.random.Generator, bounds: tuple[float, float]) -> float:
