@@ -20,6 +20,10 @@ Image = pytest.importorskip("PIL.Image")
 
 from vofleet import _core, plots  # noqa: E402
 from vofleet.figures import new_figure  # noqa: E402
+from vofleet.plots import animation, snapshots  # noqa: E402
+from vofleet.plots.cones import cone_outline  # noqa: E402
+from vofleet.plots.scene import Scene, format_time  # noqa: E402
+from vofleet.plots.world_view import WorldView  # noqa: E402
 from vofleet.scenario import load_scenario  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -105,7 +109,7 @@ def test_animation_gif_has_frames_within_the_limit(result, tmp_path):
 @pytest.mark.parametrize("stride", [None, 1, 4, 25])
 def test_frame_indices_stay_within_max_frames(max_frames, stride):
     for instants in range(1, 400, 7):
-        frames = plots._frame_indices(instants, max_frames, stride)
+        frames = animation.frame_indices(instants, max_frames, stride)
         case = f"instants={instants} max_frames={max_frames} stride={stride}: {frames}"
         assert len(frames) >= 1 and len(frames) <= max_frames, case
         assert frames[-1] == instants - 1, case
@@ -119,9 +123,9 @@ def test_frame_indices_stay_within_max_frames(max_frames, stride):
 
 def test_frame_indices_reject_bad_arguments():
     with pytest.raises(ValueError):
-        plots._frame_indices(10, 0)
+        animation.frame_indices(10, 0)
     with pytest.raises(ValueError):
-        plots._frame_indices(10, 5, stride=0)
+        animation.frame_indices(10, 5, stride=0)
 
 
 def test_write_figures_writes_the_four_files_and_nothing_else(result, tmp_path):
@@ -232,7 +236,7 @@ def test_cone_outline_holds_the_colliding_velocities():
         origin = rng.uniform(-5.0, 5.0, size=2)
         cone = _core.truncated_cone(rel, obstacle_velocity, radius, horizon)
         far = float(np.linalg.norm(obstacle_velocity)) + reach
-        outline = OutlinePath(plots._cone_outline(cone, origin, horizon, far))
+        outline = OutlinePath(cone_outline(cone, origin, horizon, far))
         eps = 0.02 * radius
         samples = rng.uniform(-reach, reach, size=(400, 2))
         for velocity in samples[np.hypot(samples[:, 0], samples[:, 1]) <= reach]:
@@ -256,7 +260,7 @@ def doorway():
 
 
 def _follower_colours(result) -> dict[str, str]:
-    return {r.name: r.colour for r in plots._Scene(result).robots if r.is_follower}
+    return {r.name: r.colour for r in Scene(result).robots if r.is_follower}
 
 
 def _drawn_slots(ax, colours: dict[str, str]) -> dict[str, tuple[float, float]]:
@@ -334,19 +338,19 @@ def test_snapshot_slot_markers_are_the_tracked_slots_through_the_reshapes(doorwa
     t = np.asarray(doorway.recording.t)
     colours = _follower_colours(doorway)
     panels = []
-    save = plots.save_png
+    save = snapshots.save_png
 
     def keep_panels(fig, path):
         # Before the figure is written (and cleared): the slot markers of every panel drawn.
         panels.extend((ax.get_title(), _drawn_slots(ax, colours)) for ax in fig.axes if ax.get_visible())
         return save(fig, path)
 
-    monkeypatch.setattr(plots, "save_png", keep_panels)
+    monkeypatch.setattr(snapshots, "save_png", keep_panels)
     plots.plot_snapshots(doorway, tmp_path / "snap.png", times=[float(t[k]) for k in instants.values()])
     assert len(panels) == len(instants)
     misplaced = []
     for (what, k), (title, drawn) in zip(instants.items(), panels):
-        assert title.startswith(f"t = {plots._format_time(float(t[k]))}"), (what, title)
+        assert title.startswith(f"t = {format_time(float(t[k]))}"), (what, title)
         misplaced += _misplaced(doorway, what, k, drawn)
     assert not misplaced, "\n".join(misplaced)
 
@@ -371,7 +375,7 @@ class _FrameRecorder:
 
 def test_animation_slot_markers_are_the_tracked_slots_through_the_reshapes(doorway, tmp_path, monkeypatch):
     recorder = _FrameRecorder(_follower_colours(doorway))
-    monkeypatch.setattr(plots, "_animation_writer", lambda path, fps: recorder)
+    monkeypatch.setattr(animation, "animation_writer", lambda path, fps: recorder)
     n = len(doorway.recording.t)
     plots.animate(doorway, tmp_path / "run.gif", max_frames=n, stride=1)
     assert len(recorder.frames) == n  # every recorded instant is a frame
@@ -389,6 +393,6 @@ def test_animation_slot_markers_are_the_tracked_slots_through_the_reshapes(doorw
 
 def test_the_legend_names_the_tracked_slot(doorway):
     fig = new_figure((6.0, 4.0))
-    view = plots._WorldView(fig.subplots(), plots._Scene(doorway))
+    view = WorldView(fig.subplots(), Scene(doorway))
     labels = [label for row in view.legend_rows() for _, label in row]
     assert "follower's tracked slot (eq 5, 6)" in labels, labels
