@@ -93,13 +93,13 @@ def test_numpy_reference_agrees_with_the_cone_test() -> None:
 
 
 def test_overlaps_column_says_how_many_were_at_fault() -> None:
-    from vofleet.bench import _overlaps
+    from vofleet.bench.report import overlaps_cell
 
-    assert _overlaps({"overlaps": 3, "humans": 20, "overlaps_robot_robot": 1, "overlaps_robot_human": 2,
-                      "overlaps_at_fault": 1}) == "3 (1 rr, 2 rh; 1 at fault)"
-    assert _overlaps({"overlaps": 2, "overlaps_at_fault": 2}) == "2 (2 at fault)"
-    assert _overlaps({"overlaps": 0, "overlaps_at_fault": 0}) == "0"
-    assert _overlaps({"overlaps": 4}) == "4"  # a peer: positions only
+    assert overlaps_cell({"overlaps": 3, "humans": 20, "overlaps_robot_robot": 1, "overlaps_robot_human": 2,
+                          "overlaps_at_fault": 1}) == "3 (1 rr, 2 rh; 1 at fault)"
+    assert overlaps_cell({"overlaps": 2, "overlaps_at_fault": 2}) == "2 (2 at fault)"
+    assert overlaps_cell({"overlaps": 0, "overlaps_at_fault": 0}) == "0"
+    assert overlaps_cell({"overlaps": 4}) == "4"  # a peer: positions only
 
 
 def test_bad_bench_arguments_exit_2(capsys: pytest.CaptureFixture) -> None:
