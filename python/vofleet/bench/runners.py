@@ -142,6 +142,20 @@ def time_repeats(scene: Scene, label: str, budget_s: float, repeats: int, limit:
     return Timing([statistics.median(clock) for clock in zip(*costs)], len(costs), outcome)
 
 
+class _GroundTruthRun(TimedRun):
+    """A run whose outcome is the ground truth (:class:`Outcome`) of the positions it records:
+    the peers' and the NumPy reference's, whose own worlds do not count contacts."""
+
+    def __init__(self, scene: Scene, first: bool, clocks: int = 1) -> None:
+        super().__init__(clocks)
+        self.scene = scene
+        self.record = Outcome(scene) if first else None
+
+    def outcome(self, steps: int) -> dict:
+        assert self.record is not None
+        return self.record.row()
+
+
 # --------------------------------------------------------------------------------------------
 # vofleet, driven from Python
 
@@ -237,14 +251,13 @@ def _pref_towards(goal_delta: np.ndarray, v_max: float, dt: float) -> np.ndarray
     return pref
 
 
-class _PyrvoRun(TimedRun):
+class _PyrvoRun(_GroundTruthRun):
     """pyrvo-orca: clock 0 times do_step alone, clock 1 the whole Python loop."""
 
     def __init__(self, scene: Scene, first: bool) -> None:
         import pyrvo  # optional: vofleet[bench]
 
-        super().__init__(clocks=2)
-        self.scene = scene
+        super().__init__(scene, first, clocks=2)
         self.sim = sim = pyrvo.RVOSimulator(scene.dt, scene.neighbour_range_m, scene.max_neighbours, scene.horizon_s,
                                             scene.horizon_s, scene.radius_m, scene.v_max_mps)
         for x, y, _ in scene.starts:
@@ -256,7 +269,6 @@ class _PyrvoRun(TimedRun):
             sim.set_agent_max_neighbors(h, 0)  # humans do not avoid
             sim.set_agent_max_speed(h, float(np.hypot(*scene.human_velocities[k])) + 1e-9)
             self.humans.append(h)
-        self.record = Outcome(scene) if first else None
         self.arrived = np.zeros(scene.n, dtype=bool)
         self.positions = scene.starts[:, :2].copy()
 
@@ -283,10 +295,6 @@ class _PyrvoRun(TimedRun):
             self.record.update(positions, hp, np.hypot(*(scene.goals - positions).T) <= GOAL_TOLERANCE_M)
         # Every robot was at its goal at the start of this step.
         return bool(arrived.all())
-
-    def outcome(self, steps: int) -> dict:
-        assert self.record is not None
-        return self.record.row()
 
 
 def run_pyrvo(scene: Scene, budget_s: float, repeats: int) -> list:
@@ -323,16 +331,14 @@ def _navground_world(scene: Scene, behavior: str) -> Any:
     return nsim.load_world("agents:\n" + "\n".join(agents))
 
 
-class _NavgroundRun(TimedRun):
+class _NavgroundRun(_GroundTruthRun):
     """navground-orca or navground-hrvo: world.update timed alone."""
 
     def __init__(self, scene: Scene, behavior: str, first: bool) -> None:
-        super().__init__()
-        self.scene = scene
+        super().__init__(scene, first)
         self.world = _navground_world(scene, behavior)
         agents = list(self.world.agents)
         self.robots, self.humans = agents[:scene.n], agents[scene.n:]
-        self.record = Outcome(scene) if first else None
 
     def step(self) -> bool:
         t0 = time.perf_counter()
@@ -344,10 +350,6 @@ class _NavgroundRun(TimedRun):
             hp = np.array([a.position for a in self.humans], dtype=float).reshape(-1, 2)
             self.record.update(positions, hp, arrived)
         return bool(arrived.all())
-
-    def outcome(self, steps: int) -> dict:
-        assert self.record is not None
-        return self.record.row()
 
 
 def run_navground(scene: Scene, behavior: str, budget_s: float, repeats: int) -> list:
@@ -362,22 +364,20 @@ def run_navground(scene: Scene, behavior: str, budget_s: float, repeats: int) ->
 # The NumPy reference
 
 
-class _NumpyRun(TimedRun):
+class _NumpyRun(_GroundTruthRun):
     """numpy: clock 0 times the VO alone, clock 1 the whole step (Pure Pursuit, neighbour search,
     VO, integration)."""
 
     lookahead, time_constant = 1.0, 1.0
 
     def __init__(self, scene: Scene, vo: NumpyVo, first: bool) -> None:
-        super().__init__(clocks=2)
-        self.scene = scene
+        super().__init__(scene, first, clocks=2)
         self.vo = vo
         self.pos = scene.starts[:, :2].copy()
         self.theta = scene.starts[:, 2].copy()
         self.cmd = np.zeros((scene.n, 2))
         self.hpos = scene.human_starts.copy()
         self.radii = np.concatenate([np.full(scene.n, scene.radius_m), np.full(scene.humans, scene.human_radius_m)])
-        self.record = Outcome(scene) if first else None
         self.arrived = np.zeros(scene.n, dtype=bool)
 
     def step(self) -> bool:
@@ -429,10 +429,6 @@ class _NumpyRun(TimedRun):
             self.record.update(pos, hpos, np.hypot(*(scene.goals - pos).T) <= GOAL_TOLERANCE_M)
         # Every robot was at its goal at the start of this step.
         return bool(arrived.all())
-
-    def outcome(self, steps: int) -> dict:
-        assert self.record is not None
-        return self.record.row()
 
 
 def run_numpy(scene: Scene, budget_s: float, repeats: int) -> list:
