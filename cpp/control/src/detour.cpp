@@ -29,11 +29,7 @@ double tangent_angle(const Vec2& q, double r, double reference, int side, double
 }
 }  // namespace
 
-void DetourParams::validate(const std::string& prefix) const {
-  require_non_negative(join_field(prefix, "extra_clearance_m"), extra_clearance_m);
-  require_positive(join_field(prefix, "min_distance_m"), min_distance_m);
-  require_non_negative(join_field(prefix, "standing_speed_mps"), standing_speed_mps);
-}
+void DetourParams::validate(const std::string& prefix) const { check_fields(*this, prefix); }
 
 Vec2 detour_target(const Vec2& position, const Vec2& target,
                    const std::vector<StaticObstacle>& statics,

@@ -8,17 +8,7 @@
 
 namespace vofleet {
 
-void DiffDriveParams::validate(const std::string& prefix) const {
-  require_positive(join_field(prefix, "wheel_radius_m"), wheel_radius_m);
-  require_positive(join_field(prefix, "track_width_m"), track_width_m);
-  require_positive(join_field(prefix, "v_max_mps"), v_max_mps);
-  require_finite(join_field(prefix, "v_min_mps"), v_min_mps);
-  if (v_min_mps > 0.0) throw ConfigError(join_field(prefix, "v_min_mps"), "must be <= 0", v_min_mps);
-  require_positive(join_field(prefix, "w_max_radps"), w_max_radps);
-  require_positive_or_inf(join_field(prefix, "wheel_speed_max_radps"), wheel_speed_max_radps);
-  require_positive_or_inf(join_field(prefix, "accel_max_mps2"), accel_max_mps2);
-  require_positive_or_inf(join_field(prefix, "angular_accel_max_radps2"), angular_accel_max_radps2);
-}
+void DiffDriveParams::validate(const std::string& prefix) const { check_fields(*this, prefix); }
 
 bool DiffDriveParams::has_acceleration_limits() const {
   return std::isfinite(accel_max_mps2) || std::isfinite(angular_accel_max_radps2);

@@ -32,10 +32,7 @@ Vec2 slot_position(const Pose2& leader, const SlotOffset& offset) {
           leader.y + s * offset.forward_m + c * offset.left_m};
 }
 
-void SlotTrackerParams::validate(const std::string& prefix) const {
-  require_positive(join_field(prefix, "time_constant_s"), time_constant_s);
-  require_non_negative(join_field(prefix, "arrival_tolerance_m"), arrival_tolerance_m);
-}
+void SlotTrackerParams::validate(const std::string& prefix) const { check_fields(*this, prefix); }
 
 SlotCommand track_slot(const Pose2& follower, const Vec2& slot, const SlotTrackerParams& params,
                        const DiffDriveParams& drive) {
@@ -52,14 +49,7 @@ SlotCommand track_slot(const Pose2& follower, const Vec2& slot, const SlotTracke
   return out;
 }
 
-void LeaderSlowdownParams::validate(const std::string& prefix) const {
-  require_non_negative(join_field(prefix, "gain_per_m"), gain_per_m);
-  require_non_negative(join_field(prefix, "dead_band_m"), dead_band_m);
-  require_positive(join_field(prefix, "min_speed_fraction"), min_speed_fraction);
-  if (min_speed_fraction > 1.0) {
-    throw ConfigError(join_field(prefix, "min_speed_fraction"), "must be <= 1", min_speed_fraction);
-  }
-}
+void LeaderSlowdownParams::validate(const std::string& prefix) const { check_fields(*this, prefix); }
 
 double leader_speed_scale(double error_m, const LeaderSlowdownParams& params) {
   if (std::isnan(error_m) || params.gain_per_m <= 0.0) return 1.0;

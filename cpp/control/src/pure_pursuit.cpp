@@ -12,11 +12,7 @@ namespace {
 constexpr double half_pi = 1.57079632679489661923;
 }
 
-void PurePursuitParams::validate(const std::string& prefix) const {
-  require_positive(join_field(prefix, "lookahead_m"), lookahead_m);
-  require_positive(join_field(prefix, "time_constant_s"), time_constant_s);
-  require_positive(join_field(prefix, "goal_tolerance_m"), goal_tolerance_m);
-}
+void PurePursuitParams::validate(const std::string& prefix) const { check_fields(*this, prefix); }
 
 Twist steer_towards(const Pose2& pose, const Vec2& target, double time_constant_s,
                     const DiffDriveParams& drive, double speed_distance_m) {

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "bind_common.hpp"
+#include "bind_fields.hpp"
 #include "vofleet/detour.hpp"
 #include "vofleet/formation.hpp"
 #include "vofleet/pure_pursuit.hpp"
@@ -13,28 +14,11 @@ using namespace vofleet;
 
 void init_control(py::module_& m) {
   // ---- Pure Pursuit ----
-  const PurePursuitParams pp0{};
   py::class_<PurePursuitParams> pp_params(m, "PurePursuitParams", "Pure Pursuit (eq 3, 4).");
+  def_fields(pp_params);
   pp_params
-      .def(py::init([](double lookahead_m, double time_constant_s, double goal_tolerance_m) {
-             PurePursuitParams p;
-             p.lookahead_m = lookahead_m;
-             p.time_constant_s = time_constant_s;
-             p.goal_tolerance_m = goal_tolerance_m;
-             return p;
-           }),
-           py::arg("lookahead_m") = pp0.lookahead_m,
-           py::arg("time_constant_s") = pp0.time_constant_s,
-           py::arg("goal_tolerance_m") = pp0.goal_tolerance_m)
-      .def_readwrite("lookahead_m", &PurePursuitParams::lookahead_m,
-                     "Ld in eq (4): the target point is this far ahead on the path (m); > 0")
-      .def_readwrite("time_constant_s", &PurePursuitParams::time_constant_s,
-                     "t in eq (4): v = min(d / t, v_max) (s); > 0")
-      .def_readwrite("goal_tolerance_m", &PurePursuitParams::goal_tolerance_m,
-                     "The goal counts as reached within this distance (m); > 0")
       .def("validate", &PurePursuitParams::validate, py::arg("prefix") = "pursuit",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
-  add_struct_protocols(pp_params, {"lookahead_m", "time_constant_s", "goal_tolerance_m"});
 
   const PursuitCommand pc0{};
   py::class_<PursuitCommand> pursuit_command(m, "PursuitCommand",
@@ -92,41 +76,13 @@ void init_control(py::module_& m) {
         "speed_distance_m >= 0 (m) it replaces d in v = min(d / t, v_max).");
 
   // ---- Detour round a blocking static obstacle ----
-  const DetourParams dp0{};
   py::class_<DetourParams> detour(m, "DetourParams",
                                   "Steering round a static obstacle that blocks the straight "
                                   "line to the target.");
+  def_fields(detour);
   detour
-      .def(py::init([](bool enabled, double extra_clearance_m, double min_distance_m,
-                       double standing_speed_mps, bool keep_right_round_groups) {
-             DetourParams p;
-             p.enabled = enabled;
-             p.extra_clearance_m = extra_clearance_m;
-             p.min_distance_m = min_distance_m;
-             p.standing_speed_mps = standing_speed_mps;
-             p.keep_right_round_groups = keep_right_round_groups;
-             return p;
-           }),
-           py::arg("enabled") = dp0.enabled, py::arg("extra_clearance_m") = dp0.extra_clearance_m,
-           py::arg("min_distance_m") = dp0.min_distance_m,
-           py::arg("standing_speed_mps") = dp0.standing_speed_mps,
-           py::arg("keep_right_round_groups") = dp0.keep_right_round_groups)
-      .def_readwrite("enabled", &DetourParams::enabled)
-      .def_readwrite("extra_clearance_m", &DetourParams::extra_clearance_m,
-                     "The line is blocked when it passes closer than radius + safety margin + "
-                     "this to a static obstacle (m); >= 0")
-      .def_readwrite("min_distance_m", &DetourParams::min_distance_m,
-                     "The detour point is never closer than this to the robot (m); > 0")
-      .def_readwrite("standing_speed_mps", &DetourParams::standing_speed_mps,
-                     "Robots and humans slower than this (m/s) are gone round like static "
-                     "obstacles; >= 0")
-      .def_readwrite("keep_right_round_groups", &DetourParams::keep_right_round_groups,
-                     "A group of two or more standing discs (a jam) is gone round keeping "
-                     "right, whichever side deviates less; off: the side that deviates less")
       .def("validate", &DetourParams::validate, py::arg("prefix") = "detour",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
-  add_struct_protocols(detour, {"enabled", "extra_clearance_m", "min_distance_m",
-                                "standing_speed_mps", "keep_right_round_groups"});
 
   const DetourDisc dd0{};
   py::class_<DetourDisc> detour_disc(m, "DetourDisc",
@@ -207,49 +163,21 @@ void init_control(py::module_& m) {
   m.def("slot_position", &slot_position, py::arg("leader"), py::arg("offset"),
         "The slot's world position (m): leader position + R(theta_L) * offset.");
 
-  const SlotTrackerParams st0{};
   py::class_<SlotTrackerParams> tracker(m, "SlotTrackerParams", "The follower's slot tracker.");
+  def_fields(tracker);
   tracker
-      .def(py::init([](double time_constant_s, double arrival_tolerance_m) {
-             SlotTrackerParams p;
-             p.time_constant_s = time_constant_s;
-             p.arrival_tolerance_m = arrival_tolerance_m;
-             return p;
-           }),
-           py::arg("time_constant_s") = st0.time_constant_s,
-           py::arg("arrival_tolerance_m") = st0.arrival_tolerance_m)
-      .def_readwrite("time_constant_s", &SlotTrackerParams::time_constant_s,
-                     "t in v = min(l / t, v_max) (s); > 0")
-      .def_readwrite("arrival_tolerance_m", &SlotTrackerParams::arrival_tolerance_m,
-                     "Within this distance of the slot the follower stops (m); >= 0")
       .def("validate", &SlotTrackerParams::validate, py::arg("prefix") = "tracker",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
-  add_struct_protocols(tracker, {"time_constant_s", "arrival_tolerance_m"});
 
-  const LeaderSlowdownParams ls0{};
   py::class_<LeaderSlowdownParams> slowdown(
       m, "LeaderSlowdownParams",
       "A leader slows down while its followers lag: its preferred (v, w) is scaled by "
       "s = max(min_speed_fraction, 1 / (1 + gain_per_m * max(0, e - dead_band_m))), e the largest "
       "formation error of its followers (m).");
+  def_fields(slowdown);
   slowdown
-      .def(py::init([](double gain_per_m, double dead_band_m, double min_speed_fraction) {
-             LeaderSlowdownParams p;
-             p.gain_per_m = gain_per_m;
-             p.dead_band_m = dead_band_m;
-             p.min_speed_fraction = min_speed_fraction;
-             return p;
-           }),
-           py::arg("gain_per_m") = ls0.gain_per_m, py::arg("dead_band_m") = ls0.dead_band_m,
-           py::arg("min_speed_fraction") = ls0.min_speed_fraction)
-      .def_readwrite("gain_per_m", &LeaderSlowdownParams::gain_per_m, "k (1/m); >= 0; 0 = off")
-      .def_readwrite("dead_band_m", &LeaderSlowdownParams::dead_band_m,
-                     "e0 (m): errors up to this cost no speed; >= 0")
-      .def_readwrite("min_speed_fraction", &LeaderSlowdownParams::min_speed_fraction,
-                     "The floor of the scale; in (0, 1]")
       .def("validate", &LeaderSlowdownParams::validate, py::arg("prefix") = "leader_slowdown",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
-  add_struct_protocols(slowdown, {"gain_per_m", "dead_band_m", "min_speed_fraction"});
   m.def("leader_speed_scale", &leader_speed_scale, py::arg("error_m"), py::arg("params"),
         "The leader's speed scale for the largest follower error `error_m` (m): 1 when NaN or "
         "the gain is 0, always in [min_speed_fraction, 1].");

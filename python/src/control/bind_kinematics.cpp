@@ -1,5 +1,6 @@
 // Binding of types.hpp and diff_drive.hpp: poses, commands, wheel kinematics and limits.
 #include "bind_common.hpp"
+#include "bind_fields.hpp"
 #include "vofleet/diff_drive.hpp"
 #include "vofleet/types.hpp"
 
@@ -56,52 +57,15 @@ void init_kinematics(py::module_& m) {
       .def_readwrite("right", &WheelSpeeds::right, "rad/s");
   add_struct_protocols(wheels, {"left", "right"});
 
-  const DiffDriveParams drive0{};
   py::class_<DiffDriveParams> drive(
       m, "DiffDriveParams",
       "Geometry and limits of a differential-drive robot. Defaults are the paper's Table I "
       "(track width 0.5 m, v_max 0.5 m/s, w_max 1 rad/s).");
+  def_fields(drive);
   drive
-      .def(py::init([](double wheel_radius_m, double track_width_m, double v_max_mps,
-                       double v_min_mps, double w_max_radps, double wheel_speed_max_radps,
-                       double accel_max_mps2, double angular_accel_max_radps2) {
-             DiffDriveParams p;
-             p.wheel_radius_m = wheel_radius_m;
-             p.track_width_m = track_width_m;
-             p.v_max_mps = v_max_mps;
-             p.v_min_mps = v_min_mps;
-             p.w_max_radps = w_max_radps;
-             p.wheel_speed_max_radps = wheel_speed_max_radps;
-             p.accel_max_mps2 = accel_max_mps2;
-             p.angular_accel_max_radps2 = angular_accel_max_radps2;
-             return p;
-           }),
-           py::arg("wheel_radius_m") = drive0.wheel_radius_m,
-           py::arg("track_width_m") = drive0.track_width_m,
-           py::arg("v_max_mps") = drive0.v_max_mps, py::arg("v_min_mps") = drive0.v_min_mps,
-           py::arg("w_max_radps") = drive0.w_max_radps,
-           py::arg("wheel_speed_max_radps") = drive0.wheel_speed_max_radps,
-           py::arg("accel_max_mps2") = drive0.accel_max_mps2,
-           py::arg("angular_accel_max_radps2") = drive0.angular_accel_max_radps2)
-      .def_readwrite("wheel_radius_m", &DiffDriveParams::wheel_radius_m, "R in eq (1), (2) (m); > 0")
-      .def_readwrite("track_width_m", &DiffDriveParams::track_width_m,
-                     "L in eq (1), (2), the paper's 'wheelbase' (m); > 0")
-      .def_readwrite("v_max_mps", &DiffDriveParams::v_max_mps, "Largest forward speed (m/s); > 0")
-      .def_readwrite("v_min_mps", &DiffDriveParams::v_min_mps,
-                     "Most negative speed (m/s); <= 0, 0 = never reverse")
-      .def_readwrite("w_max_radps", &DiffDriveParams::w_max_radps, "Largest |w| (rad/s); > 0")
-      .def_readwrite("wheel_speed_max_radps", &DiffDriveParams::wheel_speed_max_radps,
-                     "Largest |wheel speed| (rad/s); inf = no limit beyond v and w")
-      .def_readwrite("accel_max_mps2", &DiffDriveParams::accel_max_mps2,
-                     "Largest |dv/dt| (m/s^2); inf = none. Used by the planner's dynamic window")
-      .def_readwrite("angular_accel_max_radps2", &DiffDriveParams::angular_accel_max_radps2,
-                     "Largest |dw/dt| (rad/s^2); inf = none")
       .def("validate", &DiffDriveParams::validate, py::arg("prefix") = "drive",
            "Raises ConfigError naming `prefix.field` when a value is out of range.")
       .def("has_acceleration_limits", &DiffDriveParams::has_acceleration_limits);
-  add_struct_protocols(drive, {"wheel_radius_m", "track_width_m", "v_max_mps", "v_min_mps",
-                               "w_max_radps", "wheel_speed_max_radps", "accel_max_mps2",
-                               "angular_accel_max_radps2"});
 
   const VelocityWindow window0{};
   py::class_<VelocityWindow> window(

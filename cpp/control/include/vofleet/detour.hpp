@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "vofleet/fields.hpp"
 #include "vofleet/geometry.hpp"
 #include "vofleet/types.hpp"
 
@@ -17,21 +18,32 @@ namespace vofleet {
 
 struct DetourParams {
   bool enabled = true;
-  /// The straight line to the target is blocked when it passes closer than the robot's radius
-  /// plus the planner's safety margin plus this much to a static obstacle (m); >= 0.
   double extra_clearance_m = 0.2;
-  /// The detour point is never closer than this to the robot (m), so the turn stays smooth; > 0.
   double min_distance_m = 0.5;
-  /// Robots and humans slower than this (m/s) are gone round like static obstacles: two robots
-  /// that stopped nose to nose (every safe command worse than waiting) go round each other, and
-  /// standing robots packed too close to pass between are gone round as one group; >= 0.
   double standing_speed_mps = 0.05;
-  /// A group of standing discs (two or more, linked by gaps a robot does not fit through: a
-  /// jam) is gone round keeping right, with the group on the robot's left, whichever side
-  /// deviates less: robots that all go round a jam the same way stream past each other instead
-  /// of meeting head on at its edge, and the jam unwinds like a roundabout. Off: the side that
-  /// deviates less, as for a single obstacle.
   bool keep_right_round_groups = true;
+
+  static constexpr auto fields() {
+    using P = DetourParams;
+    return std::make_tuple(
+        field("enabled", &P::enabled, "-", Check::none, "detour round blocking static obstacles"),
+        field("extra_clearance_m", &P::extra_clearance_m, "m", Check::non_negative,
+              "the straight line to the target is blocked when it passes closer than the robot's radius plus "
+              "the planner's safety margin plus this to a static obstacle")
+            .with_file_limit(100.0),
+        field("min_distance_m", &P::min_distance_m, "m", Check::positive,
+              "the detour point is never closer than this to the robot, so the turn stays smooth"),
+        // Two robots that stopped nose to nose (every safe command worse than waiting) then go
+        // round each other, and standing robots packed too close to pass between go round as one.
+        field("standing_speed_mps", &P::standing_speed_mps, "m/s", Check::non_negative,
+              "robots and humans slower than this are gone round like static obstacles"),
+        // Robots that all go round a jam the same way stream past each other instead of meeting
+        // head on at its edge, and the jam unwinds like a roundabout.
+        field("keep_right_round_groups", &P::keep_right_round_groups, "-", Check::none,
+              "a group of two or more standing robots and humans (a jam: gaps a robot does not fit "
+              "through) is gone round keeping right, whichever side deviates less; off: the side that "
+              "deviates less, as for a single obstacle"));
+  }
 
   void validate(const std::string& prefix = "detour") const;
 };

@@ -3,8 +3,10 @@
 
 #include <limits>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "vofleet/fields.hpp"
 #include "vofleet/types.hpp"
 
 namespace vofleet {
@@ -18,19 +20,36 @@ struct WheelSpeeds {
 /// Geometry and limits of a differential-drive robot. Defaults are the paper's Table I
 /// (track width 0.5 m, v_max 0.5 m/s, w_max 1 rad/s) where it gives one.
 struct DiffDriveParams {
-  double wheel_radius_m = 0.1;   ///< R in eq (1), (2); > 0
-  double track_width_m = 0.5;    ///< L in eq (1), (2) (the paper's "wheelbase"); > 0
-  double v_max_mps = 0.5;        ///< largest forward speed; > 0
-  double v_min_mps = 0.0;        ///< most negative speed (reverse); <= 0, 0 = never reverse
-  double w_max_radps = 1.0;      ///< largest |w|; > 0
-  /// Largest |wheel speed| (rad/s); +inf = no limit beyond v and w.
+  double wheel_radius_m = 0.1;
+  double track_width_m = 0.5;
+  double v_max_mps = 0.5;
+  double v_min_mps = 0.0;
+  double w_max_radps = 1.0;
   double wheel_speed_max_radps = std::numeric_limits<double>::infinity();
-  /// Largest |dv/dt| (m/s^2); > 0, +inf = none. The planner samples the dynamic window, every
-  /// executed command goes through apply_limits, and the simulation checks the executed
-  /// changes (AccelerationStats).
   double accel_max_mps2 = std::numeric_limits<double>::infinity();
-  /// Largest |dw/dt| (rad/s^2); > 0, +inf = none. Used as accel_max_mps2 is.
   double angular_accel_max_radps2 = std::numeric_limits<double>::infinity();
+
+  static constexpr auto fields() {
+    using P = DiffDriveParams;
+    return std::make_tuple(
+        field("wheel_radius_m", &P::wheel_radius_m, "m", Check::positive, "wheel radius R of eq (1), (2)")
+            .with_file_limit(100.0),
+        field("track_width_m", &P::track_width_m, "m", Check::positive,
+              "track width L of eq (1), (2), the paper's 'wheelbase'")
+            .with_file_limit(100.0),
+        field("v_max_mps", &P::v_max_mps, "m/s", Check::positive, "largest forward speed"),
+        field("v_min_mps", &P::v_min_mps, "m/s", Check::non_positive,
+              "most negative speed (reverse); 0 = never reverses"),
+        field("w_max_radps", &P::w_max_radps, "rad/s", Check::positive, "largest |w|"),
+        field("wheel_speed_max_radps", &P::wheel_speed_max_radps, "rad/s", Check::positive_or_inf,
+              "largest |wheel speed|, a limit beyond those of v and w")
+            .with_file_limit(1e4),
+        // The planner samples the dynamic window, every executed command goes through
+        // apply_limits, and the simulation checks the executed changes (AccelerationStats).
+        field("accel_max_mps2", &P::accel_max_mps2, "m/s^2", Check::positive_or_inf, "largest |dv/dt|"),
+        field("angular_accel_max_radps2", &P::angular_accel_max_radps2, "rad/s^2", Check::positive_or_inf,
+              "largest |dw/dt|"));
+  }
 
   /// Throws ConfigError naming `prefix.field` when a value is out of range.
   void validate(const std::string& prefix = "drive") const;

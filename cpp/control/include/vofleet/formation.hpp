@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "vofleet/fields.hpp"
 #include "vofleet/diff_drive.hpp"
 #include "vofleet/types.hpp"
 
@@ -33,8 +34,16 @@ std::vector<SlotOffset> v_formation(std::size_t followers, double distance_m, do
 Vec2 slot_position(const Pose2& leader, const SlotOffset& offset);
 
 struct SlotTrackerParams {
-  double time_constant_s = 1.0;      ///< t in v = min(l / t, v_max); > 0
-  double arrival_tolerance_m = 0.05; ///< within this distance of the slot the follower stops; >= 0
+  double time_constant_s = 1.0;
+  double arrival_tolerance_m = 0.05;
+
+  static constexpr auto fields() {
+    using P = SlotTrackerParams;
+    return std::make_tuple(
+        field("time_constant_s", &P::time_constant_s, "s", Check::positive, "t in v = min(l / t, v_max)"),
+        field("arrival_tolerance_m", &P::arrival_tolerance_m, "m", Check::non_negative,
+              "within this distance of its slot a follower stops"));
+  }
 
   void validate(const std::string& prefix = "tracker") const;
 };
@@ -59,9 +68,20 @@ SlotCommand track_slot(const Pose2& follower, const Vec2& slot, const SlotTracke
 /// within the dead band, falls as e grows, and never goes below the floor, so a leader never
 /// waits for ever for a follower that cannot catch up.
 struct LeaderSlowdownParams {
-  double gain_per_m = 0.0;          ///< k (1/m); >= 0; 0 (the default) turns the coupling off
-  double dead_band_m = 0.5;         ///< e0 (m): errors up to this cost no speed; >= 0
-  double min_speed_fraction = 0.2;  ///< the floor of s; in (0, 1]
+  double gain_per_m = 0.0;
+  double dead_band_m = 0.5;
+  double min_speed_fraction = 0.2;
+
+  static constexpr auto fields() {
+    using P = LeaderSlowdownParams;
+    return std::make_tuple(
+        field("gain_per_m", &P::gain_per_m, "1/m", Check::non_negative,
+              "k: how fast the speed falls with the error beyond the dead band; 0 (the default) = off"),
+        field("dead_band_m", &P::dead_band_m, "m", Check::non_negative, "e0: errors up to this cost no speed"),
+        field("min_speed_fraction", &P::min_speed_fraction, "-", Check::positive,
+              "the floor of s: the leader never drives slower than this fraction of its preferred command")
+            .with_max(1.0));
+  }
 
   void validate(const std::string& prefix = "leader_slowdown") const;
 };

@@ -5,15 +5,26 @@
 #include <string>
 #include <vector>
 
+#include "vofleet/fields.hpp"
 #include "vofleet/diff_drive.hpp"
 #include "vofleet/types.hpp"
 
 namespace vofleet {
 
 struct PurePursuitParams {
-  double lookahead_m = 1.0;       ///< Ld in eq (4): target point this far ahead on the path; > 0
-  double time_constant_s = 1.0;   ///< t in eq (4): v = min(d / t, v_max); > 0
-  double goal_tolerance_m = 0.1;  ///< the goal counts as reached within this distance; > 0
+  double lookahead_m = 1.0;
+  double time_constant_s = 1.0;
+  double goal_tolerance_m = 0.1;
+
+  static constexpr auto fields() {
+    using P = PurePursuitParams;
+    return std::make_tuple(
+        field("lookahead_m", &P::lookahead_m, "m", Check::positive,
+              "look-ahead distance Ld of eq (4): the target point is this far ahead on the path"),
+        field("time_constant_s", &P::time_constant_s, "s", Check::positive, "t in v = min(d / t, v_max), eq (4)"),
+        field("goal_tolerance_m", &P::goal_tolerance_m, "m", Check::positive,
+              "the last waypoint counts as reached within this distance"));
+  }
 
   void validate(const std::string& prefix = "pursuit") const;
 };
