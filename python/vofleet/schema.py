@@ -1,8 +1,9 @@
 """The scenario file format: every field, its unit, its default and its constraint, in one place.
 
 The defaults are not written here: they are read from the C++ structs (``DiffDriveParams()``,
-``VoParams()``, ...), so that the core, the scenario files and the documentation cannot drift
-apart. ``vofleet schema`` prints this table as Markdown (docs/scenarios.md is generated from it).
+``VoParams()``, ...), and so are the keys of every section that is a parameter struct of the core
+(``core_fields``: each struct declares its fields once, next to it in C++), so that the core, the
+scenario files and the documentation cannot drift apart. ``vofleet schema`` prints this table as Markdown (docs/scenarios.md is generated from it).
 """
 
 from __future__ import annotations
@@ -100,44 +101,46 @@ class Section:
         return value
 
 
+def core_fields(struct: Any) -> tuple[Field, ...]:
+    """The keys of a section that is a parameter struct of the core: its field table.
+
+    Each struct declares its fields once, in C++ (``fields()`` next to the struct; see
+    vofleet/fields.hpp): name, unit, check, upper bound, the file's plausible bound and doc. A
+    field in radians (``..._rad``) is given in degrees in the files (``..._deg``).
+    """
+    out = []
+    for d in struct.fields():
+        key, kind, unit, attr = d["name"], d["kind"], d["unit"], None
+        if unit == "rad" and key.endswith("_rad"):
+            key, kind, unit, attr = key[: -len("_rad")] + "_deg", "angle", "deg", d["name"]
+        check = "" if d["check"] in ("none", "finite") else d["check"]
+        limit = d["file_limit"] or None
+        if math.isfinite(d["max"]):
+            default_limit = INT_MAX if kind == "int" else UNIT_LIMITS[unit]
+            limit = min(limit if limit is not None else default_limit, d["max"])
+        out.append(Field(key, kind, unit, d["doc"], check, attr=attr, choices=d["choices"], limit=limit))
+    return tuple(out)
+
+
 DRIVE = Section(
     "drive",
     "Geometry and limits of the differential drive (eq 1, 2; Table I).",
     _core.DiffDriveParams,
-    (
-        Field("wheel_radius_m", "float", "m", "wheel radius R of eq (1), (2)", "positive",
-              limit=RADIUS_MAX_M),
-        Field("track_width_m", "float", "m", "track width L of eq (1), (2), the paper's 'wheelbase'", "positive",
-              limit=RADIUS_MAX_M),
-        Field("v_max_mps", "float", "m/s", "largest forward speed", "positive"),
-        Field("v_min_mps", "float", "m/s", "most negative speed (reverse); 0 = never reverses", "non_positive"),
-        Field("w_max_radps", "float", "rad/s", "largest |w|", "positive"),
-        Field("wheel_speed_max_radps", "float", "rad/s", "largest |wheel speed|; .inf = no limit", "positive_or_inf",
-              limit=1e4),
-        Field("accel_max_mps2", "float", "m/s^2", "largest |dv/dt|; .inf = none", "positive_or_inf"),
-        Field("angular_accel_max_radps2", "float", "rad/s^2", "largest |dw/dt|; .inf = none", "positive_or_inf"),
-    ),
+    core_fields(_core.DiffDriveParams),
 )
 
 PURSUIT = Section(
     "pursuit",
     "Pure Pursuit of the path followers (eq 3, 4).",
     _core.PurePursuitParams,
-    (
-        Field("lookahead_m", "float", "m", "look-ahead distance Ld of eq (4)", "positive"),
-        Field("time_constant_s", "float", "s", "t in v = min(d / t, v_max), eq (4)", "positive"),
-        Field("goal_tolerance_m", "float", "m", "the last waypoint counts as reached within this", "positive"),
-    ),
+    core_fields(_core.PurePursuitParams),
 )
 
 TRACKER = Section(
     "tracker",
     "The followers' slot tracker (eq 7-11).",
     _core.SlotTrackerParams,
-    (
-        Field("time_constant_s", "float", "s", "t in v = min(l / t, v_max)", "positive"),
-        Field("arrival_tolerance_m", "float", "m", "within this distance of its slot a follower stops", "non_negative"),
-    ),
+    core_fields(_core.SlotTrackerParams),
 )
 
 VO = Section(
@@ -191,17 +194,7 @@ DETOUR = Section(
     "detour",
     "Steering round a static obstacle that blocks the straight line to the target.",
     _core.DetourParams,
-    (
-        Field("enabled", "bool", "-", "detour round blocking static obstacles"),
-        Field("extra_clearance_m", "float", "m", "clearance beyond radius + safety margin for the detour", "non_negative",
-              limit=RADIUS_MAX_M),
-        Field("min_distance_m", "float", "m", "the detour point is at least this far ahead", "positive"),
-        Field("standing_speed_mps", "float", "m/s", "robots and humans slower than this are gone round too",
-              "non_negative"),
-        Field("keep_right_round_groups", "bool", "-",
-              "a group of two or more standing robots and humans (a jam) is gone round keeping right, whichever "
-              "side deviates less (a roundabout); off: the side that deviates less"),
-    ),
+    core_fields(_core.DetourParams),
 )
 
 LEADER_SLOWDOWN = Section(
@@ -210,13 +203,7 @@ LEADER_SLOWDOWN = Section(
     "s = max(min_speed_fraction, 1 / (1 + gain_per_m * max(0, e - dead_band_m))), e the largest formation error "
     "of its followers at the time. Off while gain_per_m is 0.",
     _core.LeaderSlowdownParams,
-    (
-        Field("gain_per_m", "float", "1/m", "k: how fast the speed falls with the error beyond the dead band; 0 = off",
-              "non_negative"),
-        Field("dead_band_m", "float", "m", "e0: errors up to this cost no speed", "non_negative"),
-        Field("min_speed_fraction", "float", "-", "the floor of s: the leader never drives slower than this fraction "
-              "of its preferred command; in (0, 1]", "positive", limit=1.0),
-    ),
+    core_fields(_core.LeaderSlowdownParams),
 )
 
 ROBOT_SECTIONS = (DRIVE, PURSUIT, TRACKER, VO, DETOUR, LEADER_SLOWDOWN)
