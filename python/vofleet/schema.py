@@ -297,15 +297,7 @@ RESHAPE = Section(
     "does; on a switch the followers get the new slots by the assignment of least total distance, whose "
     "straight moves do not cross.",
     _core.ReshapeParams,
-    (
-        Field("lookahead_m", "float", "m", "the corridor is measured this far ahead of the leader", "positive"),
-        Field("margin_m", "float", "m", "free space wanted each side beyond the robots' footprints", "non_negative"),
-        Field("hysteresis_m", "float", "m", "a wider shape comes back only when the corridor exceeds its need by this",
-              "non_negative"),
-        Field("hold_s", "float", "s", "after a switch the shape is held at least this long", "non_negative"),
-        Field("range_m", "float", "m", "obstacles farther than this to a side do not narrow the corridor",
-              "positive"),
-    ),
+    core_fields(_core.ReshapeParams),
 )
 
 WORLD = Section(

@@ -195,13 +195,7 @@ std::vector<std::size_t> assign_slots(const std::vector<Vec2>& from, const std::
   return result;
 }
 
-void ReshapeParams::validate(const std::string& prefix) const {
-  require_positive(join_field(prefix, "lookahead_m"), lookahead_m);
-  require_non_negative(join_field(prefix, "margin_m"), margin_m);
-  require_non_negative(join_field(prefix, "hysteresis_m"), hysteresis_m);
-  require_non_negative(join_field(prefix, "hold_s"), hold_s);
-  require_positive(join_field(prefix, "range_m"), range_m);
-}
+void ReshapeParams::validate(const std::string& prefix) const { check_fields(*this, prefix); }
 
 ReshapingFormation::ReshapingFormation(std::vector<FormationShape> shapes, std::size_t followers,
                                        double footprint_radius_m, const ReshapeParams& params)

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "bind_common.hpp"
+#include "bind_fields.hpp"
 #include "vofleet/formation_shapes.hpp"
 #include "vofleet/reshaping.hpp"
 
@@ -95,30 +96,9 @@ void init_formation(py::module_& m) {
 
   const ReshapeParams r0{};
   py::class_<ReshapeParams> params(m, "ReshapeParams", "When and how a formation reshapes.");
+  def_fields(params);
   params
-      .def(py::init([](double lookahead_m, double margin_m, double hysteresis_m, double hold_s, double range_m) {
-             ReshapeParams p;
-             p.lookahead_m = lookahead_m;
-             p.margin_m = margin_m;
-             p.hysteresis_m = hysteresis_m;
-             p.hold_s = hold_s;
-             p.range_m = range_m;
-             return p;
-           }),
-           py::arg("lookahead_m") = r0.lookahead_m, py::arg("margin_m") = r0.margin_m,
-           py::arg("hysteresis_m") = r0.hysteresis_m, py::arg("hold_s") = r0.hold_s,
-           py::arg("range_m") = r0.range_m)
-      .def_readwrite("lookahead_m", &ReshapeParams::lookahead_m,
-                     "The corridor is measured this far ahead of the leader (m); > 0")
-      .def_readwrite("margin_m", &ReshapeParams::margin_m,
-                     "Free space each side beyond the footprints (m); >= 0")
-      .def_readwrite("hysteresis_m", &ReshapeParams::hysteresis_m,
-                     "A wider shape returns only past its need plus this (m); >= 0")
-      .def_readwrite("hold_s", &ReshapeParams::hold_s, "A shape is held this long after a switch (s); >= 0")
-      .def_readwrite("range_m", &ReshapeParams::range_m,
-                     "Obstacles farther than this to a side do not narrow the corridor (m); > 0")
       .def("validate", &ReshapeParams::validate, py::arg("prefix") = "reshape");
-  add_struct_protocols(params, {"lookahead_m", "margin_m", "hysteresis_m", "hold_s", "range_m"});
 
   py::class_<ReshapingFormation>(
       m, "ReshapingFormation",

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "vofleet/fields.hpp"
 #include "vofleet/formation.hpp"
 #include "vofleet/formation_shapes.hpp"
 #include "vofleet/geometry.hpp"
@@ -45,21 +46,28 @@ std::vector<std::size_t> assign_slots(const std::vector<Vec2>& from, const std::
 
 /// When and how a formation reshapes.
 struct ReshapeParams {
-  /// The corridor is measured this far ahead of the leader along its heading (m); > 0.
   double lookahead_m = 4.0;
-  /// Free space wanted on each side of the formation beyond the robots' footprints (m): a shape
-  /// fits when the corridor is at least shape_width_m + 2 (footprint radius + margin_m); >= 0.
   double margin_m = 0.3;
-  /// Hysteresis (m): a shape wider than the current one (earlier in the list) comes back only
-  /// when the corridor exceeds what it needs by this much, so that a corridor about as wide as
-  /// a shape does not switch it back and forth; >= 0.
   double hysteresis_m = 0.4;
-  /// After a switch the shape is held at least this long (s), so that the followers reach
-  /// their new slots before the next one; >= 0.
   double hold_s = 2.0;
-  /// Each side of the line of travel, obstacles farther than this (m) do not narrow the
-  /// corridor; > 0.
   double range_m = 5.0;
+
+  static constexpr auto fields() {
+    using P = ReshapeParams;
+    return std::make_tuple(
+        field("lookahead_m", &P::lookahead_m, "m", Check::positive,
+              "the corridor is measured this far ahead of the leader along its heading"),
+        field("margin_m", &P::margin_m, "m", Check::non_negative,
+              "free space wanted each side beyond the robots' footprints: a shape fits when the corridor is "
+              "at least its width + 2 (footprint radius + margin_m)"),
+        // So that a corridor about as wide as a shape does not switch it back and forth.
+        field("hysteresis_m", &P::hysteresis_m, "m", Check::non_negative,
+              "a wider shape (earlier in the list) comes back only when the corridor exceeds its need by this"),
+        // So that the followers reach their new slots before the next switch.
+        field("hold_s", &P::hold_s, "s", Check::non_negative, "after a switch the shape is held at least this long"),
+        field("range_m", &P::range_m, "m", Check::positive,
+              "obstacles farther than this to a side of the line of travel do not narrow the corridor"));
+  }
 
   void validate(const std::string& prefix = "reshape") const;
 };
