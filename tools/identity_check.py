@@ -128,7 +128,7 @@ def run_bench(vofleet_exe: str, sizes: str, tmp: Path) -> list[str]:
     cmd = [vofleet_exe, "bench", "--scenes", "circle,circle-rvo,crowd", "--sizes", sizes, "--crowd-n", "50",
            "--impls", "vofleet-planner,vofleet-step", "--repeats", "1", "--build-cpp", "--json", str(out),
            # No wall-time budget: a run cut short on a busy machine would change the outcomes.
-           "--budget-s", "1e9",
+           "--budget-s", "1e6",
            "--out-md", str(tmp / "bench.md"), "--plot", str(tmp / "bench.png")]
     subprocess.run(cmd, check=True, capture_output=True, cwd=ROOT)
     lines = []
