@@ -4,15 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <system_error>
 #include <thread>
 #include <unordered_map>
 #include <utility>
 
 #include "vofleet/controller.hpp"
-#include "vofleet/error.hpp"
-#include "vofleet/seed.hpp"
 #include "vofleet/sim/neighbours.hpp"
 
 namespace vofleet {
@@ -20,10 +17,6 @@ namespace vofleet {
 namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf = std::numeric_limits<double>::infinity();
-
-std::string indexed(const std::string& name, std::size_t i) {
-  return name + "[" + std::to_string(i) + "]";
-}
 
 /// Running sums for the metrics, so that they do not depend on the recording.
 struct Accumulator {
@@ -62,44 +55,6 @@ CollisionCounts& operator+=(CollisionCounts& a, const CollisionCounts& b) {
 }
 }  // namespace
 
-const char* to_string(RobotRole role) {
-  switch (role) {
-    case RobotRole::leader: return "leader";
-    case RobotRole::follower: return "follower";
-    case RobotRole::independent: return "independent";
-  }
-  return "unknown";
-}
-
-std::uint64_t robot_symmetry_seed(std::uint64_t seed, const std::string& name) {
-  std::uint64_t hash = 0xcbf29ce484222325ull;  // FNV-1a, 64 bits
-  for (const char ch : name) {
-    hash ^= static_cast<unsigned char>(ch);
-    hash *= 0x100000001b3ull;
-  }
-  return stream_seed(seed, static_cast<std::size_t>(hash));
-}
-
-ControllerConfig controller_config(const RobotConfig& rc, const WorldConfig& world) {
-  ControllerConfig cc;
-  cc.radius_m = rc.radius_m;
-  cc.drive = rc.drive;
-  cc.pursuit = rc.pursuit;
-  cc.tracker = rc.tracker;
-  cc.vo = rc.vo;
-  cc.detour = rc.detour;
-  cc.avoidance = rc.avoidance;
-  cc.leader_slowdown = rc.leader_slowdown;
-  cc.speed_spread = rc.speed_spread;
-  cc.symmetry_seed = robot_symmetry_seed(world.symmetry_seed, rc.name);
-  cc.max_neighbours = static_cast<std::size_t>(std::max(1, world.max_neighbours));
-  cc.max_statics = std::max<std::size_t>(1, world.statics.size());
-  std::size_t vertices = 3;
-  for (const StaticObstacle& o : world.statics) vertices = std::max(vertices, o.polygon.vertices.size());
-  cc.max_polygon_vertices = vertices;
-  return cc;
-}
-
 const char* to_string(RunState state) {
   switch (state) {
     case RunState::running: return "running";
@@ -107,130 +62,6 @@ const char* to_string(RunState state) {
     case RunState::time_limit: return "time_limit";
   }
   return "unknown";
-}
-
-void RobotConfig::validate(const std::string& prefix) const {
-  if (name.empty()) throw ConfigError(join_field(prefix, "name"), "must not be empty", "\"\"");
-  require_positive(join_field(prefix, "radius_m"), radius_m);
-  require_finite(join_field(prefix, "start.x"), start.x);
-  require_finite(join_field(prefix, "start.y"), start.y);
-  require_finite(join_field(prefix, "start.theta"), start.theta);
-  drive.validate(join_field(prefix, "drive"));
-  pursuit.validate(join_field(prefix, "pursuit"));
-  tracker.validate(join_field(prefix, "tracker"));
-  vo.validate(join_field(prefix, "vo"));
-  detour.validate(join_field(prefix, "detour"));
-  leader_slowdown.validate(join_field(prefix, "leader_slowdown"));
-  ControllerConfig::validate_speed_spread(join_field(prefix, "speed_spread"), speed_spread);
-  if (path.empty() && leader.empty()) {
-    throw ConfigError(prefix, "needs a path or a leader", "neither");
-  }
-  if (!path.empty() && !leader.empty()) {
-    throw ConfigError(prefix, "needs a path or a leader, not both", "both");
-  }
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    require_finite(join_field(prefix, indexed("path", i) + ".x"), path[i].x());
-    require_finite(join_field(prefix, indexed("path", i) + ".y"), path[i].y());
-  }
-  require_finite(join_field(prefix, "slot.forward_m"), slot.forward_m);
-  require_finite(join_field(prefix, "slot.left_m"), slot.left_m);
-}
-
-void FormationConfig::validate(const std::string& prefix) const {
-  if (leader.empty()) throw ConfigError(join_field(prefix, "leader"), "must not be empty", "\"\"");
-  if (followers.empty()) throw ConfigError(join_field(prefix, "followers"), "needs at least one follower", "none");
-  std::set<std::string> seen;
-  for (std::size_t k = 0; k < followers.size(); ++k) {
-    const std::string field = join_field(prefix, indexed("followers", k));
-    if (followers[k].empty()) throw ConfigError(field, "must not be empty", "\"\"");
-    if (!seen.insert(followers[k]).second) {
-      throw ConfigError(field, "must be listed once", "\"" + followers[k] + "\" again");
-    }
-  }
-  if (shapes.empty()) throw ConfigError(join_field(prefix, "shapes"), "needs at least one shape", "none");
-  for (std::size_t s = 0; s < shapes.size(); ++s) {
-    shape_slots(shapes[s], followers.size(), join_field(prefix, indexed("shapes", s)));
-  }
-  reshape.validate(join_field(prefix, "reshape"));
-}
-
-void WorldConfig::validate() const {
-  require_positive("dt_s", dt_s);
-  require_positive("time_limit_s", time_limit_s);
-  require_non_negative("linger_s", linger_s);
-  require_at_least("max_neighbours", max_neighbours, 1);
-  require_positive("clearance_range_m", clearance_range_m);
-  require_non_negative("moving_threshold_mps", moving_threshold_mps);
-  require_positive("stall_window_s", stall_window_s);
-  require_positive("stall_distance_m", stall_distance_m);
-  require_at_least("threads", threads, 0);
-  if (robots.empty()) throw ConfigError("robots", "needs at least one robot", "none");
-  std::unordered_map<std::string, std::size_t> index;
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    const std::string prefix = indexed("robots", i);
-    robots[i].validate(prefix);
-    if (!index.emplace(robots[i].name, i).second) {
-      throw ConfigError(join_field(prefix, "name"), "must be unique", "\"" + robots[i].name + "\" again");
-    }
-  }
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    const RobotConfig& r = robots[i];
-    if (!r.is_follower()) continue;
-    const std::string field = join_field(indexed("robots", i), "leader");
-    if (r.leader == r.name) throw ConfigError(field, "must name another robot", "\"" + r.leader + "\"");
-    if (index.find(r.leader) == index.end()) {
-      throw ConfigError(field, "must name a robot of this world", "\"" + r.leader + "\"");
-    }
-    // Follow the chain of leaders: it must end at a path follower.
-    std::set<std::string> seen{r.name};
-    const RobotConfig* cur = &r;
-    while (cur->is_follower()) {
-      if (!seen.insert(cur->leader).second) {
-        throw ConfigError(field, "must not form a cycle of leaders", "\"" + r.leader + "\"");
-      }
-      cur = &robots[index.at(cur->leader)];
-    }
-  }
-  std::set<std::string> human_names;
-  for (std::size_t i = 0; i < humans.size(); ++i) {
-    humans[i].validate(indexed("humans", i));
-    // Explicit relaxation towards the desired velocity overshoots it when dt > tau.
-    if (humans[i].model == HumanModel::social_force && humans[i].social.relaxation_time_s < dt_s) {
-      throw ConfigError(join_field(indexed("humans", i), "social.relaxation_time_s"),
-                        "must be >= dt_s",
-                        humans[i].social.relaxation_time_s);
-    }
-    if (!humans[i].name.empty() && !human_names.insert(humans[i].name).second) {
-      throw ConfigError(join_field(indexed("humans", i), "name"), "must be unique",
-                        "\"" + humans[i].name + "\" again");
-    }
-  }
-  for (std::size_t i = 0; i < statics.size(); ++i) statics[i].validate(indexed("statics", i));
-  sensing.validate(dt_s, "sensing");
-  std::set<std::string> in_formation;
-  for (std::size_t f = 0; f < formations.size(); ++f) {
-    const FormationConfig& fc = formations[f];
-    const std::string prefix = indexed("formations", f);
-    fc.validate(prefix);
-    if (index.find(fc.leader) == index.end()) {
-      throw ConfigError(join_field(prefix, "leader"), "must name a robot of this world", "\"" + fc.leader + "\"");
-    }
-    for (std::size_t k = 0; k < fc.followers.size(); ++k) {
-      const std::string field = join_field(prefix, indexed("followers", k));
-      const auto it = index.find(fc.followers[k]);
-      if (it == index.end()) {
-        throw ConfigError(field, "must name a robot of this world", "\"" + fc.followers[k] + "\"");
-      }
-      const RobotConfig& r = robots[it->second];
-      if (r.leader != fc.leader) {
-        throw ConfigError(field, "must be a follower of \"" + fc.leader + "\"",
-                          "\"" + r.name + "\" with leader \"" + r.leader + "\"");
-      }
-      if (!in_formation.insert(r.name).second) {
-        throw ConfigError(field, "must belong to one formation only", "\"" + r.name + "\" again");
-      }
-    }
-  }
 }
 
 struct Simulation::Impl {
