@@ -1,3 +1,7 @@
+// The simulation's step loop: every robot's controller on the state at time t (on threads in
+// blocks of robots), the motion of robots and humans, the formations' reshaping and the
+// collisions, and what the robots perceive of each other. The metrics and the time series are
+// the Recorder's (metrics.cpp); the world's configuration is world_config.cpp's.
 #include "vofleet/sim/simulation.hpp"
 
 #include <algorithm>
@@ -9,6 +13,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "recorder.hpp"
 #include "vofleet/controller.hpp"
 #include "vofleet/sim/neighbours.hpp"
 
@@ -16,42 +21,12 @@ namespace vofleet {
 
 namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf = std::numeric_limits<double>::infinity();
 
-/// Running sums for the metrics, so that they do not depend on the recording.
-struct Accumulator {
-  double sum_v = 0.0, sum_w = 0.0, sum_abs_w = 0.0, distance = 0.0;
-  double fe_sum = 0.0, fe_sq = 0.0, fe_max = 0.0, fe_final = 0.0;
-  std::size_t fe_count = 0;
-  std::size_t avoiding_steps = 0;
-  double samples = 0.0;
-  double min_clearance = inf;
-  CollisionCounts at_fault, passive;
-  // Stalls: the positions of the last stall window, as a ring.
-  std::vector<Vec2> window;
-  std::size_t window_next = 0, window_filled = 0;
-  bool stalled = false;
-  int stalls = 0;
-  std::size_t stalled_steps = 0;
-  // Oscillation: sign changes of w.
-  int last_w_sign = 0;
-  int w_sign_changes = 0;
-  AccelerationStats accel;  // executed command changes against the drive's limits
-};
-
-void add_episode(CollisionCounts& counts, ContactClass kind) {
-  switch (kind) {
-    case ContactClass::robot_robot: ++counts.robot_robot; break;
-    case ContactClass::robot_human: ++counts.robot_human; break;
-    case ContactClass::robot_static: ++counts.robot_static; break;
-  }
-}
-
-CollisionCounts& operator+=(CollisionCounts& a, const CollisionCounts& b) {
-  a.robot_robot += b.robot_robot;
-  a.robot_human += b.robot_human;
-  a.robot_static += b.robot_static;
-  return a;
+/// The configuration, validated (throws ConfigError), so that Impl's members are built from a
+/// valid one.
+WorldConfig validated(WorldConfig config) {
+  config.validate();
+  return config;
 }
 }  // namespace
 
@@ -73,8 +48,7 @@ struct Simulation::Impl {
   std::vector<std::optional<PurePursuit>> goals;  // path followers' arrival, for step_external
   std::vector<Human> humans;
   std::optional<CollisionWorld> world;
-  Recording recording;
-  std::vector<Accumulator> acc;
+  detail::Recorder recorder;               // the metrics and the time series
   std::unordered_map<std::string, int> names;
   double time = 0.0;
   std::size_t steps = 0;
@@ -109,6 +83,7 @@ struct Simulation::Impl {
   std::vector<SensingNoise> noise;
   std::vector<std::vector<MovingDisc>> perceived;
   StepTimes times;
+
   // Formations that reshape: the current slot of every robot, the shape choosers, their
   // members (robot indices, in FormationConfig::followers order) and the events.
   std::vector<SlotOffset> slots;
@@ -118,15 +93,11 @@ struct Simulation::Impl {
   std::vector<Vec2> member_positions;
   std::vector<ReshapeEvent> events;
 
-  explicit Impl(WorldConfig cfg) : config(std::move(cfg)) {
-    config.validate();
+  explicit Impl(WorldConfig cfg) : config(validated(std::move(cfg))), recorder(config) {
     const std::size_t n = config.robots.size();
     robots.resize(n);
     roles.assign(n, RobotRole::independent);
     leader.assign(n, -1);
-    acc.resize(n);
-    const auto window_steps = static_cast<std::size_t>(std::max(1.0, std::round(config.stall_window_s / config.dt_s)));
-    for (Accumulator& a : acc) a.window.assign(window_steps, Vec2::Zero());
     for (std::size_t i = 0; i < n; ++i) names[config.robots[i].name] = static_cast<int>(i);
     goals.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -184,12 +155,9 @@ struct Simulation::Impl {
     }
     perceived.resize(n);
     for (std::vector<MovingDisc>& p : perceived) p.reserve(static_cast<std::size_t>(config.max_neighbours));
-    recording.robots.resize(n);
-    recording.humans.resize(humans.size());
-    recording.formations.resize(formations.size());
     update_formation_errors();
     check_collisions();
-    record();
+    recorder.record(time, steps, robots, humans, formations);
   }
 
   /// Gives formation f's followers the slots of its current shape.
@@ -243,84 +211,15 @@ struct Simulation::Impl {
     }
   }
 
+  /// The collision world's contacts and clearances after a step, into the metrics.
   void check_collisions() {
     if (!world) return;
     robot_positions.resize(robots.size());
     human_positions.resize(humans.size());
     for (std::size_t i = 0; i < robots.size(); ++i) robot_positions[i] = robots[i].pose.position();
     for (std::size_t h = 0; h < humans.size(); ++h) human_positions[h] = humans[h].position();
-    const CollisionStep& step = world->update(robot_positions, human_positions);
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      acc[i].min_clearance = std::min(acc[i].min_clearance, step.robot_clearance_m[i]);
-    }
-    // A contact that begins is the fault of each robot in it that was moving; a robot standing
-    // still was run into (passive).
-    auto classify = [this](std::size_t i, ContactClass kind) {
-      const bool moving = std::abs(robots[i].command.v) > config.moving_threshold_mps;
-      add_episode(moving ? acc[i].at_fault : acc[i].passive, kind);
-    };
-    for (const Contact& c : step.contacts) {
-      if (!c.new_episode) continue;
-      classify(static_cast<std::size_t>(c.robot), c.kind);
-      if (c.kind == ContactClass::robot_robot) classify(static_cast<std::size_t>(c.other), c.kind);
-    }
+    recorder.contacts(world->update(robot_positions, human_positions), robots);
   }
-
-  /// Stall and oscillation bookkeeping of robot i after a step.
-  void watch_progress(std::size_t i) {
-    Accumulator& a = acc[i];
-    const RobotState& r = robots[i];
-    const int sign = r.command.w > 1e-3 ? 1 : (r.command.w < -1e-3 ? -1 : 0);
-    if (sign != 0) {
-      if (a.last_w_sign != 0 && sign != a.last_w_sign) ++a.w_sign_changes;
-      a.last_w_sign = sign;
-    }
-    const std::size_t n = a.window.size();
-    const Vec2 now = r.pose.position();
-    const Vec2 then = a.window[a.window_next];  // the oldest entry once the ring is full
-    a.window[a.window_next] = now;
-    a.window_next = (a.window_next + 1) % n;
-    if (a.window_filled < n) {
-      ++a.window_filled;
-      return;
-    }
-    const bool at_goal = leader[i] < 0 ? r.reached : r.formation_error_m <= config.stall_distance_m;
-    const bool stalled = !at_goal && (now - then).norm() < config.stall_distance_m;
-    if (stalled && !a.stalled) ++a.stalls;
-    a.stalled = stalled;
-    a.stalled_steps += stalled ? 1 : 0;
-  }
-
-  void record() {
-    if (!config.record) return;
-    recording.t.push_back(time);
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      const RobotState& r = robots[i];
-      RobotSeries& s = recording.robots[i];
-      s.x.push_back(r.pose.x);
-      s.y.push_back(r.pose.y);
-      s.theta.push_back(r.pose.theta);
-      s.v.push_back(r.command.v);
-      s.w.push_back(r.command.w);
-      s.v_preferred.push_back(r.preferred.v);
-      s.w_preferred.push_back(r.preferred.w);
-      // Before the first step the target is not computed yet.
-      s.target_x.push_back(steps == 0 ? nan : r.target.x());
-      s.target_y.push_back(steps == 0 ? nan : r.target.y());
-      s.formation_error.push_back(r.formation_error_m);
-      s.status.push_back(static_cast<int>(r.status));
-      s.samples_evaluated.push_back(r.samples_evaluated);
-    }
-    for (std::size_t h = 0; h < humans.size(); ++h) {
-      recording.humans[h].x.push_back(humans[h].position().x());
-      recording.humans[h].y.push_back(humans[h].position().y());
-    }
-    for (std::size_t f = 0; f < formations.size(); ++f) {
-      recording.formations[f].shape.push_back(static_cast<int>(formations[f].shape()));
-      recording.formations[f].corridor_width_m.push_back(formations[f].corridor().width_m());
-    }
-  }
-
 
   /// Indexes every robot and human where the robots perceive it: where it is now or, with
   /// latency, where it was latency steps ago (at t = 0 before that).
@@ -532,18 +431,10 @@ struct Simulation::Impl {
     // 3. Move everything by dt.
     for (std::size_t i = 0; i < n; ++i) {
       RobotState& r = robots[i];
-      Accumulator& a = acc[i];
-      a.accel.add(r.command, next[i], dt, config.robots[i].drive);
+      const Twist previous = r.command;
       r.command = next[i];
       r.pose = integrate(r.pose, r.command, dt);
-      a.sum_v += r.command.v;
-      a.sum_w += r.command.w;
-      a.sum_abs_w += std::abs(r.command.w);
-      a.distance += std::abs(r.command.v) * dt;  // the arc length driven, exactly
-      a.samples += r.samples_evaluated;
-      if (std::abs(r.command.v - r.preferred.v) > 1e-9 || std::abs(r.command.w - r.preferred.w) > 1e-9) {
-        ++a.avoiding_steps;
-      }
+      recorder.moved(i, previous, r);
     }
     if (any_social) {
       HumanSurroundings around;
@@ -563,21 +454,11 @@ struct Simulation::Impl {
     ++steps;
     time = static_cast<double>(steps) * dt;
     update_formation_errors();
-    for (std::size_t i = 0; i < n; ++i) {
-      if (leader[i] < 0) continue;
-      Accumulator& a = acc[i];
-      const double e = robots[i].formation_error_m;
-      a.fe_sum += e;
-      a.fe_sq += e * e;
-      a.fe_max = std::max(a.fe_max, e);
-      a.fe_final = e;
-      ++a.fe_count;
-    }
-    for (std::size_t i = 0; i < n; ++i) watch_progress(i);
+    recorder.stepped(robots);
     const auto t_moved = clock::now();
     check_collisions();
     const auto t_checked = clock::now();
-    record();
+    recorder.record(time, steps, robots, humans, formations);
     const auto t_recorded = clock::now();
     times.index_s += seconds(t_start, t_indexed);
     times.control_s += seconds(t_indexed, t_controlled);
@@ -599,59 +480,8 @@ struct Simulation::Impl {
   }
 
   RunMetrics metrics() const {
-    RunMetrics m;
-    m.dt_s = config.dt_s;
-    m.duration_s = time;
-    m.steps = steps;
-    m.completed = state == RunState::completed;
-    m.min_clearance_m = inf;
-    const double steps_d = std::max<double>(1.0, static_cast<double>(steps));
-    double samples_total = 0.0;
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      const Accumulator& a = acc[i];
-      RobotMetrics r;
-      r.name = config.robots[i].name;
-      r.role = roles[i];
-      r.mean_v = a.sum_v / steps_d;
-      r.mean_w = a.sum_w / steps_d;
-      r.mean_abs_w = a.sum_abs_w / steps_d;
-      r.distance_m = a.distance;
-      r.time_to_target_s = robots[i].time_to_target_s;
-      if (leader[i] >= 0 && a.fe_count > 0) {
-        const double count = static_cast<double>(a.fe_count);
-        r.formation_error = FormationErrorStats{a.fe_sum / count, std::sqrt(a.fe_sq / count),
-                                                a.fe_max, a.fe_final};
-      }
-      if (world) {
-        r.collisions = world->robot_episodes()[i];
-        r.steps_in_contact = world->robot_steps_in_contact()[i];
-      }
-      r.at_fault = a.at_fault;
-      r.passive = a.passive;
-      r.stalls = a.stalls;
-      r.stalled_s = static_cast<double>(a.stalled_steps) * config.dt_s;
-      r.w_sign_changes_per_min = time > 0.0 ? a.w_sign_changes / (time / 60.0) : 0.0;
-      m.at_fault += a.at_fault;
-      m.passive += a.passive;
-      m.stalls += a.stalls;
-      r.min_clearance_m = a.min_clearance;
-      r.avoiding_s = static_cast<double>(a.avoiding_steps) * config.dt_s;
-      r.mean_samples_evaluated = a.samples / steps_d;
-      r.max_linear_accel_mps2 = a.accel.max_linear_mps2;
-      r.max_angular_accel_radps2 = a.accel.max_angular_radps2;
-      r.accel_limit_violations = a.accel.steps_over_limit;
-      m.accel_limit_violations += a.accel.steps_over_limit;
-      samples_total += r.mean_samples_evaluated;
-      m.min_clearance_m = std::min(m.min_clearance_m, r.min_clearance_m);
-      m.robots.push_back(std::move(r));
-    }
-    if (world) {
-      m.collisions = world->episodes();
-      m.steps_in_contact = world->steps_in_contact();
-    }
-    m.mean_samples_evaluated = samples_total / std::max<double>(1.0, static_cast<double>(robots.size()));
-    m.reshapes = static_cast<int>(events.size());
-    return m;
+    return recorder.metrics(time, steps, state == RunState::completed, roles, robots, world ? &*world : nullptr,
+                            static_cast<int>(events.size()));
   }
 
   std::vector<Twist> next_commands;
@@ -681,7 +511,7 @@ const WorldConfig& Simulation::config() const { return impl_->config; }
 const std::vector<RobotState>& Simulation::robots() const { return impl_->robots; }
 const std::vector<Human>& Simulation::humans() const { return impl_->humans; }
 const std::vector<RobotRole>& Simulation::roles() const { return impl_->roles; }
-const Recording& Simulation::recording() const { return impl_->recording; }
+const Recording& Simulation::recording() const { return impl_->recorder.recording(); }
 const CollisionWorld* Simulation::collisions() const {
   return impl_->world ? &*impl_->world : nullptr;
 }
