@@ -1,7 +1,7 @@
 // The simulation's step loop: every robot's controller on the state at time t (on threads in
 // blocks of robots), the motion of robots and humans, the formations' reshaping and the
-// collisions, and what the robots perceive of each other. The metrics and the time series are
-// the Recorder's (metrics.cpp); the world's configuration is world_config.cpp's.
+// collisions. What the robots perceive is the Perceiver's (perceiver.cpp), the metrics and
+// the time series the Recorder's (metrics.cpp); the world's configuration is world_config.cpp's.
 #include "vofleet/sim/simulation.hpp"
 
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "perceiver.hpp"
 #include "recorder.hpp"
 #include "vofleet/controller.hpp"
 #include "vofleet/sim/neighbours.hpp"
@@ -49,6 +50,7 @@ struct Simulation::Impl {
   std::vector<Human> humans;
   std::optional<CollisionWorld> world;
   detail::Recorder recorder;               // the metrics and the time series
+  detail::Perceiver perceiver;             // what the robots perceive of each other and the humans
   std::unordered_map<std::string, int> names;
   double time = 0.0;
   std::size_t steps = 0;
@@ -63,27 +65,7 @@ struct Simulation::Impl {
   // Social-force humans: everyone at time t, taken before anything moves.
   bool any_social = false;
   std::vector<MovingDisc> human_snapshot, robot_snapshot;
-  // Every robot and human at time t, for the neighbour search: humans first, in reverse
-  // order, then robots, so that the index order is the order of the ids the search used to
-  // break ties with (humans -1 - h, robots j).
-  NeighbourIndex index;
-  std::vector<Vec2> disc_centers;
-  std::vector<double> disc_radii;
-  std::vector<Vec2> disc_velocities;
-  std::vector<char> disc_reciprocates;  // a robot that avoids (runs the same planner)
-  // Sensing (WorldConfig::sensing). With latency, the discs of the last latency + 1 steps as a
-  // ring (allocated once): step s in slot s % (latency + 1). seen_centers and seen_velocities
-  // point at what the robots perceive this step (the current discs without latency).
-  std::size_t latency = 0;
-  std::vector<Vec2> history_centers, history_velocities;
-  const Vec2* seen_centers = nullptr;
-  const Vec2* seen_velocities = nullptr;
-  // One stream per robot, when the sensing is noisy, and per robot the last step's discs: only
-  // robot i's controller (on whichever thread) touches noise[i] and perceived[i].
-  std::vector<SensingNoise> noise;
-  std::vector<std::vector<MovingDisc>> perceived;
   StepTimes times;
-
   // Formations that reshape: the current slot of every robot, the shape choosers, their
   // members (robot indices, in FormationConfig::followers order) and the events.
   std::vector<SlotOffset> slots;
@@ -93,7 +75,7 @@ struct Simulation::Impl {
   std::vector<Vec2> member_positions;
   std::vector<ReshapeEvent> events;
 
-  explicit Impl(WorldConfig cfg) : config(validated(std::move(cfg))), recorder(config) {
+  explicit Impl(WorldConfig cfg) : config(validated(std::move(cfg))), recorder(config), perceiver(config) {
     const std::size_t n = config.robots.size();
     robots.resize(n);
     roles.assign(n, RobotRole::independent);
@@ -143,18 +125,6 @@ struct Simulation::Impl {
       for (const Human& h : humans) human_radii.push_back(h.radius_m());
       world.emplace(robot_radii, human_radii, config.statics, config.clearance_range_m);
     }
-    latency = config.sensing.latency_steps(config.dt_s);
-    const std::size_t discs = humans.size() + n;
-    if (latency > 0) {
-      history_centers.assign((latency + 1) * discs, Vec2::Zero());
-      history_velocities.assign((latency + 1) * discs, Vec2::Zero());
-    }
-    if (config.sensing.noisy()) {
-      noise.reserve(n);
-      for (std::size_t i = 0; i < n; ++i) noise.emplace_back(config.sensing.seed, i);
-    }
-    perceived.resize(n);
-    for (std::vector<MovingDisc>& p : perceived) p.reserve(static_cast<std::size_t>(config.max_neighbours));
     update_formation_errors();
     check_collisions();
     recorder.record(time, steps, robots, humans, formations);
@@ -221,64 +191,6 @@ struct Simulation::Impl {
     recorder.contacts(world->update(robot_positions, human_positions), robots);
   }
 
-  /// Indexes every robot and human where the robots perceive it: where it is now or, with
-  /// latency, where it was latency steps ago (at t = 0 before that).
-  void index_discs() {
-    const std::size_t h_count = humans.size();
-    const std::size_t count = h_count + robots.size();
-    disc_centers.resize(count);
-    disc_radii.resize(count);
-    disc_velocities.resize(count);
-    disc_reciprocates.resize(count);
-    for (std::size_t h = 0; h < h_count; ++h) {
-      disc_centers[h_count - 1 - h] = humans[h].position();
-      disc_radii[h_count - 1 - h] = humans[h].radius_m();
-      disc_velocities[h_count - 1 - h] = humans[h].velocity();
-      disc_reciprocates[h_count - 1 - h] = 0;  // humans never reciprocate
-    }
-    for (std::size_t j = 0; j < robots.size(); ++j) {
-      disc_centers[h_count + j] = robots[j].pose.position();
-      disc_radii[h_count + j] = config.robots[j].radius_m;
-      disc_velocities[h_count + j] = velocity_vector(robots[j].pose, robots[j].command);
-      // A robot that avoids runs the same planner: it takes its share under rvo and hrvo.
-      disc_reciprocates[h_count + j] = config.robots[j].avoidance ? 1 : 0;
-    }
-    seen_centers = disc_centers.data();
-    seen_velocities = disc_velocities.data();
-    if (latency > 0) {
-      const std::size_t depth = latency + 1;
-      std::copy(disc_centers.begin(), disc_centers.end(), history_centers.begin() + (steps % depth) * count);
-      std::copy(disc_velocities.begin(), disc_velocities.end(), history_velocities.begin() + (steps % depth) * count);
-      const std::size_t seen = steps >= latency ? (steps - latency) % depth : 0;
-      seen_centers = history_centers.data() + seen * count;
-      seen_velocities = history_velocities.data() + seen * count;
-    }
-    index.build(seen_centers, disc_radii.data(), count);
-  }
-
-  /// The nearest moving discs (other robots, humans) within range of robot i, edge to edge,
-  /// at most K, nearest first (ties to humans, then to the lower index), as robot i perceives
-  /// them: where index_discs() put them, within the sensing range, with its noise; into
-  /// perceived[i] (read from the index's compact arrays, not from each disc's state).
-  void gather_neighbours(std::size_t i, ControlScratch& s) {
-    const std::size_t h_count = humans.size();
-    const double range = std::min(config.robots[i].vo.neighbour_range_m, config.sensing.range_m);
-    index.nearest(robots[i].pose.position(), range, static_cast<std::size_t>(config.max_neighbours),
-                  h_count + i, s.hits);
-    std::vector<MovingDisc>& neighbours = perceived[i];
-    neighbours.clear();
-    for (const Neighbour& hit : s.hits) {
-      // Ids: robot j is j, human h is robots.size() + h (index h_count - 1 - h).
-      const int id = hit.index >= h_count ? static_cast<int>(hit.index - h_count)
-                                          : static_cast<int>(robots.size() + h_count - 1 - hit.index);
-      neighbours.push_back({seen_centers[hit.index], seen_velocities[hit.index], disc_radii[hit.index], id,
-                            disc_reciprocates[hit.index] != 0});
-    }
-    if (!noise.empty()) {
-      for (MovingDisc& d : neighbours) noise[i].perturb(d, config.sensing);
-    }
-  }
-
   /// Every human and robot (position, velocity, radius) at time t, for the social force.
   void take_snapshot() {
     human_snapshot.resize(humans.size());
@@ -303,7 +215,7 @@ struct Simulation::Impl {
     const double dt = config.dt_s;
     const std::size_t n = robots.size();
     reshape();
-    index_discs();
+    perceiver.index(robots, humans, steps);
     const auto t_indexed = clock::now();
     // 1. Every robot's controller, from the state at time t: the preferred command, the
     //    detour, the VO planner and the drive's limits.
@@ -365,9 +277,9 @@ struct Simulation::Impl {
       in.leader_velocity = robots[static_cast<std::size_t>(leader[i])].command;
     }
     in.followers_error_m = followers_error[i];
-    gather_neighbours(i, s);
-    in.neighbours = perceived[i].data();
-    in.neighbour_count = perceived[i].size();
+    const std::vector<MovingDisc>& perceived = perceiver.gather(i, r.pose.position(), s.hits);
+    in.neighbours = perceived.data();
+    in.neighbour_count = perceived.size();
     in.statics = config.statics.data();
     in.static_count = config.statics.size();
     const ControlOutput out = controllers[i].update(in);
@@ -392,8 +304,8 @@ struct Simulation::Impl {
     const auto t_start = clock::now();
     const std::size_t n = robots.size();
     // Nothing is perceived here; the latency's ring still takes this step's discs.
-    for (std::vector<MovingDisc>& p : perceived) p.clear();
-    if (latency > 0) index_discs();
+    perceiver.clear();
+    if (perceiver.delayed()) perceiver.index(robots, humans, steps);
     std::vector<Twist>& next = next_commands;
     next.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -520,7 +432,7 @@ const StepTimes& Simulation::step_times() const { return impl_->times; }
 const std::vector<ReshapeEvent>& Simulation::reshape_events() const { return impl_->events; }
 const std::vector<ReshapingFormation>& Simulation::formations() const { return impl_->formations; }
 const std::vector<MovingDisc>& Simulation::perceived(std::size_t robot) const {
-  return impl_->perceived.at(robot);
+  return impl_->perceiver.perceived(robot);
 }
 int Simulation::robot_index(const std::string& name) const {
   const auto it = impl_->names.find(name);
