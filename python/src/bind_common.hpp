@@ -15,6 +15,10 @@
 
 #include "vofleet/types.hpp"
 
+namespace vofleet {
+struct CollisionCounts;
+}  // namespace vofleet
+
 namespace vofleet_py {
 
 namespace py = pybind11;
@@ -27,7 +31,15 @@ void init_control(py::module_& m);
 void init_planner(py::module_& m);
 void init_formation(py::module_& m);
 void init_controller(py::module_& m);
+void init_human(py::module_& m);
+void init_collisions(py::module_& m);
+void init_world(py::module_& m);
+void init_results(py::module_& m);
 void init_simulation(py::module_& m);
+
+/// {robot_robot, robot_human, robot_static, total} as plain ints: CollisionCounts.to_dict, and
+/// the collisions of the metrics' dicts (sim/bind_collisions.cpp).
+py::dict counts_to_dict(const vofleet::CollisionCounts& c);
 
 // ---- points <-> (N, 2) arrays ----------------------------------------------------------
 
@@ -99,6 +111,18 @@ std::vector<T> vector_from_python(const py::handle& obj, const std::string& fiel
   std::vector<T> values(static_cast<std::size_t>(view.shape(0)));
   for (py::ssize_t i = 0; i < view.shape(0); ++i) values[static_cast<std::size_t>(i)] = view(i);
   return values;
+}
+
+/// A read-write property over a std::vector<T> member, seen from Python as a 1-D array copy.
+template <class C, class T>
+void def_series(py::class_<C>& cls, const char* name, std::vector<T> C::*member, const char* doc) {
+  const std::string field = cls.attr("__name__").template cast<std::string>() + "." + name;
+  cls.def_property(
+      name, [member](const C& c) { return vector_to_array(c.*member); },
+      [member, field](C& c, const py::handle& values) {
+        c.*member = vector_from_python<T>(values, field);
+      },
+      doc);
 }
 
 // ---- plain structs: __repr__ and pickle from their field names --------------------------

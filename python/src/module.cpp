@@ -45,5 +45,9 @@ PYBIND11_MODULE(_core, m) {
   vofleet_py::init_planner(m);
   vofleet_py::init_formation(m);
   vofleet_py::init_controller(m);
+  vofleet_py::init_human(m);
+  vofleet_py::init_collisions(m);
+  vofleet_py::init_world(m);
+  vofleet_py::init_results(m);
   vofleet_py::init_simulation(m);
 }
