@@ -1566,6 +1566,9 @@ def robot_symmetry_seed(seed: _Int, name: str) -> int:
 def controller_config(robot: RobotConfig, world: WorldConfig) -> ControllerConfig:
     """The ControllerConfig of ``robot`` in ``world``, as the Simulation builds it."""
 
+def robot_roles(world: WorldConfig) -> list[RobotRole]:
+    """The RobotRole of each robot of ``world``, in order, as Simulation.roles gives them."""
+
 class ExternalCommand:
     """What a robot's own controller did in a step (for Simulation.step_external)."""
 

@@ -278,6 +278,17 @@ void expect_invalid(const WorldConfig& w, const std::string& mention, const std:
   EXPECT_THROW(Simulation{w}, vofleet::ConfigError) << what;
 }
 
+TEST(WorldConfigRoles, TheSimulationsRolesFromTheConfigAlone) {
+  WorldConfig w = valid_world();
+  w.robots[2].leader = "f1";  // f1 leads f2 and follows the leader: a follower
+  w.robots.push_back(path_robot("loner", Pose2{0, -6, 0}, {{0, -6}, {5, -6}}));
+  const std::vector<RobotRole> expected{RobotRole::leader, RobotRole::follower, RobotRole::follower,
+                                        RobotRole::independent};
+  EXPECT_EQ(vofleet::robot_roles(w), expected);
+  EXPECT_EQ(Simulation(w).roles(), expected);
+  EXPECT_TRUE(vofleet::robot_roles(WorldConfig{}).empty());
+}
+
 TEST(WorldConfigValidate, AcceptsAValidWorldAndAChain) {
   EXPECT_NO_THROW(valid_world().validate());
   WorldConfig chain = valid_world();

@@ -252,6 +252,7 @@ def test_small_world_runs_to_completion() -> None:
     sim = Simulation(_small_world())
     assert sim.state == RunState.running and sim.step_count == 0
     assert sim.roles == [RobotRole.leader, RobotRole.follower]
+    assert vofleet._core.robot_roles(_small_world()) == sim.roles
     assert sim.robot_index("follower") == 1 and sim.robot_index("nobody") == -1
 
     metrics = sim.run()

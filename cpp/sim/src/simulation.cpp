@@ -78,7 +78,7 @@ struct Simulation::Impl {
   explicit Impl(WorldConfig cfg) : config(validated(std::move(cfg))), recorder(config), perceiver(config) {
     const std::size_t n = config.robots.size();
     robots.resize(n);
-    roles.assign(n, RobotRole::independent);
+    roles = robot_roles(config);
     leader.assign(n, -1);
     for (std::size_t i = 0; i < n; ++i) names[config.robots[i].name] = static_cast<int>(i);
     goals.resize(n);
@@ -88,16 +88,10 @@ struct Simulation::Impl {
       const ControllerConfig cc = controller_config(rc, config);
       if (rc.is_follower()) {
         leader[i] = names.at(rc.leader);
-        roles[i] = RobotRole::follower;
         controllers.push_back(Controller::follower(cc, rc.slot));
       } else {
         controllers.push_back(Controller::path_follower(cc, rc.path));
         goals[i].emplace(rc.path, rc.pursuit);
-      }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (leader[i] >= 0 && roles[static_cast<std::size_t>(leader[i])] == RobotRole::independent) {
-        roles[static_cast<std::size_t>(leader[i])] = RobotRole::leader;
       }
     }
     slots.resize(n);

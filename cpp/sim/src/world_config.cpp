@@ -1,11 +1,12 @@
 // WorldConfig, RobotConfig and FormationConfig: their validation, and what follows from a world
-// for each robot (its controller's config, its symmetry-breaking seed).
+// for each robot (its role, its controller's config, its symmetry-breaking seed).
 #include "vofleet/sim/world_config.hpp"
 
 #include <algorithm>
 #include <set>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "vofleet/error.hpp"
 #include "vofleet/seed.hpp"
@@ -25,6 +26,23 @@ const char* to_string(RobotRole role) {
     case RobotRole::independent: return "independent";
   }
   return "unknown";
+}
+
+std::vector<RobotRole> robot_roles(const WorldConfig& world) {
+  std::unordered_set<std::string> leaders;
+  for (const RobotConfig& r : world.robots) {
+    if (r.is_follower()) leaders.insert(r.leader);
+  }
+  std::vector<RobotRole> roles;
+  roles.reserve(world.robots.size());
+  for (const RobotConfig& r : world.robots) {
+    if (r.is_follower()) {
+      roles.push_back(RobotRole::follower);
+    } else {
+      roles.push_back(leaders.count(r.name) > 0 ? RobotRole::leader : RobotRole::independent);
+    }
+  }
+  return roles;
 }
 
 std::uint64_t robot_symmetry_seed(std::uint64_t seed, const std::string& name) {

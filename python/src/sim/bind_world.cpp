@@ -229,6 +229,10 @@ void init_world(py::module_& m) {
   m.def("controller_config", &controller_config, py::arg("robot"), py::arg("world"),
         "The ControllerConfig of `robot` in `world`, as the Simulation builds it (capacities "
         "that never truncate what the world holds).");
+  m.def("robot_roles", &robot_roles, py::arg("world"),
+        "The RobotRole of each robot of `world`, in order, as Simulation.roles gives them: a robot "
+        "with a leader is a follower, a path follower that another robot names as its leader is a "
+        "leader, any other is independent.");
 }
 
 }  // namespace vofleet_py

@@ -110,6 +110,12 @@ struct WorldConfig {
   void validate() const;
 };
 
+/// The role of each robot of `world`, in order, as Simulation::roles() gives them: a robot with
+/// a leader is a follower (also when others follow it in turn), a path follower that another
+/// robot names as its leader is a leader, and any other robot is independent. A robot's own
+/// node or firmware takes its role from here (the role its controller_state reports).
+std::vector<RobotRole> robot_roles(const WorldConfig& world);
+
 /// The seed of a robot's symmetry breaking: SplitMix64 (stream_seed) of `seed` and the
 /// 64-bit FNV-1a hash of its name, so that it does not depend on the robot's index.
 std::uint64_t robot_symmetry_seed(std::uint64_t seed, const std::string& name);
