@@ -444,6 +444,9 @@ class LeaderSlowdownParams:
 def leader_speed_scale(error_m: _Float, params: LeaderSlowdownParams) -> float:
     """The leader's speed scale for the largest follower error (m): 1 when NaN or off."""
 
+def followers_error(errors_m: Sequence[_Float]) -> float:
+    """A leader's followers_error_m: its followers' largest known (not NaN) error (m), else NaN."""
+
 class DetourParams:
     """Steering round a static obstacle that blocks the line to the target."""
 

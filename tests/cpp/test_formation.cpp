@@ -224,6 +224,22 @@ TEST(LeaderSlowdown, FollowsTheDocumentedLaw) {
   EXPECT_EQ(vofleet::leader_speed_scale(std::numeric_limits<double>::infinity(), p), 0.1);
 }
 
+// What a leader hears: the largest known error of its followers, NaN when none is known.
+TEST(LeaderSlowdown, FollowersErrorIsTheLargestKnown) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> mixed{0.2, nan, 0.7, 0.1};
+  EXPECT_EQ(vofleet::followers_error(mixed.data(), mixed.size()), 0.7);
+  const std::vector<double> nan_first{nan, 0.3};
+  EXPECT_EQ(vofleet::followers_error(nan_first.data(), nan_first.size()), 0.3);
+  const std::vector<double> unknown{nan, nan};
+  EXPECT_TRUE(std::isnan(vofleet::followers_error(unknown.data(), unknown.size())));
+  EXPECT_TRUE(std::isnan(vofleet::followers_error(nullptr, 0)));  // no followers
+  // A follower infinitely far is known to be far: the leader slows down to its floor.
+  const std::vector<double> far{1.0, inf};
+  EXPECT_EQ(vofleet::followers_error(far.data(), far.size()), inf);
+}
+
 TEST(LeaderSlowdown, BoundedAndMonotoneInTheError) {
   for (double k : {0.5, 1.0, 4.0, 100.0}) {
     for (double floor : {0.05, 0.3, 1.0}) {

@@ -253,6 +253,9 @@ def test_small_world_runs_to_completion() -> None:
     assert sim.state == RunState.running and sim.step_count == 0
     assert sim.roles == [RobotRole.leader, RobotRole.follower]
     assert vofleet._core.robot_roles(_small_world()) == sim.roles
+    assert vofleet._core.followers_error([0.2, math.nan, 0.7]) == 0.7
+    assert math.isnan(vofleet._core.followers_error([]))
+    assert math.isnan(vofleet._core.followers_error([math.nan]))
     assert sim.robot_index("follower") == 1 and sim.robot_index("nobody") == -1
 
     metrics = sim.run()

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "vofleet/error.hpp"
 #include "vofleet/pure_pursuit.hpp"
@@ -66,6 +67,16 @@ double leader_speed_scale(double error_m, const LeaderSlowdownParams& params) {
   const double excess = std::max(0.0, error_m - params.dead_band_m);
   // An infinite error (or gain * excess overflowing) gives 1 / inf = 0: the floor.
   return std::max(params.min_speed_fraction, 1.0 / (1.0 + params.gain_per_m * excess));
+}
+
+double followers_error(const double* errors_m, std::size_t count) noexcept {
+  double largest = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < count; ++k) {
+    const double e = errors_m[k];
+    if (std::isnan(e)) continue;
+    largest = std::isnan(largest) ? e : std::max(largest, e);
+  }
+  return largest;
 }
 
 }  // namespace vofleet

@@ -45,6 +45,7 @@ struct Simulation::Impl {
   std::vector<RobotState> robots;
   std::vector<RobotRole> roles;
   std::vector<int> leader;                 // index of the leader, -1 for path followers
+  std::vector<std::vector<std::size_t>> followers;  // per robot, the robots it leads, by index
   std::vector<Controller> controllers;     // one per robot: the same code firmware runs
   std::vector<std::optional<PurePursuit>> goals;  // path followers' arrival, for step_external
   std::vector<Human> humans;
@@ -80,6 +81,7 @@ struct Simulation::Impl {
     robots.resize(n);
     roles = robot_roles(config);
     leader.assign(n, -1);
+    followers.resize(n);
     for (std::size_t i = 0; i < n; ++i) names[config.robots[i].name] = static_cast<int>(i);
     goals.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -88,6 +90,7 @@ struct Simulation::Impl {
       const ControllerConfig cc = controller_config(rc, config);
       if (rc.is_follower()) {
         leader[i] = names.at(rc.leader);
+        followers[static_cast<std::size_t>(leader[i])].push_back(i);
         controllers.push_back(Controller::follower(cc, rc.slot));
       } else {
         controllers.push_back(Controller::path_follower(cc, rc.path));
@@ -215,11 +218,11 @@ struct Simulation::Impl {
     //    detour, the VO planner and the drive's limits.
     next_commands.resize(n);
     // What each leader hears from its followers: the largest formation error at time t.
-    followers_error.assign(n, nan);
+    heard_errors.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      if (leader[i] < 0) continue;
-      double& e = followers_error[static_cast<std::size_t>(leader[i])];
-      e = std::isnan(e) ? robots[i].formation_error_m : std::max(e, robots[i].formation_error_m);
+      follower_errors.clear();
+      for (const std::size_t j : followers[i]) follower_errors.push_back(robots[j].formation_error_m);
+      heard_errors[i] = followers_error(follower_errors.data(), follower_errors.size());
     }
     // Each robot's controller reads the state at time t and writes only its own command and
     // state, so the robots can be split across threads in blocks with the same result.
@@ -270,7 +273,7 @@ struct Simulation::Impl {
       in.leader_pose = robots[static_cast<std::size_t>(leader[i])].pose;
       in.leader_velocity = robots[static_cast<std::size_t>(leader[i])].command;
     }
-    in.followers_error_m = followers_error[i];
+    in.followers_error_m = heard_errors[i];
     const std::vector<MovingDisc>& perceived = perceiver.gather(i, r.pose.position(), s.hits);
     in.neighbours = perceived.data();
     in.neighbour_count = perceived.size();
@@ -391,7 +394,8 @@ struct Simulation::Impl {
   }
 
   std::vector<Twist> next_commands;
-  std::vector<double> followers_error;  // per robot: the largest error of its followers (m), NaN
+  std::vector<double> heard_errors;     // per robot: followers_error() of its followers (m), NaN
+  std::vector<double> follower_errors;  // scratch: one robot's followers' errors
 };
 
 Simulation::Simulation(WorldConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {}

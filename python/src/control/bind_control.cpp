@@ -1,6 +1,7 @@
 // Binding of pure_pursuit.hpp and formation.hpp: the leader's path tracking, formation slots
 // and the followers' slot tracker.
 #include <utility>
+#include <vector>
 
 #include "bind_common.hpp"
 #include "vofleet/detour.hpp"
@@ -253,6 +254,12 @@ void init_control(py::module_& m) {
   m.def("leader_speed_scale", &leader_speed_scale, py::arg("error_m"), py::arg("params"),
         "The leader's speed scale for the largest follower error `error_m` (m): 1 when NaN or "
         "the gain is 0, always in [min_speed_fraction, 1].");
+  m.def(
+      "followers_error",
+      [](const std::vector<double>& errors_m) { return followers_error(errors_m.data(), errors_m.size()); },
+      py::arg("errors_m"),
+      "A leader's followers_error_m: the largest of its followers' formation errors (m) that are "
+      "known (not NaN), NaN when none is; what the Simulation gives each leader every step.");
 
   const SlotCommand sc0{};
   py::class_<SlotCommand> slot_command(m, "SlotCommand", "The output of one slot-tracker update.");

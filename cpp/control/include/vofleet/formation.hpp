@@ -70,4 +70,12 @@ struct LeaderSlowdownParams {
 /// when the error is unknown (NaN) or the gain is 0. Always in [min_speed_fraction, 1].
 double leader_speed_scale(double error_m, const LeaderSlowdownParams& params);
 
+/// What a leader hears of its followers, its Perception::followers_error_m: the largest of
+/// their `count` formation errors (m), leaving out the unknown ones (NaN); NaN when none is
+/// known or there are none. The simulation gives every leader this of its followers' errors at
+/// each step; a leader's firmware or ROS node computes it from the errors its followers report,
+/// so that it hears what the simulated leader hears. Allocation-free; `errors_m` may be null
+/// when `count` is 0.
+double followers_error(const double* errors_m, std::size_t count) noexcept;
+
 }  // namespace vofleet
