@@ -36,6 +36,7 @@ void init_collisions(py::module_& m);
 void init_world(py::module_& m);
 void init_results(py::module_& m);
 void init_simulation(py::module_& m);
+void init_neighbours(py::module_& m);
 
 /// {robot_robot, robot_human, robot_static, total} as plain ints: CollisionCounts.to_dict, and
 /// the collisions of the metrics' dicts (sim/bind_collisions.cpp).

@@ -50,4 +50,5 @@ PYBIND11_MODULE(_core, m) {
   vofleet_py::init_world(m);
   vofleet_py::init_results(m);
   vofleet_py::init_simulation(m);
+  vofleet_py::init_neighbours(m);
 }

@@ -1628,3 +1628,6 @@ class Simulation:
         """The discs robot ``robot``'s controller was given at the last step, as it perceived them."""
     def robot_index(self, name: str) -> int:
         """Index of the robot called ``name``, or -1."""
+
+def neighbour_position(id: _Int, robot_count: _Int, human_count: _Int) -> int:
+    """Disc ``id``'s place (robots by index, humans after them) in the Simulation's neighbour order."""

@@ -111,4 +111,24 @@ TEST(NeighbourIndex, EmptyAndDegenerateInputs) {
   EXPECT_LT(got[0].distance_m, 0.0);
 }
 
+// The simulation's order of its discs: the humans first, the last one first, then the robots.
+TEST(NeighbourPosition, HumansLastFirstThenRobotsByIndex) {
+  // 3 robots (ids 0, 1, 2), 2 humans (ids 3, 4).
+  EXPECT_EQ(vofleet::neighbour_position(4, 3, 2), 0u);
+  EXPECT_EQ(vofleet::neighbour_position(3, 3, 2), 1u);
+  EXPECT_EQ(vofleet::neighbour_position(0, 3, 2), 2u);
+  EXPECT_EQ(vofleet::neighbour_position(2, 3, 2), 4u);
+  for (std::size_t robots : {0u, 1u, 5u}) {
+    for (std::size_t humans : {0u, 1u, 4u}) {
+      std::vector<bool> taken(robots + humans, false);
+      for (std::size_t id = 0; id < robots + humans; ++id) {
+        const std::size_t k = vofleet::neighbour_position(id, robots, humans);
+        ASSERT_LT(k, taken.size()) << "id " << id;
+        EXPECT_FALSE(taken[k]) << "id " << id << ": position " << k << " twice";
+        taken[k] = true;
+      }
+    }
+  }
+}
+
 }  // namespace

@@ -256,6 +256,10 @@ def test_small_world_runs_to_completion() -> None:
     assert vofleet._core.followers_error([0.2, math.nan, 0.7]) == 0.7
     assert math.isnan(vofleet._core.followers_error([]))
     assert math.isnan(vofleet._core.followers_error([math.nan]))
+    # The neighbour order: the human (id 2) before the robots, by index.
+    assert [vofleet._core.neighbour_position(i, 2, 1) for i in range(3)] == [1, 2, 0]
+    with pytest.raises(IndexError):
+        vofleet._core.neighbour_position(3, 2, 1)
     assert sim.robot_index("follower") == 1 and sim.robot_index("nobody") == -1
 
     metrics = sim.run()

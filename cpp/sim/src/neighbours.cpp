@@ -28,6 +28,10 @@ bool surely_beyond(double d_sq, double reach_m) {
 
 }  // namespace
 
+std::size_t neighbour_position(std::size_t id, std::size_t robot_count, std::size_t human_count) {
+  return id < robot_count ? human_count + id : robot_count + human_count - 1 - id;
+}
+
 void NeighbourIndex::build(const std::vector<Vec2>& centers, const std::vector<double>& radii) {
   build(centers.data(), radii.data(), std::min(centers.size(), radii.size()));
 }

@@ -26,8 +26,7 @@ class Perceiver {
 
   /// Indexes every robot and human where the robots perceive it after `steps` steps: where it
   /// is now or, with latency, where it was latency steps ago (at t = 0 before that). The discs
-  /// are humans first, in reverse order, then robots, so that the index order is the order of the
-  /// ids the search used to break ties with (humans -1 - h, robots j).
+  /// are at their neighbour_position(), so that the search breaks ties as it says.
   void index(const std::vector<RobotState>& robots, const std::vector<Human>& humans, std::size_t steps);
   /// The nearest moving discs (other robots, humans) within range of robot i at `position`,
   /// edge to edge, at most max_neighbours, nearest first (ties to humans, then to the lower
@@ -49,7 +48,9 @@ class Perceiver {
   const WorldConfig& config_;
   std::size_t robot_count_ = 0, human_count_ = 0;
   NeighbourIndex index_;
-  // Every robot and human at time t, in the order of index().
+  // Every robot and human at time t, each at its neighbour_position(); ids_[k] is the
+  // MovingDisc id of the disc at position k (robot j is j, human h is robot_count + h).
+  std::vector<int> ids_;
   std::vector<Vec2> centers_;
   std::vector<double> radii_;
   std::vector<Vec2> velocities_;

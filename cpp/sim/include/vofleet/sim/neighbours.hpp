@@ -16,6 +16,15 @@ struct Neighbour {
   double distance_m = 0.0;
 };
 
+/// Where a world's moving discs stand in the simulation's neighbour index, whose order breaks
+/// ties at equal distance (the lower position first): the humans first, the last one first,
+/// then the robots by index. `id` is the disc's MovingDisc id as the simulation gives it, robot
+/// j is j and human h is robot_count + h; id < robot_count + human_count. Returns a position in
+/// [0, robot_count + human_count), a different one for each id. A robot's own node that gives
+/// its controller every other disc in this order has its nearest-K selection break ties as the
+/// simulation's search does.
+std::size_t neighbour_position(std::size_t id, std::size_t robot_count, std::size_t human_count);
+
 /// A k-d tree over disc centres, for "the K discs nearest to a point, edge to edge, within a
 /// range". Exact: a query returns what the brute force would, ties at equal distance going to
 /// the lower index, nearest first. The tree owns its buffers: after the first `build` of N
