@@ -155,20 +155,26 @@ class PlannerReplay {
       poses_[i] = robots[i].pose;
       commands_[i] = robots[i].command;
     }
-    // Humans first, in reverse, then robots: the simulation's order (simulation.cpp).
-    const std::size_t h = humans.size();
-    centers_.resize(h + robots.size());
-    radii_.resize(h + robots.size());
-    velocities_.resize(h + robots.size());
+    // Each at its place in the simulation's order (vofleet::neighbour_position), so that ties
+    // go as there. Robots that avoid reciprocate, humans never: as Simulation::step gives them.
+    const std::size_t n = robots.size(), h = humans.size();
+    centers_.resize(h + n);
+    radii_.resize(h + n);
+    velocities_.resize(h + n);
+    reciprocates_.resize(h + n);
     for (std::size_t k = 0; k < h; ++k) {
-      centers_[h - 1 - k] = humans[k].position();
-      radii_[h - 1 - k] = humans[k].radius_m();
-      velocities_[h - 1 - k] = humans[k].velocity();
+      const std::size_t at = vofleet::neighbour_position(n + k, n, h);
+      centers_[at] = humans[k].position();
+      radii_[at] = humans[k].radius_m();
+      velocities_[at] = humans[k].velocity();
+      reciprocates_[at] = 0;
     }
-    for (std::size_t j = 0; j < robots.size(); ++j) {
-      centers_[h + j] = robots[j].pose.position();
-      radii_[h + j] = config_.robots[j].radius_m;
-      velocities_[h + j] = vofleet::velocity_vector(robots[j].pose, robots[j].command);
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t at = vofleet::neighbour_position(j, n, h);
+      centers_[at] = robots[j].pose.position();
+      radii_[at] = config_.robots[j].radius_m;
+      velocities_[at] = vofleet::velocity_vector(robots[j].pose, robots[j].command);
+      reciprocates_[at] = config_.robots[j].avoidance ? 1 : 0;
     }
     humans_ = h;
   }
@@ -183,12 +189,11 @@ class PlannerReplay {
     for (std::size_t i = 0; i < robots.size(); ++i) {
       offsets_[i] = flat_.size();
       index_.nearest(poses_[i].position(), config_.robots[i].vo.neighbour_range_m,
-                     static_cast<std::size_t>(config_.max_neighbours), humans_ + i, hits_);
+                     static_cast<std::size_t>(config_.max_neighbours),
+                     vofleet::neighbour_position(i, robots.size(), humans_), hits_);
       for (const auto& hit : hits_) {
-        // Robots that avoid reciprocate, humans never: as Simulation::step gives them.
-        const bool robot = hit.index >= humans_;
         flat_.push_back({centers_[hit.index], velocities_[hit.index], radii_[hit.index], -1,
-                         robot && config_.robots[hit.index - humans_].avoidance});
+                         reciprocates_[hit.index] != 0});
       }
     }
     offsets_[robots.size()] = flat_.size();
@@ -252,6 +257,7 @@ class PlannerReplay {
   std::vector<vofleet::Twist> commands_;
   std::vector<vofleet::Vec2> centers_, velocities_;
   std::vector<double> radii_;
+  std::vector<char> reciprocates_;
   std::size_t humans_ = 0;
   vofleet::NeighbourIndex index_;
   std::vector<vofleet::Neighbour> hits_;
