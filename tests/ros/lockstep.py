@@ -12,7 +12,7 @@ import math
 from typing import Callable
 
 from vofleet import _core
-from vofleet_ros.control import HumanView, RobotController, RobotView, followers_error
+from vofleet_ros.control import HumanView, RobotController, RobotView
 from vofleet_ros.world_model import Plan, WorldModel
 
 __all__ = ["lockstep_run"]
@@ -47,7 +47,7 @@ def lockstep_run(scenario, leader_velocity: bool = True, followers_error_m: bool
             if not controllers[i].is_follower:
                 followers = [j for j in range(len(controllers)) if leader[j] == i]
                 if followers_error_m:
-                    error = followers_error(outputs[j].formation_error_m for j in followers)
+                    error = _core.followers_error([outputs[j].formation_error_m for j in followers])
             outputs[i] = controllers[i].step(poses[i], executing[i], world.dt_s, leader_pose, others, humans,
                                              world.statics, leader_velocity=velocity, followers_error_m=error)
         commands = [outputs[i].command for i in range(len(controllers))]

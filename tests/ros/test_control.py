@@ -18,7 +18,7 @@ from conftest import SCENARIOS
 from lockstep import lockstep_run
 from vofleet import _core
 from vofleet.scenario import load_scenario
-from vofleet_ros.control import RobotController, followers_error
+from vofleet_ros.control import RobotController
 from vofleet_ros.world_model import WorldModel
 
 
@@ -64,9 +64,10 @@ def test_formation_aware_run_needs_both_inputs(left_out: str) -> None:
 
 
 def test_followers_error_is_the_largest_known() -> None:
-    assert followers_error([0.2, float("nan"), 0.7, 0.1]) == 0.7
-    assert math.isnan(followers_error([float("nan")]))
-    assert math.isnan(followers_error([]))
+    # What a leader node passes as followers_error_m: the core's, as the Simulation gives it.
+    assert _core.followers_error([0.2, float("nan"), 0.7, 0.1]) == 0.7
+    assert math.isnan(_core.followers_error([float("nan")]))
+    assert math.isnan(_core.followers_error([]))
 
 
 CROWD = {

@@ -3,28 +3,30 @@
 The control step is the core's ``vofleet::Controller`` (``vofleet.Controller``), the object
 ``vofleet::Simulation::step()`` calls for each of its robots: the preferred command (Pure
 Pursuit or the slot tracker), the detour, the VO planner and the drive's limits. This module
-only builds it as cpp/sim/src/simulation.cpp does (``controller_config``) and turns what a node
-perceives into its inputs (``MovingDisc`` ids: robots by index, humans after them), so what a
-node computes is, by construction, what the Simulation computes. tests/ros/test_control.py
-checks it run for run.
+only builds it as the Simulation does (``controller_config``) and turns what a node perceives
+into its inputs (``MovingDisc`` ids: robots by index, humans after them, in the order of the
+Simulation's neighbour index, ``neighbour_position``), so what a node computes is, by
+construction, what the Simulation computes. tests/ros/test_control.py checks it run for run.
 
 Formation-aware avoidance needs two inputs besides the poses, which ``Impl::control()`` of the
 Simulation passes too: a follower's ``leader_velocity`` (its leader's executed (v, w), for the
 planner's slot term ``vo.weight_slot``) and a leader's ``followers_error_m`` (the largest
-formation error its followers report, for ``leader_slowdown``; :func:`followers_error`).
+formation error its followers report, for ``leader_slowdown``: the core's ``followers_error``).
+A node's role is the core's too (``robot_roles``): nothing the Simulation decides is decided
+here again.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Iterable, Optional, Sequence
+from typing import Optional, Sequence
 
 import numpy as np
 
 from vofleet import _core
 
-__all__ = ["RobotView", "HumanView", "RobotController", "controller_config", "followers_error", "role_of"]
+__all__ = ["RobotView", "HumanView", "RobotController", "controller_config"]
 
 
 @dataclass
@@ -46,26 +48,9 @@ class HumanView:
     radius_m: float
 
 
-def role_of(world: _core.WorldConfig, index: int) -> _core.RobotRole:
-    """leader, follower or independent, as Simulation.roles says."""
-    robot = world.robots[index]
-    if robot.leader:
-        return _core.RobotRole.follower
-    if any(r.leader == robot.name for r in world.robots):
-        return _core.RobotRole.leader
-    return _core.RobotRole.independent
-
-
-def followers_error(errors_m: Iterable[float]) -> float:
-    """A leader's ``followers_error_m``: the largest of its followers' formation errors (m) that
-    are known (finite), NaN when none is, as the Simulation's step() gathers it."""
-    known = [e for e in errors_m if math.isfinite(e)]
-    return max(known) if known else math.nan
-
-
 def controller_config(world: _core.WorldConfig, index: int) -> _core.ControllerConfig:
     """Robot ``index``'s ControllerConfig, as the Simulation builds it (controller_config() in
-    cpp/sim/src/simulation.cpp): capacities that never truncate what the scenario holds."""
+    cpp/sim/src/world_config.cpp): capacities that never truncate what the scenario holds."""
     return _core.controller_config(robot=world.robots[index], world=world)
 
 
@@ -94,14 +79,15 @@ class RobotController:
 
     def neighbours(self, robots: Sequence[RobotView], humans: Sequence[HumanView]) -> list[_core.MovingDisc]:
         """Every other robot and human as a MovingDisc, in the order of the Simulation's
-        neighbour index (humans last first, then robots by index), so that ties go the same way;
-        the Controller keeps the nearest max_neighbours within range itself."""
+        neighbour index (the core's neighbour_position), so that ties go the same way; the
+        Controller keeps the nearest max_neighbours within range itself."""
         discs = [_core.MovingDisc(h.position, h.velocity, h.radius_m, self.robot_count + k)
-                 for k, h in reversed(list(enumerate(humans)))]
+                 for k, h in enumerate(humans)]
         # A robot that avoids runs this planner too: it reciprocates (vo.reciprocity rvo, hrvo).
         discs += [_core.MovingDisc(r.pose.position(), _core.velocity_vector(r.pose, r.twist), r.radius_m, r.index,
                                    bool(self.world.robots[r.index].avoidance))
-                  for r in sorted(robots, key=lambda r: r.index) if r.index != self.index]
+                  for r in robots if r.index != self.index]
+        discs.sort(key=lambda d: _core.neighbour_position(d.id, self.robot_count, len(humans)))
         return discs
 
     def step(self, pose: _core.Pose2, current: _core.Twist, dt_s: float,

@@ -35,7 +35,7 @@ import rospy
 from vofleet import _core
 
 from . import convert
-from .control import RobotController, RobotView, followers_error, role_of
+from .control import RobotController, RobotView
 from .log import warn_throttled
 from .params import BadInput, Param, fail, load_scenario_or_fail, read_params
 from vofleet_ros.msg import ControllerState, ObstacleArray
@@ -85,7 +85,7 @@ class ControllerNode:
         self.config = self.world.robots[index]
         self.name = self.config.name
         self.names = [r.name for r in self.world.robots]
-        self.role_name = role_of(self.world, index).name
+        self.role_name = _core.robot_roles(self.world)[index].name
         rate = params["rate_hz"] or 1.0 / self.world.dt_s
         self.period_ns = int(round(1e9 / rate))
         self.dt_s = self.period_ns * 1e-9
@@ -263,7 +263,7 @@ class ControllerNode:
             status, distance = latest.value
             if status != ControllerState.STOPPED:
                 errors.append(distance)
-        return followers_error(errors)
+        return _core.followers_error(errors)
 
     def tick(self, now: rospy.Time, started: rospy.Time) -> None:
         self._wait_inputs(now)
