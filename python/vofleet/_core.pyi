@@ -926,7 +926,8 @@ class Controller:
     @property
     def config(self) -> ControllerConfig: ...
 
-# ---- simulation (human.hpp, collision_world.hpp, simulation.hpp) ----------------------------
+# ---- simulation (human.hpp, collision_world.hpp, world_config.hpp, recording.hpp, metrics.hpp,
+#      simulation.hpp, neighbours.hpp) ------------------------------------------------------
 
 class HumanModel(_Enum):
     """How a human moves."""
