@@ -444,6 +444,9 @@ class LeaderSlowdownParams:
 def leader_speed_scale(error_m: _Float, params: LeaderSlowdownParams) -> float:
     """The leader's speed scale for the largest follower error (m): 1 when NaN or off."""
 
+def followers_error(errors_m: Sequence[_Float]) -> float:
+    """A leader's followers_error_m: its followers' largest known (not NaN) error (m), else NaN."""
+
 class DetourParams:
     """Steering round a static obstacle that blocks the line to the target."""
 
@@ -923,7 +926,8 @@ class Controller:
     @property
     def config(self) -> ControllerConfig: ...
 
-# ---- simulation (human.hpp, collision_world.hpp, simulation.hpp) ----------------------------
+# ---- simulation (human.hpp, collision_world.hpp, world_config.hpp, recording.hpp, metrics.hpp,
+#      simulation.hpp, neighbours.hpp) ------------------------------------------------------
 
 class HumanModel(_Enum):
     """How a human moves."""
@@ -1566,6 +1570,9 @@ def robot_symmetry_seed(seed: _Int, name: str) -> int:
 def controller_config(robot: RobotConfig, world: WorldConfig) -> ControllerConfig:
     """The ControllerConfig of ``robot`` in ``world``, as the Simulation builds it."""
 
+def robot_roles(world: WorldConfig) -> list[RobotRole]:
+    """The RobotRole of each robot of ``world``, in order, as Simulation.roles gives them."""
+
 class ExternalCommand:
     """What a robot's own controller did in a step (for Simulation.step_external)."""
 
@@ -1622,3 +1629,6 @@ class Simulation:
         """The discs robot ``robot``'s controller was given at the last step, as it perceived them."""
     def robot_index(self, name: str) -> int:
         """Index of the robot called ``name``, or -1."""
+
+def neighbour_position(id: _Int, robot_count: _Int, human_count: _Int) -> int:
+    """Disc ``id``'s place (robots by index, humans after them) in the Simulation's neighbour order."""

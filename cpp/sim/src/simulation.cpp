@@ -1,104 +1,35 @@
+// The simulation's step loop: every robot's controller on the state at time t (on threads in
+// blocks of robots), the motion of robots and humans, the formations' reshaping and the
+// collisions. What the robots perceive is the Perceiver's (perceiver.cpp), the metrics and
+// the time series the Recorder's (metrics.cpp); the world's configuration is world_config.cpp's.
 #include "vofleet/sim/simulation.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <system_error>
 #include <thread>
 #include <unordered_map>
 #include <utility>
 
+#include "perceiver.hpp"
+#include "recorder.hpp"
 #include "vofleet/controller.hpp"
-#include "vofleet/error.hpp"
-#include "vofleet/seed.hpp"
 #include "vofleet/sim/neighbours.hpp"
 
 namespace vofleet {
 
 namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf = std::numeric_limits<double>::infinity();
 
-std::string indexed(const std::string& name, std::size_t i) {
-  return name + "[" + std::to_string(i) + "]";
-}
-
-/// Running sums for the metrics, so that they do not depend on the recording.
-struct Accumulator {
-  double sum_v = 0.0, sum_w = 0.0, sum_abs_w = 0.0, distance = 0.0;
-  double fe_sum = 0.0, fe_sq = 0.0, fe_max = 0.0, fe_final = 0.0;
-  std::size_t fe_count = 0;
-  std::size_t avoiding_steps = 0;
-  double samples = 0.0;
-  double min_clearance = inf;
-  CollisionCounts at_fault, passive;
-  // Stalls: the positions of the last stall window, as a ring.
-  std::vector<Vec2> window;
-  std::size_t window_next = 0, window_filled = 0;
-  bool stalled = false;
-  int stalls = 0;
-  std::size_t stalled_steps = 0;
-  // Oscillation: sign changes of w.
-  int last_w_sign = 0;
-  int w_sign_changes = 0;
-  AccelerationStats accel;  // executed command changes against the drive's limits
-};
-
-void add_episode(CollisionCounts& counts, ContactClass kind) {
-  switch (kind) {
-    case ContactClass::robot_robot: ++counts.robot_robot; break;
-    case ContactClass::robot_human: ++counts.robot_human; break;
-    case ContactClass::robot_static: ++counts.robot_static; break;
-  }
-}
-
-CollisionCounts& operator+=(CollisionCounts& a, const CollisionCounts& b) {
-  a.robot_robot += b.robot_robot;
-  a.robot_human += b.robot_human;
-  a.robot_static += b.robot_static;
-  return a;
+/// The configuration, validated (throws ConfigError), so that Impl's members are built from a
+/// valid one.
+WorldConfig validated(WorldConfig config) {
+  config.validate();
+  return config;
 }
 }  // namespace
-
-const char* to_string(RobotRole role) {
-  switch (role) {
-    case RobotRole::leader: return "leader";
-    case RobotRole::follower: return "follower";
-    case RobotRole::independent: return "independent";
-  }
-  return "unknown";
-}
-
-std::uint64_t robot_symmetry_seed(std::uint64_t seed, const std::string& name) {
-  std::uint64_t hash = 0xcbf29ce484222325ull;  // FNV-1a, 64 bits
-  for (const char ch : name) {
-    hash ^= static_cast<unsigned char>(ch);
-    hash *= 0x100000001b3ull;
-  }
-  return stream_seed(seed, static_cast<std::size_t>(hash));
-}
-
-ControllerConfig controller_config(const RobotConfig& rc, const WorldConfig& world) {
-  ControllerConfig cc;
-  cc.radius_m = rc.radius_m;
-  cc.drive = rc.drive;
-  cc.pursuit = rc.pursuit;
-  cc.tracker = rc.tracker;
-  cc.vo = rc.vo;
-  cc.detour = rc.detour;
-  cc.avoidance = rc.avoidance;
-  cc.leader_slowdown = rc.leader_slowdown;
-  cc.speed_spread = rc.speed_spread;
-  cc.symmetry_seed = robot_symmetry_seed(world.symmetry_seed, rc.name);
-  cc.max_neighbours = static_cast<std::size_t>(std::max(1, world.max_neighbours));
-  cc.max_statics = std::max<std::size_t>(1, world.statics.size());
-  std::size_t vertices = 3;
-  for (const StaticObstacle& o : world.statics) vertices = std::max(vertices, o.polygon.vertices.size());
-  cc.max_polygon_vertices = vertices;
-  return cc;
-}
 
 const char* to_string(RunState state) {
   switch (state) {
@@ -109,141 +40,18 @@ const char* to_string(RunState state) {
   return "unknown";
 }
 
-void RobotConfig::validate(const std::string& prefix) const {
-  if (name.empty()) throw ConfigError(join_field(prefix, "name"), "must not be empty", "\"\"");
-  require_positive(join_field(prefix, "radius_m"), radius_m);
-  require_finite(join_field(prefix, "start.x"), start.x);
-  require_finite(join_field(prefix, "start.y"), start.y);
-  require_finite(join_field(prefix, "start.theta"), start.theta);
-  drive.validate(join_field(prefix, "drive"));
-  pursuit.validate(join_field(prefix, "pursuit"));
-  tracker.validate(join_field(prefix, "tracker"));
-  vo.validate(join_field(prefix, "vo"));
-  detour.validate(join_field(prefix, "detour"));
-  leader_slowdown.validate(join_field(prefix, "leader_slowdown"));
-  ControllerConfig::validate_speed_spread(join_field(prefix, "speed_spread"), speed_spread);
-  if (path.empty() && leader.empty()) {
-    throw ConfigError(prefix, "needs a path or a leader", "neither");
-  }
-  if (!path.empty() && !leader.empty()) {
-    throw ConfigError(prefix, "needs a path or a leader, not both", "both");
-  }
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    require_finite(join_field(prefix, indexed("path", i) + ".x"), path[i].x());
-    require_finite(join_field(prefix, indexed("path", i) + ".y"), path[i].y());
-  }
-  require_finite(join_field(prefix, "slot.forward_m"), slot.forward_m);
-  require_finite(join_field(prefix, "slot.left_m"), slot.left_m);
-}
-
-void FormationConfig::validate(const std::string& prefix) const {
-  if (leader.empty()) throw ConfigError(join_field(prefix, "leader"), "must not be empty", "\"\"");
-  if (followers.empty()) throw ConfigError(join_field(prefix, "followers"), "needs at least one follower", "none");
-  std::set<std::string> seen;
-  for (std::size_t k = 0; k < followers.size(); ++k) {
-    const std::string field = join_field(prefix, indexed("followers", k));
-    if (followers[k].empty()) throw ConfigError(field, "must not be empty", "\"\"");
-    if (!seen.insert(followers[k]).second) {
-      throw ConfigError(field, "must be listed once", "\"" + followers[k] + "\" again");
-    }
-  }
-  if (shapes.empty()) throw ConfigError(join_field(prefix, "shapes"), "needs at least one shape", "none");
-  for (std::size_t s = 0; s < shapes.size(); ++s) {
-    shape_slots(shapes[s], followers.size(), join_field(prefix, indexed("shapes", s)));
-  }
-  reshape.validate(join_field(prefix, "reshape"));
-}
-
-void WorldConfig::validate() const {
-  require_positive("dt_s", dt_s);
-  require_positive("time_limit_s", time_limit_s);
-  require_non_negative("linger_s", linger_s);
-  require_at_least("max_neighbours", max_neighbours, 1);
-  require_positive("clearance_range_m", clearance_range_m);
-  require_non_negative("moving_threshold_mps", moving_threshold_mps);
-  require_positive("stall_window_s", stall_window_s);
-  require_positive("stall_distance_m", stall_distance_m);
-  require_at_least("threads", threads, 0);
-  if (robots.empty()) throw ConfigError("robots", "needs at least one robot", "none");
-  std::unordered_map<std::string, std::size_t> index;
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    const std::string prefix = indexed("robots", i);
-    robots[i].validate(prefix);
-    if (!index.emplace(robots[i].name, i).second) {
-      throw ConfigError(join_field(prefix, "name"), "must be unique", "\"" + robots[i].name + "\" again");
-    }
-  }
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    const RobotConfig& r = robots[i];
-    if (!r.is_follower()) continue;
-    const std::string field = join_field(indexed("robots", i), "leader");
-    if (r.leader == r.name) throw ConfigError(field, "must name another robot", "\"" + r.leader + "\"");
-    if (index.find(r.leader) == index.end()) {
-      throw ConfigError(field, "must name a robot of this world", "\"" + r.leader + "\"");
-    }
-    // Follow the chain of leaders: it must end at a path follower.
-    std::set<std::string> seen{r.name};
-    const RobotConfig* cur = &r;
-    while (cur->is_follower()) {
-      if (!seen.insert(cur->leader).second) {
-        throw ConfigError(field, "must not form a cycle of leaders", "\"" + r.leader + "\"");
-      }
-      cur = &robots[index.at(cur->leader)];
-    }
-  }
-  std::set<std::string> human_names;
-  for (std::size_t i = 0; i < humans.size(); ++i) {
-    humans[i].validate(indexed("humans", i));
-    // Explicit relaxation towards the desired velocity overshoots it when dt > tau.
-    if (humans[i].model == HumanModel::social_force && humans[i].social.relaxation_time_s < dt_s) {
-      throw ConfigError(join_field(indexed("humans", i), "social.relaxation_time_s"),
-                        "must be >= dt_s",
-                        humans[i].social.relaxation_time_s);
-    }
-    if (!humans[i].name.empty() && !human_names.insert(humans[i].name).second) {
-      throw ConfigError(join_field(indexed("humans", i), "name"), "must be unique",
-                        "\"" + humans[i].name + "\" again");
-    }
-  }
-  for (std::size_t i = 0; i < statics.size(); ++i) statics[i].validate(indexed("statics", i));
-  sensing.validate(dt_s, "sensing");
-  std::set<std::string> in_formation;
-  for (std::size_t f = 0; f < formations.size(); ++f) {
-    const FormationConfig& fc = formations[f];
-    const std::string prefix = indexed("formations", f);
-    fc.validate(prefix);
-    if (index.find(fc.leader) == index.end()) {
-      throw ConfigError(join_field(prefix, "leader"), "must name a robot of this world", "\"" + fc.leader + "\"");
-    }
-    for (std::size_t k = 0; k < fc.followers.size(); ++k) {
-      const std::string field = join_field(prefix, indexed("followers", k));
-      const auto it = index.find(fc.followers[k]);
-      if (it == index.end()) {
-        throw ConfigError(field, "must name a robot of this world", "\"" + fc.followers[k] + "\"");
-      }
-      const RobotConfig& r = robots[it->second];
-      if (r.leader != fc.leader) {
-        throw ConfigError(field, "must be a follower of \"" + fc.leader + "\"",
-                          "\"" + r.name + "\" with leader \"" + r.leader + "\"");
-      }
-      if (!in_formation.insert(r.name).second) {
-        throw ConfigError(field, "must belong to one formation only", "\"" + r.name + "\" again");
-      }
-    }
-  }
-}
-
 struct Simulation::Impl {
   WorldConfig config;
   std::vector<RobotState> robots;
   std::vector<RobotRole> roles;
   std::vector<int> leader;                 // index of the leader, -1 for path followers
+  std::vector<std::vector<std::size_t>> followers;  // per robot, the robots it leads, by index
   std::vector<Controller> controllers;     // one per robot: the same code firmware runs
   std::vector<std::optional<PurePursuit>> goals;  // path followers' arrival, for step_external
   std::vector<Human> humans;
   std::optional<CollisionWorld> world;
-  Recording recording;
-  std::vector<Accumulator> acc;
+  detail::Recorder recorder;               // the metrics and the time series
+  detail::Perceiver perceiver;             // what the robots perceive of each other and the humans
   std::unordered_map<std::string, int> names;
   double time = 0.0;
   std::size_t steps = 0;
@@ -258,25 +66,6 @@ struct Simulation::Impl {
   // Social-force humans: everyone at time t, taken before anything moves.
   bool any_social = false;
   std::vector<MovingDisc> human_snapshot, robot_snapshot;
-  // Every robot and human at time t, for the neighbour search: humans first, in reverse
-  // order, then robots, so that the index order is the order of the ids the search used to
-  // break ties with (humans -1 - h, robots j).
-  NeighbourIndex index;
-  std::vector<Vec2> disc_centers;
-  std::vector<double> disc_radii;
-  std::vector<Vec2> disc_velocities;
-  std::vector<char> disc_reciprocates;  // a robot that avoids (runs the same planner)
-  // Sensing (WorldConfig::sensing). With latency, the discs of the last latency + 1 steps as a
-  // ring (allocated once): step s in slot s % (latency + 1). seen_centers and seen_velocities
-  // point at what the robots perceive this step (the current discs without latency).
-  std::size_t latency = 0;
-  std::vector<Vec2> history_centers, history_velocities;
-  const Vec2* seen_centers = nullptr;
-  const Vec2* seen_velocities = nullptr;
-  // One stream per robot, when the sensing is noisy, and per robot the last step's discs: only
-  // robot i's controller (on whichever thread) touches noise[i] and perceived[i].
-  std::vector<SensingNoise> noise;
-  std::vector<std::vector<MovingDisc>> perceived;
   StepTimes times;
   // Formations that reshape: the current slot of every robot, the shape choosers, their
   // members (robot indices, in FormationConfig::followers order) and the events.
@@ -287,15 +76,12 @@ struct Simulation::Impl {
   std::vector<Vec2> member_positions;
   std::vector<ReshapeEvent> events;
 
-  explicit Impl(WorldConfig cfg) : config(std::move(cfg)) {
-    config.validate();
+  explicit Impl(WorldConfig cfg) : config(validated(std::move(cfg))), recorder(config), perceiver(config) {
     const std::size_t n = config.robots.size();
     robots.resize(n);
-    roles.assign(n, RobotRole::independent);
+    roles = robot_roles(config);
     leader.assign(n, -1);
-    acc.resize(n);
-    const auto window_steps = static_cast<std::size_t>(std::max(1.0, std::round(config.stall_window_s / config.dt_s)));
-    for (Accumulator& a : acc) a.window.assign(window_steps, Vec2::Zero());
+    followers.resize(n);
     for (std::size_t i = 0; i < n; ++i) names[config.robots[i].name] = static_cast<int>(i);
     goals.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -304,16 +90,11 @@ struct Simulation::Impl {
       const ControllerConfig cc = controller_config(rc, config);
       if (rc.is_follower()) {
         leader[i] = names.at(rc.leader);
-        roles[i] = RobotRole::follower;
+        followers[static_cast<std::size_t>(leader[i])].push_back(i);
         controllers.push_back(Controller::follower(cc, rc.slot));
       } else {
         controllers.push_back(Controller::path_follower(cc, rc.path));
         goals[i].emplace(rc.path, rc.pursuit);
-      }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (leader[i] >= 0 && roles[static_cast<std::size_t>(leader[i])] == RobotRole::independent) {
-        roles[static_cast<std::size_t>(leader[i])] = RobotRole::leader;
       }
     }
     slots.resize(n);
@@ -341,24 +122,9 @@ struct Simulation::Impl {
       for (const Human& h : humans) human_radii.push_back(h.radius_m());
       world.emplace(robot_radii, human_radii, config.statics, config.clearance_range_m);
     }
-    latency = config.sensing.latency_steps(config.dt_s);
-    const std::size_t discs = humans.size() + n;
-    if (latency > 0) {
-      history_centers.assign((latency + 1) * discs, Vec2::Zero());
-      history_velocities.assign((latency + 1) * discs, Vec2::Zero());
-    }
-    if (config.sensing.noisy()) {
-      noise.reserve(n);
-      for (std::size_t i = 0; i < n; ++i) noise.emplace_back(config.sensing.seed, i);
-    }
-    perceived.resize(n);
-    for (std::vector<MovingDisc>& p : perceived) p.reserve(static_cast<std::size_t>(config.max_neighbours));
-    recording.robots.resize(n);
-    recording.humans.resize(humans.size());
-    recording.formations.resize(formations.size());
     update_formation_errors();
     check_collisions();
-    record();
+    recorder.record(time, steps, robots, humans, formations);
   }
 
   /// Gives formation f's followers the slots of its current shape.
@@ -412,141 +178,14 @@ struct Simulation::Impl {
     }
   }
 
+  /// The collision world's contacts and clearances after a step, into the metrics.
   void check_collisions() {
     if (!world) return;
     robot_positions.resize(robots.size());
     human_positions.resize(humans.size());
     for (std::size_t i = 0; i < robots.size(); ++i) robot_positions[i] = robots[i].pose.position();
     for (std::size_t h = 0; h < humans.size(); ++h) human_positions[h] = humans[h].position();
-    const CollisionStep& step = world->update(robot_positions, human_positions);
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      acc[i].min_clearance = std::min(acc[i].min_clearance, step.robot_clearance_m[i]);
-    }
-    // A contact that begins is the fault of each robot in it that was moving; a robot standing
-    // still was run into (passive).
-    auto classify = [this](std::size_t i, ContactClass kind) {
-      const bool moving = std::abs(robots[i].command.v) > config.moving_threshold_mps;
-      add_episode(moving ? acc[i].at_fault : acc[i].passive, kind);
-    };
-    for (const Contact& c : step.contacts) {
-      if (!c.new_episode) continue;
-      classify(static_cast<std::size_t>(c.robot), c.kind);
-      if (c.kind == ContactClass::robot_robot) classify(static_cast<std::size_t>(c.other), c.kind);
-    }
-  }
-
-  /// Stall and oscillation bookkeeping of robot i after a step.
-  void watch_progress(std::size_t i) {
-    Accumulator& a = acc[i];
-    const RobotState& r = robots[i];
-    const int sign = r.command.w > 1e-3 ? 1 : (r.command.w < -1e-3 ? -1 : 0);
-    if (sign != 0) {
-      if (a.last_w_sign != 0 && sign != a.last_w_sign) ++a.w_sign_changes;
-      a.last_w_sign = sign;
-    }
-    const std::size_t n = a.window.size();
-    const Vec2 now = r.pose.position();
-    const Vec2 then = a.window[a.window_next];  // the oldest entry once the ring is full
-    a.window[a.window_next] = now;
-    a.window_next = (a.window_next + 1) % n;
-    if (a.window_filled < n) {
-      ++a.window_filled;
-      return;
-    }
-    const bool at_goal = leader[i] < 0 ? r.reached : r.formation_error_m <= config.stall_distance_m;
-    const bool stalled = !at_goal && (now - then).norm() < config.stall_distance_m;
-    if (stalled && !a.stalled) ++a.stalls;
-    a.stalled = stalled;
-    a.stalled_steps += stalled ? 1 : 0;
-  }
-
-  void record() {
-    if (!config.record) return;
-    recording.t.push_back(time);
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      const RobotState& r = robots[i];
-      RobotSeries& s = recording.robots[i];
-      s.x.push_back(r.pose.x);
-      s.y.push_back(r.pose.y);
-      s.theta.push_back(r.pose.theta);
-      s.v.push_back(r.command.v);
-      s.w.push_back(r.command.w);
-      s.v_preferred.push_back(r.preferred.v);
-      s.w_preferred.push_back(r.preferred.w);
-      // Before the first step the target is not computed yet.
-      s.target_x.push_back(steps == 0 ? nan : r.target.x());
-      s.target_y.push_back(steps == 0 ? nan : r.target.y());
-      s.formation_error.push_back(r.formation_error_m);
-      s.status.push_back(static_cast<int>(r.status));
-      s.samples_evaluated.push_back(r.samples_evaluated);
-    }
-    for (std::size_t h = 0; h < humans.size(); ++h) {
-      recording.humans[h].x.push_back(humans[h].position().x());
-      recording.humans[h].y.push_back(humans[h].position().y());
-    }
-    for (std::size_t f = 0; f < formations.size(); ++f) {
-      recording.formations[f].shape.push_back(static_cast<int>(formations[f].shape()));
-      recording.formations[f].corridor_width_m.push_back(formations[f].corridor().width_m());
-    }
-  }
-
-
-  /// Indexes every robot and human where the robots perceive it: where it is now or, with
-  /// latency, where it was latency steps ago (at t = 0 before that).
-  void index_discs() {
-    const std::size_t h_count = humans.size();
-    const std::size_t count = h_count + robots.size();
-    disc_centers.resize(count);
-    disc_radii.resize(count);
-    disc_velocities.resize(count);
-    disc_reciprocates.resize(count);
-    for (std::size_t h = 0; h < h_count; ++h) {
-      disc_centers[h_count - 1 - h] = humans[h].position();
-      disc_radii[h_count - 1 - h] = humans[h].radius_m();
-      disc_velocities[h_count - 1 - h] = humans[h].velocity();
-      disc_reciprocates[h_count - 1 - h] = 0;  // humans never reciprocate
-    }
-    for (std::size_t j = 0; j < robots.size(); ++j) {
-      disc_centers[h_count + j] = robots[j].pose.position();
-      disc_radii[h_count + j] = config.robots[j].radius_m;
-      disc_velocities[h_count + j] = velocity_vector(robots[j].pose, robots[j].command);
-      // A robot that avoids runs the same planner: it takes its share under rvo and hrvo.
-      disc_reciprocates[h_count + j] = config.robots[j].avoidance ? 1 : 0;
-    }
-    seen_centers = disc_centers.data();
-    seen_velocities = disc_velocities.data();
-    if (latency > 0) {
-      const std::size_t depth = latency + 1;
-      std::copy(disc_centers.begin(), disc_centers.end(), history_centers.begin() + (steps % depth) * count);
-      std::copy(disc_velocities.begin(), disc_velocities.end(), history_velocities.begin() + (steps % depth) * count);
-      const std::size_t seen = steps >= latency ? (steps - latency) % depth : 0;
-      seen_centers = history_centers.data() + seen * count;
-      seen_velocities = history_velocities.data() + seen * count;
-    }
-    index.build(seen_centers, disc_radii.data(), count);
-  }
-
-  /// The nearest moving discs (other robots, humans) within range of robot i, edge to edge,
-  /// at most K, nearest first (ties to humans, then to the lower index), as robot i perceives
-  /// them: where index_discs() put them, within the sensing range, with its noise; into
-  /// perceived[i] (read from the index's compact arrays, not from each disc's state).
-  void gather_neighbours(std::size_t i, ControlScratch& s) {
-    const std::size_t h_count = humans.size();
-    const double range = std::min(config.robots[i].vo.neighbour_range_m, config.sensing.range_m);
-    index.nearest(robots[i].pose.position(), range, static_cast<std::size_t>(config.max_neighbours),
-                  h_count + i, s.hits);
-    std::vector<MovingDisc>& neighbours = perceived[i];
-    neighbours.clear();
-    for (const Neighbour& hit : s.hits) {
-      // Ids: robot j is j, human h is robots.size() + h (index h_count - 1 - h).
-      const int id = hit.index >= h_count ? static_cast<int>(hit.index - h_count)
-                                          : static_cast<int>(robots.size() + h_count - 1 - hit.index);
-      neighbours.push_back({seen_centers[hit.index], seen_velocities[hit.index], disc_radii[hit.index], id,
-                            disc_reciprocates[hit.index] != 0});
-    }
-    if (!noise.empty()) {
-      for (MovingDisc& d : neighbours) noise[i].perturb(d, config.sensing);
-    }
+    recorder.contacts(world->update(robot_positions, human_positions), robots);
   }
 
   /// Every human and robot (position, velocity, radius) at time t, for the social force.
@@ -573,17 +212,17 @@ struct Simulation::Impl {
     const double dt = config.dt_s;
     const std::size_t n = robots.size();
     reshape();
-    index_discs();
+    perceiver.index(robots, humans, steps);
     const auto t_indexed = clock::now();
     // 1. Every robot's controller, from the state at time t: the preferred command, the
     //    detour, the VO planner and the drive's limits.
     next_commands.resize(n);
     // What each leader hears from its followers: the largest formation error at time t.
-    followers_error.assign(n, nan);
+    heard_errors.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      if (leader[i] < 0) continue;
-      double& e = followers_error[static_cast<std::size_t>(leader[i])];
-      e = std::isnan(e) ? robots[i].formation_error_m : std::max(e, robots[i].formation_error_m);
+      follower_errors.clear();
+      for (const std::size_t j : followers[i]) follower_errors.push_back(robots[j].formation_error_m);
+      heard_errors[i] = followers_error(follower_errors.data(), follower_errors.size());
     }
     // Each robot's controller reads the state at time t and writes only its own command and
     // state, so the robots can be split across threads in blocks with the same result.
@@ -634,10 +273,10 @@ struct Simulation::Impl {
       in.leader_pose = robots[static_cast<std::size_t>(leader[i])].pose;
       in.leader_velocity = robots[static_cast<std::size_t>(leader[i])].command;
     }
-    in.followers_error_m = followers_error[i];
-    gather_neighbours(i, s);
-    in.neighbours = perceived[i].data();
-    in.neighbour_count = perceived[i].size();
+    in.followers_error_m = heard_errors[i];
+    const std::vector<MovingDisc>& perceived = perceiver.gather(i, r.pose.position(), s.hits);
+    in.neighbours = perceived.data();
+    in.neighbour_count = perceived.size();
     in.statics = config.statics.data();
     in.static_count = config.statics.size();
     const ControlOutput out = controllers[i].update(in);
@@ -662,8 +301,8 @@ struct Simulation::Impl {
     const auto t_start = clock::now();
     const std::size_t n = robots.size();
     // Nothing is perceived here; the latency's ring still takes this step's discs.
-    for (std::vector<MovingDisc>& p : perceived) p.clear();
-    if (latency > 0) index_discs();
+    perceiver.clear();
+    if (perceiver.delayed()) perceiver.index(robots, humans, steps);
     std::vector<Twist>& next = next_commands;
     next.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -701,18 +340,10 @@ struct Simulation::Impl {
     // 3. Move everything by dt.
     for (std::size_t i = 0; i < n; ++i) {
       RobotState& r = robots[i];
-      Accumulator& a = acc[i];
-      a.accel.add(r.command, next[i], dt, config.robots[i].drive);
+      const Twist previous = r.command;
       r.command = next[i];
       r.pose = integrate(r.pose, r.command, dt);
-      a.sum_v += r.command.v;
-      a.sum_w += r.command.w;
-      a.sum_abs_w += std::abs(r.command.w);
-      a.distance += std::abs(r.command.v) * dt;  // the arc length driven, exactly
-      a.samples += r.samples_evaluated;
-      if (std::abs(r.command.v - r.preferred.v) > 1e-9 || std::abs(r.command.w - r.preferred.w) > 1e-9) {
-        ++a.avoiding_steps;
-      }
+      recorder.moved(i, previous, r);
     }
     if (any_social) {
       HumanSurroundings around;
@@ -732,21 +363,11 @@ struct Simulation::Impl {
     ++steps;
     time = static_cast<double>(steps) * dt;
     update_formation_errors();
-    for (std::size_t i = 0; i < n; ++i) {
-      if (leader[i] < 0) continue;
-      Accumulator& a = acc[i];
-      const double e = robots[i].formation_error_m;
-      a.fe_sum += e;
-      a.fe_sq += e * e;
-      a.fe_max = std::max(a.fe_max, e);
-      a.fe_final = e;
-      ++a.fe_count;
-    }
-    for (std::size_t i = 0; i < n; ++i) watch_progress(i);
+    recorder.stepped(robots);
     const auto t_moved = clock::now();
     check_collisions();
     const auto t_checked = clock::now();
-    record();
+    recorder.record(time, steps, robots, humans, formations);
     const auto t_recorded = clock::now();
     times.index_s += seconds(t_start, t_indexed);
     times.control_s += seconds(t_indexed, t_controlled);
@@ -768,63 +389,13 @@ struct Simulation::Impl {
   }
 
   RunMetrics metrics() const {
-    RunMetrics m;
-    m.dt_s = config.dt_s;
-    m.duration_s = time;
-    m.steps = steps;
-    m.completed = state == RunState::completed;
-    m.min_clearance_m = inf;
-    const double steps_d = std::max<double>(1.0, static_cast<double>(steps));
-    double samples_total = 0.0;
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      const Accumulator& a = acc[i];
-      RobotMetrics r;
-      r.name = config.robots[i].name;
-      r.role = roles[i];
-      r.mean_v = a.sum_v / steps_d;
-      r.mean_w = a.sum_w / steps_d;
-      r.mean_abs_w = a.sum_abs_w / steps_d;
-      r.distance_m = a.distance;
-      r.time_to_target_s = robots[i].time_to_target_s;
-      if (leader[i] >= 0 && a.fe_count > 0) {
-        const double count = static_cast<double>(a.fe_count);
-        r.formation_error = FormationErrorStats{a.fe_sum / count, std::sqrt(a.fe_sq / count),
-                                                a.fe_max, a.fe_final};
-      }
-      if (world) {
-        r.collisions = world->robot_episodes()[i];
-        r.steps_in_contact = world->robot_steps_in_contact()[i];
-      }
-      r.at_fault = a.at_fault;
-      r.passive = a.passive;
-      r.stalls = a.stalls;
-      r.stalled_s = static_cast<double>(a.stalled_steps) * config.dt_s;
-      r.w_sign_changes_per_min = time > 0.0 ? a.w_sign_changes / (time / 60.0) : 0.0;
-      m.at_fault += a.at_fault;
-      m.passive += a.passive;
-      m.stalls += a.stalls;
-      r.min_clearance_m = a.min_clearance;
-      r.avoiding_s = static_cast<double>(a.avoiding_steps) * config.dt_s;
-      r.mean_samples_evaluated = a.samples / steps_d;
-      r.max_linear_accel_mps2 = a.accel.max_linear_mps2;
-      r.max_angular_accel_radps2 = a.accel.max_angular_radps2;
-      r.accel_limit_violations = a.accel.steps_over_limit;
-      m.accel_limit_violations += a.accel.steps_over_limit;
-      samples_total += r.mean_samples_evaluated;
-      m.min_clearance_m = std::min(m.min_clearance_m, r.min_clearance_m);
-      m.robots.push_back(std::move(r));
-    }
-    if (world) {
-      m.collisions = world->episodes();
-      m.steps_in_contact = world->steps_in_contact();
-    }
-    m.mean_samples_evaluated = samples_total / std::max<double>(1.0, static_cast<double>(robots.size()));
-    m.reshapes = static_cast<int>(events.size());
-    return m;
+    return recorder.metrics(time, steps, state == RunState::completed, roles, robots, world ? &*world : nullptr,
+                            static_cast<int>(events.size()));
   }
 
   std::vector<Twist> next_commands;
-  std::vector<double> followers_error;  // per robot: the largest error of its followers (m), NaN
+  std::vector<double> heard_errors;     // per robot: followers_error() of its followers (m), NaN
+  std::vector<double> follower_errors;  // scratch: one robot's followers' errors
 };
 
 Simulation::Simulation(WorldConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {}
@@ -850,7 +421,7 @@ const WorldConfig& Simulation::config() const { return impl_->config; }
 const std::vector<RobotState>& Simulation::robots() const { return impl_->robots; }
 const std::vector<Human>& Simulation::humans() const { return impl_->humans; }
 const std::vector<RobotRole>& Simulation::roles() const { return impl_->roles; }
-const Recording& Simulation::recording() const { return impl_->recording; }
+const Recording& Simulation::recording() const { return impl_->recorder.recording(); }
 const CollisionWorld* Simulation::collisions() const {
   return impl_->world ? &*impl_->world : nullptr;
 }
@@ -859,7 +430,7 @@ const StepTimes& Simulation::step_times() const { return impl_->times; }
 const std::vector<ReshapeEvent>& Simulation::reshape_events() const { return impl_->events; }
 const std::vector<ReshapingFormation>& Simulation::formations() const { return impl_->formations; }
 const std::vector<MovingDisc>& Simulation::perceived(std::size_t robot) const {
-  return impl_->perceived.at(robot);
+  return impl_->perceiver.perceived(robot);
 }
 int Simulation::robot_index(const std::string& name) const {
   const auto it = impl_->names.find(name);
