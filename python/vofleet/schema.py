@@ -252,24 +252,7 @@ SOCIAL = Section(
     "the unit push and w(phi) = lambda + (1 - lambda) (1 + cos phi) / 2 for phi the angle off the walking "
     "direction. Only for `model: social_force`.",
     _core.SocialForceParams,
-    (
-        Field("relaxation_time_s", "float", "s", "tau of the driving force; must be >= dt_s", "positive"),
-        Field("max_speed_mps", "float", "m/s", "largest speed however hard it is pushed; >= speed_mps", "positive"),
-        Field("human_strength_mps2", "float", "m/s^2", "A: another human's push at contact", "non_negative"),
-        Field("human_range_m", "float", "m", "B: the distance over which it falls by a factor e", "positive"),
-        Field("robot_strength_mps2", "float", "m/s^2", "A_r: a robot's push at contact (when noticed)",
-              "non_negative"),
-        Field("robot_range_m", "float", "m", "B_r: the distance over which it falls by a factor e", "positive"),
-        Field("obstacle_strength_mps2", "float", "m/s^2", "A_o: a static obstacle's push at contact",
-              "non_negative"),
-        Field("obstacle_range_m", "float", "m", "B_o: the distance over which it falls by a factor e", "positive"),
-        Field("anisotropy", "float", "-", "lambda: weight of a push from behind (1 = no field of view)",
-              "unit_interval"),
-        Field("interaction_range_m", "float", "m", "farther than this, surface to surface, nothing pushes",
-              "positive"),
-        Field("waypoint_tolerance_m", "float", "m", "an intermediate waypoint is passed within this distance",
-              "positive"),
-    ),
+    core_fields(_core.SocialForceParams),
 )
 
 SHAPE = Section(
@@ -333,21 +316,7 @@ SENSING = Section(
     "without this section. The planner is not told of the noise unless `vo.position_sigma_m` and "
     "`vo.velocity_sigma_mps` say so.",
     _core.SensingParams,
-    (
-        Field("position_sigma_m", "float", "m",
-              "sigma of the Gaussian noise on each coordinate of a perceived position, drawn every step",
-              "non_negative"),
-        Field("velocity_sigma_mps", "float", "m/s", "the same for a perceived velocity", "non_negative"),
-        Field("range_m", "float", "m",
-              "discs whose edge is farther than this from the robot are not perceived; .inf = no limit",
-              "positive_or_inf"),
-        Field("latency_s", "float", "s",
-              "the others are seen as they were this long ago, rounded to whole dt_s (at most 1000); before "
-              "that, as at t = 0", "non_negative"),
-        Field("seed", "int", "-",
-              "seed of the noise: robot i draws from mt19937_64 seeded with SplitMix64(seed + (i + 1) * "
-              "0x9E3779B97F4A7C15); the same seed gives the same run", "non_negative"),
-    ),
+    core_fields(_core.SensingParams),
 )
 
 # Keys whose value is structured; documented in docs/scenarios.md by hand-written prose

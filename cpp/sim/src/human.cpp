@@ -16,20 +16,7 @@ const char* to_string(HumanModel model) {
   return "unknown";
 }
 
-void SocialForceParams::validate(const std::string& prefix) const {
-  require_positive(join_field(prefix, "relaxation_time_s"), relaxation_time_s);
-  require_positive(join_field(prefix, "max_speed_mps"), max_speed_mps);
-  require_non_negative(join_field(prefix, "human_strength_mps2"), human_strength_mps2);
-  require_positive(join_field(prefix, "human_range_m"), human_range_m);
-  require_non_negative(join_field(prefix, "robot_strength_mps2"), robot_strength_mps2);
-  require_positive(join_field(prefix, "robot_range_m"), robot_range_m);
-  require_non_negative(join_field(prefix, "obstacle_strength_mps2"), obstacle_strength_mps2);
-  require_positive(join_field(prefix, "obstacle_range_m"), obstacle_range_m);
-  require_non_negative(join_field(prefix, "anisotropy"), anisotropy);
-  if (anisotropy > 1.0) throw ConfigError(join_field(prefix, "anisotropy"), "must be <= 1", anisotropy);
-  require_positive(join_field(prefix, "interaction_range_m"), interaction_range_m);
-  require_positive(join_field(prefix, "waypoint_tolerance_m"), waypoint_tolerance_m);
-}
+void SocialForceParams::validate(const std::string& prefix) const { check_fields(*this, prefix); }
 
 void HumanConfig::validate(const std::string& prefix) const {
   require_positive(join_field(prefix, "radius_m"), radius_m);

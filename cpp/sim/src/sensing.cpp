@@ -16,10 +16,7 @@ std::size_t SensingParams::latency_steps(double dt_s) const {
 }
 
 void SensingParams::validate(double dt_s, const std::string& prefix) const {
-  require_non_negative(join_field(prefix, "position_sigma_m"), position_sigma_m);
-  require_non_negative(join_field(prefix, "velocity_sigma_mps"), velocity_sigma_mps);
-  require_positive_or_inf(join_field(prefix, "range_m"), range_m);
-  require_non_negative(join_field(prefix, "latency_s"), latency_s);
+  check_fields(*this, prefix);
   if (latency_steps(dt_s) > max_latency_steps) {
     throw ConfigError(join_field(prefix, "latency_s"), "must be at most 1000 control periods (dt_s)",
                       latency_s);

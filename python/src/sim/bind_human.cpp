@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "bind_common.hpp"
+#include "bind_fields.hpp"
 #include "vofleet/sim/human.hpp"
 
 namespace vofleet_py {
@@ -17,7 +18,6 @@ void init_human(py::module_& m) {
       .value("social_force", HumanModel::social_force,
              "Helbing & Molnar's social force: heads for its waypoints, avoids others");
 
-  const SocialForceParams s0{};
   py::class_<SocialForceParams> social(
       m, "SocialForceParams",
       "The social-force model of Helbing & Molnar (1995) with the circular repulsion of Helbing, "
@@ -25,64 +25,10 @@ void init_human(py::module_& m) {
       "n w(phi) over humans and (when noticed) robots + sum A_o exp((r - d) / B_o) n over static "
       "obstacles, w(phi) = lambda + (1 - lambda)(1 + cos phi) / 2; semi-implicit Euler, |v| "
       "clamped to max_speed_mps.");
+  def_fields(social);
   social
-      .def(py::init([](double relaxation_time_s, double max_speed_mps, double human_strength_mps2,
-                       double human_range_m, double robot_strength_mps2, double robot_range_m,
-                       double obstacle_strength_mps2, double obstacle_range_m, double anisotropy,
-                       double interaction_range_m, double waypoint_tolerance_m) {
-             SocialForceParams p;
-             p.relaxation_time_s = relaxation_time_s;
-             p.max_speed_mps = max_speed_mps;
-             p.human_strength_mps2 = human_strength_mps2;
-             p.human_range_m = human_range_m;
-             p.robot_strength_mps2 = robot_strength_mps2;
-             p.robot_range_m = robot_range_m;
-             p.obstacle_strength_mps2 = obstacle_strength_mps2;
-             p.obstacle_range_m = obstacle_range_m;
-             p.anisotropy = anisotropy;
-             p.interaction_range_m = interaction_range_m;
-             p.waypoint_tolerance_m = waypoint_tolerance_m;
-             return p;
-           }),
-           py::arg("relaxation_time_s") = s0.relaxation_time_s,
-           py::arg("max_speed_mps") = s0.max_speed_mps,
-           py::arg("human_strength_mps2") = s0.human_strength_mps2,
-           py::arg("human_range_m") = s0.human_range_m,
-           py::arg("robot_strength_mps2") = s0.robot_strength_mps2,
-           py::arg("robot_range_m") = s0.robot_range_m,
-           py::arg("obstacle_strength_mps2") = s0.obstacle_strength_mps2,
-           py::arg("obstacle_range_m") = s0.obstacle_range_m,
-           py::arg("anisotropy") = s0.anisotropy,
-           py::arg("interaction_range_m") = s0.interaction_range_m,
-           py::arg("waypoint_tolerance_m") = s0.waypoint_tolerance_m)
-      .def_readwrite("relaxation_time_s", &SocialForceParams::relaxation_time_s,
-                     "tau of the driving force (s); > 0 and >= the world's dt_s")
-      .def_readwrite("max_speed_mps", &SocialForceParams::max_speed_mps,
-                     "largest walking speed (m/s); > 0 and >= the desired speed")
-      .def_readwrite("human_strength_mps2", &SocialForceParams::human_strength_mps2,
-                     "A: another human's repulsion at contact (m/s^2); >= 0")
-      .def_readwrite("human_range_m", &SocialForceParams::human_range_m,
-                     "B: its decay length (m); > 0")
-      .def_readwrite("robot_strength_mps2", &SocialForceParams::robot_strength_mps2,
-                     "A_r: a robot's repulsion at contact (m/s^2), when noticed; >= 0")
-      .def_readwrite("robot_range_m", &SocialForceParams::robot_range_m,
-                     "B_r: its decay length (m); > 0")
-      .def_readwrite("obstacle_strength_mps2", &SocialForceParams::obstacle_strength_mps2,
-                     "A_o: a static obstacle's repulsion at contact (m/s^2); >= 0")
-      .def_readwrite("obstacle_range_m", &SocialForceParams::obstacle_range_m,
-                     "B_o: its decay length (m); > 0")
-      .def_readwrite("anisotropy", &SocialForceParams::anisotropy,
-                     "lambda: weight of a repulsion from behind, in [0, 1]")
-      .def_readwrite("interaction_range_m", &SocialForceParams::interaction_range_m,
-                     "farther than this, surface to surface, nothing pushes (m); > 0")
-      .def_readwrite("waypoint_tolerance_m", &SocialForceParams::waypoint_tolerance_m,
-                     "an intermediate waypoint is passed within this distance (m); > 0")
       .def("validate", &SocialForceParams::validate, py::arg("prefix") = "social",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
-  add_struct_protocols(social, {"relaxation_time_s", "max_speed_mps", "human_strength_mps2",
-                                "human_range_m", "robot_strength_mps2", "robot_range_m",
-                                "obstacle_strength_mps2", "obstacle_range_m", "anisotropy",
-                                "interaction_range_m", "waypoint_tolerance_m"});
 
   const HumanConfig h0{};
   py::class_<HumanConfig> config(

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "bind_common.hpp"
+#include "bind_fields.hpp"
 #include "vofleet/sim/world_config.hpp"
 
 namespace vofleet_py {
@@ -123,24 +124,12 @@ void init_world(py::module_& m) {
       "How every robot perceives the other robots and the humans: seeded Gaussian noise, a range "
       "and a latency (static obstacles and the leader pose stay exact). The defaults perceive "
       "everything exactly.");
-  sensing.def(py::init<>())
-      .def_readwrite("position_sigma_m", &SensingParams::position_sigma_m,
-                     "Standard deviation of each coordinate of the noise on a perceived position "
-                     "(m), drawn every step; >= 0")
-      .def_readwrite("velocity_sigma_mps", &SensingParams::velocity_sigma_mps,
-                     "The same for the perceived velocity (m/s); >= 0")
-      .def_readwrite("range_m", &SensingParams::range_m,
-                     "Discs whose edge is farther than this are not perceived (m); > 0, inf = no limit")
-      .def_readwrite("latency_s", &SensingParams::latency_s,
-                     "The others are seen as they were this long ago (s), rounded to whole control "
-                     "periods; >= 0, at most 1000 periods")
-      .def_readwrite("seed", &SensingParams::seed,
-                     "Seed of the noise; robot i draws from mt19937_64(stream_seed(seed, i))")
+  def_fields(sensing);
+  sensing
       .def("latency_steps", &SensingParams::latency_steps, py::arg("dt_s"),
            "Whole control periods of latency: round(latency_s / dt_s).")
       .def("validate", &SensingParams::validate, py::arg("dt_s"), py::arg("prefix") = "sensing",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
-  add_struct_protocols(sensing, {"position_sigma_m", "velocity_sigma_mps", "range_m", "latency_s", "seed"});
 
   const WorldConfig w0{};
   py::class_<WorldConfig> world(m, "WorldConfig",

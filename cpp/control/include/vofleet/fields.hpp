@@ -109,8 +109,17 @@ void check_fields(const S& value, const std::string& prefix) {
     if constexpr (std::is_floating_point_v<T>) {
       detail::check_number(join_field(prefix, f.name), f.check, f.max, value.*(f.member));
     } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
-      detail::check_whole_number(join_field(prefix, f.name), f.check, f.max,
-                                 static_cast<long long>(value.*(f.member)));
+      const T v = value.*(f.member);
+      long long whole = 0;
+      if constexpr (std::is_unsigned_v<T>) {
+        // An unsigned value past the largest long long (a seed) is >= every lower bound.
+        constexpr auto top = std::numeric_limits<long long>::max();
+        whole = static_cast<unsigned long long>(v) > static_cast<unsigned long long>(top) ? top
+                                                                                            : static_cast<long long>(v);
+      } else {
+        whole = static_cast<long long>(v);
+      }
+      detail::check_whole_number(join_field(prefix, f.name), f.check, f.max, whole);
     }
   });
 }

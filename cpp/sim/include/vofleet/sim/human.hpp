@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "vofleet/fields.hpp"
 #include "vofleet/geometry.hpp"
 #include "vofleet/types.hpp"
 #include "vofleet/vo_planner.hpp"
@@ -35,41 +36,59 @@ const char* to_string(HumanModel model);
 /// to the other: 1 ahead, lambda behind. Integration is semi-implicit Euler (v first, then x
 /// with the new v) with |v| clamped to max_speed_mps.
 struct SocialForceParams {
-  /// tau of the driving force (s); > 0, and >= the world's dt_s so that the relaxation
-  /// towards the desired velocity does not overshoot in one step. Helbing & Molnar: 0.5 s.
   double relaxation_time_s = 0.5;
-  /// Largest walking speed, however hard the human is pushed (m/s); > 0 and >= the desired
-  /// speed. 1.3 times Helbing & Molnar's mean desired speed of 1.34 m/s.
   double max_speed_mps = 1.74;
-  /// A: the repulsion of another human at contact (m/s^2); >= 0. Above max_speed_mps /
-  /// relaxation_time_s (3.5 m/s^2 by default), so that no walker pressing on to its goal can
-  /// push into another. Helbing & Molnar's V0 = 2.1 m^2/s^2 and sigma = 0.3 m, read in this
-  /// circular form (A = 2.1 m/s^2, B = 0.3 m), let two walkers meeting head on at 1.2 m/s
-  /// overlap by 0.28 m: their ellipse, which shrinks with the other's step, pushes an oncoming
-  /// walker harder than its distance alone does.
   double human_strength_mps2 = 5.0;
-  /// B: the distance over which that repulsion falls by a factor e (m); > 0. About a body
-  /// width, so that walkers begin to give way a step or two before they meet.
   double human_range_m = 0.5;
-  /// A_r: the repulsion of a robot at contact (m/s^2); >= 0. Used when notices_robots.
   double robot_strength_mps2 = 5.0;
-  /// B_r (m); > 0.
   double robot_range_m = 0.5;
-  /// A_o: the repulsion of a static obstacle at contact (m/s^2); >= 0. Helbing & Molnar's
-  /// walls, U0 / R exp(-b / R) with U0 = 10 m^2/s^2 and R = 0.2 m, give 11 m/s^2 at the
-  /// contact of a 0.3 m disc.
   double obstacle_strength_mps2 = 10.0;
-  /// B_o (m); > 0. Helbing & Molnar's R.
   double obstacle_range_m = 0.2;
-  /// lambda, the weight of a repulsion from behind, in [0, 1] (1: no field of view).
-  /// Helbing & Molnar weigh what is outside the field of view by c = 0.5.
   double anisotropy = 0.5;
-  /// Humans, robots and obstacles farther than this, surface to surface, exert nothing (m); > 0.
   double interaction_range_m = 5.0;
-  /// An intermediate waypoint counts as passed within this distance of it (m); > 0. At the
-  /// last one (not looping) the desired speed falls to distance / relaxation_time_s, so that
-  /// the human comes to stand there and walks back when pushed away.
   double waypoint_tolerance_m = 0.3;
+
+  static constexpr auto fields() {
+    using P = SocialForceParams;
+    return std::make_tuple(
+        // >= dt_s (WorldConfig checks it) so that the relaxation towards the desired velocity
+        // does not overshoot in one step. Helbing & Molnar: 0.5 s.
+        field("relaxation_time_s", &P::relaxation_time_s, "s", Check::positive,
+              "tau of the driving force; must be >= dt_s"),
+        // 1.3 times Helbing & Molnar's mean desired speed of 1.34 m/s.
+        field("max_speed_mps", &P::max_speed_mps, "m/s", Check::positive,
+              "largest speed however hard it is pushed; >= speed_mps"),
+        // Above max_speed_mps / relaxation_time_s (3.5 m/s^2 by default), so that no walker
+        // pressing on to its goal can push into another. Helbing & Molnar's V0 = 2.1 m^2/s^2 and
+        // sigma = 0.3 m, read in this circular form (A = 2.1 m/s^2, B = 0.3 m), let two walkers
+        // meeting head on at 1.2 m/s overlap by 0.28 m: their ellipse, which shrinks with the
+        // other's step, pushes an oncoming walker harder than its distance alone does.
+        field("human_strength_mps2", &P::human_strength_mps2, "m/s^2", Check::non_negative,
+              "A: another human's push at contact"),
+        // About a body width, so that walkers begin to give way a step or two before they meet.
+        field("human_range_m", &P::human_range_m, "m", Check::positive,
+              "B: the distance over which it falls by a factor e"),
+        field("robot_strength_mps2", &P::robot_strength_mps2, "m/s^2", Check::non_negative,
+              "A_r: a robot's push at contact (when noticed)"),
+        field("robot_range_m", &P::robot_range_m, "m", Check::positive,
+              "B_r: the distance over which it falls by a factor e"),
+        // Helbing & Molnar's walls, U0 / R exp(-b / R) with U0 = 10 m^2/s^2 and R = 0.2 m, give
+        // 11 m/s^2 at the contact of a 0.3 m disc.
+        field("obstacle_strength_mps2", &P::obstacle_strength_mps2, "m/s^2", Check::non_negative,
+              "A_o: a static obstacle's push at contact"),
+        // Helbing & Molnar's R.
+        field("obstacle_range_m", &P::obstacle_range_m, "m", Check::positive,
+              "B_o: the distance over which it falls by a factor e"),
+        // Helbing & Molnar weigh what is outside the field of view by c = 0.5.
+        field("anisotropy", &P::anisotropy, "-", Check::unit_interval,
+              "lambda: weight of a push from behind (1 = no field of view)"),
+        field("interaction_range_m", &P::interaction_range_m, "m", Check::positive,
+              "farther than this, surface to surface, nothing pushes"),
+        // At the last waypoint (not looping) the desired speed falls to distance /
+        // relaxation_time_s, so that the human comes to stand there and walks back when pushed.
+        field("waypoint_tolerance_m", &P::waypoint_tolerance_m, "m", Check::positive,
+              "an intermediate waypoint is passed within this distance"));
+  }
 
   void validate(const std::string& prefix = "social") const;
 };

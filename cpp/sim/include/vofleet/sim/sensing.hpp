@@ -14,6 +14,7 @@
 #include <string>
 
 #include "vofleet/types.hpp"
+#include "vofleet/fields.hpp"
 #include "vofleet/seed.hpp"
 #include "vofleet/vo_planner.hpp"
 
@@ -23,24 +24,33 @@ namespace vofleet {
 /// the same for every robot, each with its own noise stream. The defaults perceive everything
 /// exactly, at once, at any distance (a run is then bit for bit the one without sensing).
 struct SensingParams {
-  /// Standard deviation of each coordinate (x and y, independent) of the noise added to a
-  /// perceived disc's position (m); >= 0. Drawn afresh every step for every perceived disc.
   double position_sigma_m = 0.0;
-  /// The same for its velocity (m/s); >= 0.
   double velocity_sigma_mps = 0.0;
-  /// Discs whose edge is farther than this from the robot's centre (edge distance, as for
-  /// VoParams::neighbour_range_m, measured to where the disc was `latency_s` ago) are not
-  /// perceived (m); > 0, .inf = no limit. The planner uses min(range_m, neighbour_range_m).
   double range_m = std::numeric_limits<double>::infinity();
-  /// The robot sees the other robots and the humans as they were this long ago (s), rounded
-  /// to whole control periods: latency_steps() = round(latency_s / dt_s). Before that much
-  /// time has passed it sees them as they were at t = 0. Its own pose is current (odometry);
-  /// >= 0, at most 1000 control periods.
   double latency_s = 0.0;
-  /// Seed of the noise. Robot i draws from std::mt19937_64 seeded with
-  /// stream_seed(seed, i) (a SplitMix64 of the two), so the same seed gives
-  /// bit-identical runs and robots draw independently of each other.
   std::uint64_t seed = 0;
+
+  static constexpr auto fields() {
+    using P = SensingParams;
+    return std::make_tuple(
+        field("position_sigma_m", &P::position_sigma_m, "m", Check::non_negative,
+              "sigma of the Gaussian noise on each coordinate (x, y independent) of a perceived disc's "
+              "position, drawn every step"),
+        field("velocity_sigma_mps", &P::velocity_sigma_mps, "m/s", Check::non_negative,
+              "the same for a perceived velocity"),
+        // Edge distance, as for VoParams::neighbour_range_m, measured to where the disc was
+        // latency_s ago. The planner uses min(range_m, neighbour_range_m).
+        field("range_m", &P::range_m, "m", Check::positive_or_inf,
+              "discs whose edge is farther than this from the robot are not perceived"),
+        // latency_steps() = round(latency_s / dt_s); the robot's own pose is current (odometry).
+        field("latency_s", &P::latency_s, "s", Check::non_negative,
+              "the others are seen as they were this long ago, rounded to whole dt_s (at most 1000); "
+              "before that, as at t = 0"),
+        // The same seed gives bit-identical runs, and robots draw independently of each other.
+        field("seed", &P::seed, "-", Check::non_negative,
+              "seed of the noise: robot i draws from mt19937_64 seeded with stream_seed(seed, i), "
+              "SplitMix64(seed + (i + 1) * 0x9E3779B97F4A7C15)"));
+  }
 
   /// Whole control periods of latency for a period of dt_s.
   std::size_t latency_steps(double dt_s) const;
