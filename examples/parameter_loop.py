@@ -32,7 +32,7 @@ def main(path: Path) -> int:
         run = with_horizon(base, horizon).run(record=False).to_dict()
         leader = next(r for r in run["robots"] if r["role"] == "leader")
         errors = [r["formation_error"]["mean"] for r in run["robots"] if r["formation_error"]]
-        time = f"{leader['time_to_target']:.1f}" if leader["time_to_target"] is not None else "not reached"
+        time = f"{leader['time_to_target_s']:.1f}" if leader["time_to_target_s"] is not None else "not reached"
         print(f"{horizon:>12.1f} {run['collisions']['total']:>10d} {time:>16} "
               f"{sum(errors) / len(errors):>26.3f}")
     return 0

@@ -13,8 +13,8 @@ same arguments, and compare the two outputs (`diff`): every line must be equal.
 
 The metrics JSON is compared by content, not by layout: keys are sorted and the names of
 RunMetrics' C++ fields (`distance_m`, `time_to_target_s`, ...) and those of the older Python
-shape (`distance`, `time_to_target`, ...) are read as one, so a change of the JSON's names
-alone does not change the fingerprint. Floats are written with float.hex().
+shape (`distance`, `time_to_target`, ...; `reshapes` as the list of events) are read as one, so a
+change of the JSON's names alone does not change the fingerprint. Floats are written with float.hex().
 
 Usage: tools/identity_check.py [--vofleet EXE] [--bench-sizes 10,100] [--no-bench] [FILE ...]
 """
@@ -53,6 +53,10 @@ def canonical(value: Any) -> Any:
         out = {}
         for key, item in value.items():
             if key in _NOT_RESULTS:
+                continue
+            if key == "reshapes" and isinstance(item, list):  # the older shape: the events, no count
+                out["reshape_events"] = canonical(item)
+                out["reshapes"] = len(item)
                 continue
             out[_ALIASES.get(key, key)] = canonical(item)
         return dict(sorted(out.items()))
@@ -127,8 +131,8 @@ def run_bench(vofleet_exe: str, sizes: str, tmp: Path) -> list[str]:
     out = tmp / "bench.json"
     cmd = [vofleet_exe, "bench", "--scenes", "circle,circle-rvo,crowd", "--sizes", sizes, "--crowd-n", "50",
            "--impls", "vofleet-planner,vofleet-step", "--repeats", "1", "--build-cpp", "--json", str(out),
-           # No wall-time budget: a run cut short on a busy machine would change the outcomes.
-           "--budget-s", "1e6",
+           # A budget of 8 hours: a run cut short on a busy machine would change the outcomes.
+           "--budget-s", "3e4",
            "--out-md", str(tmp / "bench.md"), "--plot", str(tmp / "bench.png")]
     subprocess.run(cmd, check=True, capture_output=True, cwd=ROOT)
     lines = []

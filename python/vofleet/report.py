@@ -80,8 +80,8 @@ def _table(result: RunResult, rows: dict[str, PaperRow]) -> list[str]:
 
     row("Mean linear velocity (m/s)", [_cell(rows[n].mean_v, ours[n]["mean_v"]) for n in names])
     row("Mean angular velocity (rad/s)", [_cell(rows[n].mean_w, ours[n]["mean_w"], relative=False) for n in names])
-    row("Distance (m)", [_cell(rows[n].distance, ours[n]["distance"]) for n in names])
-    row("Time to target (s)", [_cell(rows[n].time_to_target, ours[n]["time_to_target"], 1) for n in names])
+    row("Distance (m)", [_cell(rows[n].distance, ours[n]["distance_m"]) for n in names])
+    row("Time to target (s)", [_cell(rows[n].time_to_target, ours[n]["time_to_target_s"], 1) for n in names])
     row("Formation error, mean (m)", [_cell(rows[n].formation_error,
                                             ours[n]["formation_error"]["mean"] if ours[n]["formation_error"] else None)
                                       for n in names])
@@ -93,7 +93,7 @@ def _table(result: RunResult, rows: dict[str, PaperRow]) -> list[str]:
     lines.append("| --- | --- | --- | --- | --- | --- | --- |")
     for n in names:
         fe = ours[n]["formation_error"]
-        clearance = ours[n]["min_clearance"]
+        clearance = ours[n]["min_clearance_m"]
         c_text = f"{clearance:.3f}" if clearance is not None else "-"
         if fe:
             lines.append(f"| {n} | {fe['mean']:.3f} | {fe['rms']:.3f} | {fe['max']:.3f} | {fe['final']:.3f} | "
@@ -129,14 +129,14 @@ def _formation_aware_section(pairs: Sequence[tuple[RunResult, RunResult]], figur
                 fe = robots[n]["formation_error"] if n in robots else None
                 cells.append(f"{fe['mean']:.3f} / {fe['rms']:.3f} / {fe['max']:.3f}" if fe else "-")
             leader = next(r for r in run["robots"] if r["role"] == "leader")
-            time = f"{leader['time_to_target']:.1f}" if leader["time_to_target"] is not None else "not reached"
+            time = f"{leader['time_to_target_s']:.1f}" if leader["time_to_target_s"] is not None else "not reached"
             lines.append(f"| {baseline.scenario.name} | {label} | " + " | ".join(cells)
-                         + f" | {time} | {run['collisions']['total']} | {_metres(run['min_clearance'])} |")
+                         + f" | {time} | {run['collisions']['total']} | {_metres(run['min_clearance_m'])} |")
         before = {r["name"]: r["formation_error"] for r in runs[0]["robots"] if r["formation_error"]}
         after = {r["name"]: r["formation_error"] for r in runs[1]["robots"] if r["formation_error"]}
         parts = [f"{n} {_pct(after[n]['mean'], before[n]['mean']):+.1f}%" for n in followers
                  if n in before and n in after and before[n]["mean"] > 0]
-        times = [next(r for r in run["robots"] if r["role"] == "leader")["time_to_target"] for run in runs]
+        times = [next(r for r in run["robots"] if r["role"] == "leader")["time_to_target_s"] for run in runs]
         if None not in times:
             parts.append(f"leader time to target {_pct(times[1], times[0]):+.1f}%")
         changes.append(f"- {baseline.scenario.name}: " + ", ".join(parts) + ".")
@@ -176,9 +176,9 @@ def render_report(results: Sequence[RunResult], controls: Sequence[RunResult], f
         lines += _table(result, rows)
         lines.append("")
         c = run["collisions"]
-        lines.append(f"Run: {run['state']} after {run['duration']:.1f} s; collisions {c['total']} "
+        lines.append(f"Run: {run['state']} after {run['duration_s']:.1f} s; collisions {c['total']} "
                      f"(robot-robot {c['robot_robot']}, robot-human {c['robot_human']}, "
-                     f"robot-static {c['robot_static']}); least clearance {_metres(run['min_clearance'])}.")
+                     f"robot-static {c['robot_static']}); least clearance {_metres(run['min_clearance_m'])}.")
         lines.append("")
         for path in figures.get(key, []):
             rel = path.relative_to(out_dir) if path.is_relative_to(out_dir) else path
@@ -189,11 +189,11 @@ def render_report(results: Sequence[RunResult], controls: Sequence[RunResult], f
         lines.append("")
         leader = next(r for r in run["robots"] if r["role"] == "leader")
         paper_leader = rows["robot1"]
-        if leader["time_to_target"] is not None and paper_leader.time_to_target is not None:
-            notes.append(f"{key}: leader time to target {leader['time_to_target']:.1f} s against "
-                         f"{paper_leader.time_to_target:.1f} s ({_pct(leader['time_to_target'], paper_leader.time_to_target):+.1f}%), "
-                         f"path {leader['distance']:.2f} m against {paper_leader.distance:.3f} m "
-                         f"({_pct(leader['distance'], paper_leader.distance):+.1f}%).")
+        if leader["time_to_target_s"] is not None and paper_leader.time_to_target is not None:
+            notes.append(f"{key}: leader time to target {leader['time_to_target_s']:.1f} s against "
+                         f"{paper_leader.time_to_target:.1f} s ({_pct(leader['time_to_target_s'], paper_leader.time_to_target):+.1f}%), "
+                         f"path {leader['distance_m']:.2f} m against {paper_leader.distance:.3f} m "
+                         f"({_pct(leader['distance_m'], paper_leader.distance):+.1f}%).")
         else:
             notes.append(f"{key}: the leader did not reach its goal.")
 
@@ -207,7 +207,7 @@ def render_report(results: Sequence[RunResult], controls: Sequence[RunResult], f
             run = control.to_dict()
             c = run["collisions"]
             lines.append(f"| {run['scenario']} | {c['total']} | {c['robot_robot']} | {c['robot_human']} | "
-                         f"{c['robot_static']} | {_metres(run['min_clearance'])} |")
+                         f"{c['robot_static']} | {_metres(run['min_clearance_m'])} |")
         lines.append("")
 
     if formation_aware:

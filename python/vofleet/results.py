@@ -30,21 +30,22 @@ class RunnableScenario(Protocol):
     def robot_names(self) -> list[str]: ...
 
 
-def _finite_or_none(x: float) -> Optional[float]:
-    return float(x) if math.isfinite(x) else None
+def json_value(value: Any) -> Any:
+    """`value` with every non-finite float as None (JSON has no inf or nan), at every depth."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: json_value(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_value(v) for v in value]
+    return value
 
 
 def _reshape_dict(event: Any, world: Any) -> dict:
     formation = world.formations[event.formation]
-    return {"time": event.time_s, "formation": event.formation, "leader": formation.leader,
+    return {"time_s": event.time_s, "formation": event.formation, "leader": formation.leader,
             "from": formation.shapes[event.from_shape].kind.name, "to": formation.shapes[event.to_shape].kind.name,
-            "from_shape": event.from_shape, "to_shape": event.to_shape,
-            "corridor_width": _finite_or_none(event.corridor_width_m)}
-
-
-def _collisions_dict(c: Any) -> dict:
-    return {"robot_robot": c.robot_robot, "robot_human": c.robot_human,
-            "robot_static": c.robot_static, "total": c.total()}
+            "from_shape": event.from_shape, "to_shape": event.to_shape, "corridor_width_m": event.corridor_width_m}
 
 
 @dataclass
@@ -69,55 +70,19 @@ class RunResult:
         return self.recording.robots[self.scenario.robot_names.index(name)]
 
     def to_dict(self) -> dict:
-        m = self.metrics
-        robots = []
-        for r in m.robots:
-            fe = r.formation_error
-            robots.append({
-                "name": r.name,
-                "role": str(r.role.name),
-                "mean_v": r.mean_v,
-                "mean_w": r.mean_w,
-                "mean_abs_w": r.mean_abs_w,
-                "distance": r.distance_m,
-                "time_to_target": r.time_to_target_s,
-                "formation_error": None if fe is None else
-                {"mean": fe.mean, "rms": fe.rms, "max": fe.max, "final": fe.final},
-                "collisions": _collisions_dict(r.collisions),
-                "at_fault": _collisions_dict(r.at_fault),
-                "passive": _collisions_dict(r.passive),
-                "steps_in_contact": r.steps_in_contact,
-                "stalls": r.stalls,
-                "stalled_s": r.stalled_s,
-                "w_sign_changes_per_min": r.w_sign_changes_per_min,
-                "min_clearance": _finite_or_none(r.min_clearance_m),
-                "avoiding_s": r.avoiding_s,
-                "mean_samples_evaluated": r.mean_samples_evaluated,
-                "max_linear_accel": r.max_linear_accel_mps2,
-                "max_angular_accel": r.max_angular_accel_radps2,
-                "accel_limit_violations": r.accel_limit_violations,
-            })
-        return {
+        """The run as JSON values, in the one shape documented in docs/results.md: the scenario and
+        how the run ended, then the core's metrics as RunMetrics.to_dict() gives them (names
+        with their units), the reshape events, the version. Non-finite numbers are None."""
+        out: dict[str, Any] = {
             "scenario": self.scenario.name,
             "source": self.scenario.source,
             "avoidance": self.avoidance,
-            "dt": m.dt_s,
-            "duration": m.duration_s,
-            "steps": int(m.steps),
             "state": self.state,
-            "completed": bool(m.completed),
-            "robots": robots,
-            "collisions": _collisions_dict(m.collisions),
-            "at_fault": _collisions_dict(m.at_fault),
-            "passive": _collisions_dict(m.passive),
-            "steps_in_contact": m.steps_in_contact,
-            "stalls": m.stalls,
-            "accel_limit_violations": m.accel_limit_violations,
-            "min_clearance": _finite_or_none(m.min_clearance_m),
-            "mean_samples_evaluated": m.mean_samples_evaluated,
-            "reshapes": [_reshape_dict(e, self.scenario.world) for e in self.reshapes],
-            "version": _core.__version__,
         }
+        out.update(self.metrics.to_dict())
+        out["reshape_events"] = [_reshape_dict(e, self.scenario.world) for e in self.reshapes]
+        out["version"] = _core.__version__
+        return json_value(out)
 
     def to_json(self) -> str:
         return json.dumps(self.to_dict(), indent=2, allow_nan=False) + "\n"
@@ -179,18 +144,18 @@ def format_table(run: dict) -> str:
     rows = [
         ("Mean linear velocity (m/s)", [_fmt(r["mean_v"]) for r in robots]),
         ("Mean angular velocity (rad/s)", [_fmt(r["mean_w"]) for r in robots]),
-        ("Distance (m)", [_fmt(r["distance"]) for r in robots]),
-        ("Time to target (s)", [_fmt(r["time_to_target"], 1) for r in robots]),
+        ("Distance (m)", [_fmt(r["distance_m"]) for r in robots]),
+        ("Time to target (s)", [_fmt(r["time_to_target_s"], 1) for r in robots]),
         ("Formation error, mean (m)", [_fmt(r["formation_error"]["mean"]) if r["formation_error"] else "-"
                                        for r in robots]),
         ("Formation error, RMS / max (m)", [
             f"{r['formation_error']['rms']:.3f} / {r['formation_error']['max']:.3f}" if r["formation_error"] else "-"
             for r in robots]),
         ("Collisions", [str(r["collisions"]["total"]) for r in robots]),
-        ("Min clearance (m)", [_fmt(r["min_clearance"]) for r in robots]),
+        ("Min clearance (m)", [_fmt(r["min_clearance_m"]) for r in robots]),
         ("Avoiding (s)", [_fmt(r["avoiding_s"], 1) for r in robots]),
-        ("Max |dv/dt| (m/s^2)", [_fmt(r.get("max_linear_accel"), 2) for r in robots]),
-        ("Max |dw/dt| (rad/s^2)", [_fmt(r.get("max_angular_accel"), 2) for r in robots]),
+        ("Max |dv/dt| (m/s^2)", [_fmt(r.get("max_linear_accel_mps2"), 2) for r in robots]),
+        ("Max |dw/dt| (rad/s^2)", [_fmt(r.get("max_angular_accel_radps2"), 2) for r in robots]),
         ("Steps over accel limits", [str(r.get("accel_limit_violations", "-")) for r in robots]),
     ]
     header = [""] + [f"{r['name']} ({r['role']})" for r in robots]
@@ -203,12 +168,12 @@ def format_table(run: dict) -> str:
         lines.append("  ".join([label.ljust(widths[0])] + [v.rjust(w) for v, w in zip(vals, widths[1:])]))
     c = run["collisions"]
     lines.append("")
-    lines.append(f"{run['scenario']}: {run['state']} after {run['duration']:.1f} s; collisions: "
+    lines.append(f"{run['scenario']}: {run['state']} after {run['duration_s']:.1f} s; collisions: "
                  f"{c['total']} (robot-robot {c['robot_robot']}, robot-human {c['robot_human']}, "
-                 f"robot-static {c['robot_static']}); min clearance {_fmt(run['min_clearance'])} m")
-    for e in run.get("reshapes", []):
-        lines.append(f"reshape at {e['time']:.1f} s: {e['leader']}'s formation {e['from']} -> {e['to']} "
-                     f"(corridor {_fmt(e['corridor_width'], 2)} m)")
+                 f"robot-static {c['robot_static']}); min clearance {_fmt(run['min_clearance_m'])} m")
+    for e in run.get("reshape_events", []):
+        lines.append(f"reshape at {e['time_s']:.1f} s: {e['leader']}'s formation {e['from']} -> {e['to']} "
+                     f"(corridor {_fmt(e['corridor_width_m'], 2)} m)")
     return "\n".join(lines)
 
 

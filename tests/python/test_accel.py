@@ -51,8 +51,8 @@ def test_collision_free_and_complete_under_limits(runs: dict, name: str) -> None
     assert run["collisions"]["total"] == 0, run["collisions"]
     for robot in run["robots"]:
         assert robot["collisions"]["total"] == 0, robot
-        assert robot["min_clearance"] is not None and robot["min_clearance"] > 0.0, robot
-    assert run["robots"][0]["time_to_target"] is not None
+        assert robot["min_clearance_m"] is not None and robot["min_clearance_m"] > 0.0, robot
+    assert run["robots"][0]["time_to_target_s"] is not None
 
 
 @pytest.mark.parametrize("name", NAMES)

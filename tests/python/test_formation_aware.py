@@ -46,7 +46,7 @@ def test_collision_free_and_the_formation_is_kept_closer(pairs: dict, name: str)
     assert aware["completed"], aware["state"]
     assert aware["collisions"]["total"] == 0, aware["collisions"]
     for robot in aware["robots"]:
-        assert robot["min_clearance"] is not None and robot["min_clearance"] > 0.0, robot
+        assert robot["min_clearance_m"] is not None and robot["min_clearance_m"] > 0.0, robot
     before = {r["name"]: r["formation_error"] for r in paper["robots"] if r["role"] == "follower"}
     after = {r["name"]: r["formation_error"] for r in aware["robots"] if r["role"] == "follower"}
     assert set(before) == set(after) and len(after) == 2
@@ -63,7 +63,7 @@ def test_collision_free_and_the_formation_is_kept_closer(pairs: dict, name: str)
 
 def _time_lost_s(leader: dict, v_max_mps: float) -> float:
     """What a leader lost to driving below v_max: its time to target less its path at v_max."""
-    return leader["time_to_target"] - leader["distance"] / v_max_mps
+    return leader["time_to_target_s"] - leader["distance_m"] / v_max_mps
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -73,16 +73,16 @@ def test_the_leader_pays_in_time_what_its_slowdown_law_says(pairs: dict, name: s
     world = result.scenario.world
     leader = world.robots[0]
     v_max, dt = leader.drive.v_max_mps, world.dt_s
-    assert paper["robots"][0]["time_to_target"] is not None and aware["robots"][0]["time_to_target"] is not None
+    assert paper["robots"][0]["time_to_target_s"] is not None and aware["robots"][0]["time_to_target_s"] is not None
     # The coupling acts: the leader waits for its followers and arrives later.
-    assert aware["robots"][0]["time_to_target"] > paper["robots"][0]["time_to_target"]
+    assert aware["robots"][0]["time_to_target_s"] > paper["robots"][0]["time_to_target_s"]
     # Driven at v_max * s, a leader loses the integral of 1 - s, s its law applied to the
     # followers' largest formation error at each step (their recorded errors; the law from the
     # core). On top of that its VO costs what it costs without the coupling (the paper run's
     # lost time), give or take one wait for a human crossing its way: a slower leader meets the
     # humans at other moments, and may have to wait where it had swerved, or the other way round.
     # The wait is 2 (r + r_h + margin) / v_h, the human walking across the leader's clearance disc.
-    arrival = int(round(aware["robots"][0]["time_to_target"] / dt))
+    arrival = int(round(aware["robots"][0]["time_to_target_s"] / dt))
     errors = np.vstack([np.asarray(s.formation_error) for s in result.recording.robots[1:]])[:, :arrival]
     scale = np.array([_core.leader_speed_scale(float(e), leader.leader_slowdown) for e in errors.max(axis=0)])
     law = float(np.sum(1.0 - scale) * dt)

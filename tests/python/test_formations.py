@@ -84,7 +84,7 @@ def test_followers_never_cross_paths_at_a_switch(doorway) -> None:
 
 def test_doorway_json_lists_the_reshapes(doorway, tmp_path: Path) -> None:
     data = json.loads(doorway.write_json(tmp_path / "run.json").read_text())
-    assert [(e["from"], e["to"]) for e in data["reshapes"]] == [("v", "column"), ("column", "v")]
+    assert [(e["from"], e["to"]) for e in data["reshape_events"]] == [("v", "column"), ("column", "v")]
     assert "reshape at" in doorway.table()
 
 

@@ -33,7 +33,7 @@ def test_paper_scenario_is_collision_free(runs: dict, name: str) -> None:
     assert run["collisions"]["total"] == 0, run["collisions"]
     for robot in run["robots"]:
         assert robot["collisions"]["total"] == 0, robot
-        assert robot["min_clearance"] is not None and robot["min_clearance"] > 0.0, robot
+        assert robot["min_clearance_m"] is not None and robot["min_clearance_m"] > 0.0, robot
 
 
 # ---- Tables II-IV, cell by cell ---------------------------------------------------------------
@@ -198,7 +198,7 @@ XFAIL = {
         "ours -0.023 rad/s, paper 0.00: robot2 turns -0.84 rad, all of it after the leader turned "
         "at its goal" + CAUSE,
 }
-CELLS = ("mean_v", "mean_w", "distance", "time_to_target", "formation_error", "collisions")
+CELLS = ("mean_v", "mean_w", "distance_m", "time_to_target_s", "formation_error", "collisions")
 
 
 def _cases() -> list:
@@ -230,30 +230,30 @@ def test_every_cell_of_the_paper_table_within_its_argued_bound(runs: dict, name:
 
     if cell == "collisions":
         assert me["collisions"]["total"] == paper.collisions == 0, me["collisions"]
-    elif cell == "time_to_target":
+    elif cell == "time_to_target_s":
         if paper.time_to_target is None:  # the paper gives it for the leader only; so do we
-            assert follower and me["time_to_target"] is None
+            assert follower and me["time_to_target_s"] is None
         else:
             v_max = c.leader_v_max_mps
-            print(f"{name} {robot} time to target: ours {me['time_to_target']:.1f} s, paper "
+            print(f"{name} {robot} time to target: ours {me['time_to_target_s']:.1f} s, paper "
                   f"{paper.time_to_target:.1f} s")
-            within(time_spent_slower_s(me["time_to_target"], me["distance"], v_max),
+            within(time_spent_slower_s(me["time_to_target_s"], me["distance_m"], v_max),
                    time_spent_slower_s(paper.time_to_target, paper.distance, v_max), time_lost_bound_s(c),
                    "time to target less distance / v_max (s)")
-    elif cell == "distance":
+    elif cell == "distance_m":
         if follower:
-            within(me["distance"] - leader["distance"], paper.distance - _paper(name, "robot1").distance,
+            within(me["distance_m"] - leader["distance_m"], paper.distance - _paper(name, "robot1").distance,
                    follower_excess_bound_m(c), "distance beyond the leader's (m)")
         else:
-            within(me["distance"], paper.distance, leader_distance_bound_m(c), "distance (m)")
+            within(me["distance_m"], paper.distance, leader_distance_bound_m(c), "distance (m)")
     elif cell == "mean_v":
         # mean v = distance / run length in both (the next test; NOTES.md for the paper's rows), so
         # with the distance compared above, what mean v adds is the run length, distance / mean v.
         # The paper's is set off by the time the leaders' paths differ by at v_max (their distance
         # cells), so that what is compared is the lost time and the linger.
-        t_ours = me["distance"] / me["mean_v"]
+        t_ours = me["distance_m"] / me["mean_v"]
         t_paper = (_paper_duration_s(name, robot)
-                   + (leader["distance"] - _paper(name, "robot1").distance) / c.leader_v_max_mps)
+                   + (leader["distance_m"] - _paper(name, "robot1").distance) / c.leader_v_max_mps)
         print(f"{name} {robot} mean v: ours {me['mean_v']:.4f}, paper {paper.mean_v:.3f}")
         within(t_ours, t_paper, run_length_bound_s(name, c), "run length, distance / mean v (s)")
     elif cell == "mean_w":
@@ -277,11 +277,11 @@ def test_mean_velocities_follow_the_papers_convention(runs: dict, name: str) -> 
     run = result.to_dict()
     c = OpenChoices.of(name)
     leader = run["robots"][0]
-    assert abs(run["duration"] - leader["time_to_target"] - c.linger_s) <= c.dt_s + 1e-9, run["duration"]
+    assert abs(run["duration_s"] - leader["time_to_target_s"] - c.linger_s) <= c.dt_s + 1e-9, run["duration_s"]
     for robot, series in zip(run["robots"], result.recording.robots):
-        assert robot["mean_v"] * run["duration"] == pytest.approx(robot["distance"], rel=1e-9), robot["name"]
+        assert robot["mean_v"] * run["duration_s"] == pytest.approx(robot["distance_m"], rel=1e-9), robot["name"]
         turned = np.unwrap(np.asarray(series.theta))
-        assert robot["mean_w"] * run["duration"] == pytest.approx(turned[-1] - turned[0], abs=1e-9), robot["name"]
+        assert robot["mean_w"] * run["duration_s"] == pytest.approx(turned[-1] - turned[0], abs=1e-9), robot["name"]
 
 
 @pytest.mark.parametrize("name", list(PAPER))
@@ -309,11 +309,11 @@ def test_without_avoidance_the_formation_collides(name: str) -> None:
 def test_json_has_the_documented_keys(runs: dict, tmp_path: Path) -> None:
     path = runs["paper_0deg"].write_json(tmp_path / "run.json")
     data = json.loads(path.read_text())
-    assert {"scenario", "dt", "duration", "robots", "collisions", "min_clearance"} <= set(data)
+    assert {"scenario", "dt_s", "duration_s", "robots", "collisions", "min_clearance_m"} <= set(data)
     assert set(data["collisions"]) == {"robot_robot", "robot_human", "robot_static", "total"}
     for robot in data["robots"]:
-        assert {"name", "role", "mean_v", "mean_w", "distance", "time_to_target", "formation_error",
-                "collisions", "min_clearance", "avoiding_s"} <= set(robot)
+        assert {"name", "role", "mean_v", "mean_w", "distance_m", "time_to_target_s", "formation_error",
+                "collisions", "min_clearance_m", "avoiding_s"} <= set(robot)
         assert robot["role"] in ("leader", "follower", "independent")
     assert [p.name for p in tmp_path.iterdir()] == ["run.json"]  # no temporary file left
 

@@ -143,7 +143,7 @@ def test_a_reshaping_formation_is_not_what_the_nodes_run() -> None:
     scenario = _doorway_with_shapes(slice(None))
     theirs = scenario.run(record=False).to_dict()
     ours = lockstep_run(scenario)
-    assert len(theirs["reshapes"]) >= 1 and ours["reshapes"] == []
+    assert len(theirs["reshape_events"]) >= 1 and ours["reshape_events"] == []
     assert ours != theirs
 
 

@@ -101,8 +101,8 @@ def test_paper_scenario_through_ros_gives_vofleet_runs_metrics(name: str, launch
     # How fast is printed, not asserted: a loaded machine may be slow, and that is no defect.
     stepping = next(line for line in run.output().splitlines() if f"{name}: completed after" in line)
     print(f"\n{name}: {wall_s:.1f} s wall with the start of the nodes; the world: "
-          f"{stepping.split(': ', 2)[-1]}; leader's time to target {ros['robots'][0]['time_to_target']} s, "
-          f"vofleet run {python_run['robots'][0]['time_to_target']} s")
+          f"{stepping.split(': ', 2)[-1]}; leader's time to target {ros['robots'][0]['time_to_target_s']} s, "
+          f"vofleet run {python_run['robots'][0]['time_to_target_s']} s")
     # Exactly the nodes' lockstep run, with the headings they hear.
     nodes_run = lockstep_run(load_scenario(scenario), heading=heading_through_odometry)
     diff = differences(ros, nodes_run)
@@ -118,8 +118,8 @@ def test_paper_scenario_through_ros_gives_vofleet_runs_metrics(name: str, launch
     # way). Not every tick: a publisher keeps 10 messages for a subscriber that falls behind,
     # and the probe does on a loaded machine (the world, which waits for each, never does;
     # that every controller answered every step is what the metrics above show).
-    dt = ros["dt"]
-    last_step_s = ros["duration"] - dt - 1e-6
+    dt = ros["dt_s"]
+    last_step_s = ros["duration_s"] - dt - 1e-6
     for robot in robots:
         def heard_the_last_step() -> bool:
             return any(m.header.stamp.to_sec() >= last_step_s for _, m in recorder.get(f"/{robot}/controller_state"))

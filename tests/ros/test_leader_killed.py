@@ -38,7 +38,7 @@ def test_followers_stop_when_the_leader_node_dies(launch, recorder, probe_node: 
     from geometry_msgs.msg import Twist
     from vofleet_ros.msg import ControllerState
 
-    arrival_s = load_scenario(SCENARIO).run(record=False).to_dict()["robots"][0]["time_to_target"]
+    arrival_s = load_scenario(SCENARIO).run(record=False).to_dict()["robots"][0]["time_to_target_s"]
     followers = ["robot2", "robot3"]
     for name in ["robot1"] + followers:
         recorder.record(f"/{name}/controller_state", ControllerState)
@@ -84,7 +84,7 @@ def test_followers_stop_when_the_leader_node_dies(launch, recorder, probe_node: 
 
     # The probe may miss some messages on a loaded machine (a publisher keeps 10 for a subscriber
     # that falls behind): what is asserted holds for every message heard, with or without gaps.
-    last_step_s = ros["duration"] - ros["dt"] - 1e-6
+    last_step_s = ros["duration_s"] - ros["dt_s"] - 1e-6
     stop_by_s = last + LEADER_TIMEOUT_S + 0.5
     for name in followers:
         def states_() -> list:
@@ -107,7 +107,7 @@ def test_followers_stop_when_the_leader_node_dies(launch, recorder, probe_node: 
         # What was on cmd_vel agrees: it ends in zeros, the last 5 s of standing still at least
         # (the commands carry no stamp; the run stands still for longer than 15 s), once the
         # probe has heard them.
-        standing_ticks = int(round((ros["duration"] - stop_by_s) / ros["dt"]))
+        standing_ticks = int(round((ros["duration_s"] - stop_by_s) / ros["dt_s"]))
         assert standing_ticks > 150, standing_ticks
 
         def commands() -> list:
