@@ -6,56 +6,21 @@
 #include <map>
 #include <mutex>
 
+#include "vo_internal.hpp"
 #include "vofleet/error.hpp"
 
 namespace vofleet {
 
+using vo_internal::closest_squared;
+using vo_internal::comes_within;
+using vo_internal::inf;
+using vo_internal::Range;
+using vo_internal::rotate;
+
 namespace {
 
-constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr int deviation_points = 16;  // time samples per piece for the arc-to-chord deviation
 constexpr double static_contact_resolution_s = 1e-12;  // of a time to contact a static obstacle
-
-/// Closest squared distance to the origin of P - U s for s in [0, T].
-double closest_squared(const Vec2& P, const Vec2& U, double T) {
-  const double b = P.dot(U);
-  if (b <= 0.0) return P.squaredNorm();
-  const double a = U.squaredNorm();
-  const double s = std::min(b / a, T);
-  return (P - U * s).squaredNorm();
-}
-
-/// closest_squared(P, U, T) < limit for P = (px - sx, py - sy), U = (vx - dvx, vy - dvy), without
-/// its division: between the ends the closest squared distance is |P|^2 - b^2 / a (b = P.U,
-/// a = |U|^2 > 0), compared after multiplying by a. Written without branches, so that the
-/// loops over many samples at once (cone_filter) vectorise, and used by the test of one sample
-/// too: both give the same bits. With Now false, a motion that does not approach (b <= 0) never
-/// counts, even when it starts within: contact_filter's test of "touches within T".
-template <bool Now = true>
-inline __attribute__((always_inline)) bool comes_within(double px, double py, double sx, double sy, double vx,
-                                                        double vy, double dvx, double dvy, double T, double limit) {
-  const double Px = px - sx, Py = py - sy, Ux = vx - dvx, Uy = vy - dvy;
-  const double pp = Px * Px + Py * Py;
-  const double b = Px * Ux + Py * Uy;
-  const double a = Ux * Ux + Uy * Uy;
-  const double lhs_end = pp - 2.0 * T * b + T * T * a, lhs_mid = pp * a - b * b, rhs_mid = limit * a;
-  // The closest point is now (b <= 0), at the end (b >= a T) or between.
-  const bool before = b <= 0.0, after = b >= a * T;
-  const double lhs = before ? (Now ? pp : inf) : (after ? lhs_end : lhs_mid);
-  const double rhs = before ? limit : (after ? limit : rhs_mid);
-  return lhs < rhs;
-}
-
-/// A pointer and a count as a range for `for`.
-template <class T>
-struct Range {
-  const T* first;
-  std::size_t count;
-  const T* begin() const { return first; }
-  const T* end() const { return first + count; }
-};
-
-Vec2 rotate(const Vec2& v, double c, double s) { return {c * v.x() - s * v.y(), s * v.x() + c * v.y()}; }
 
 /// First time (s) in [0, horizon] at which |p - u t| = r, or +inf when it never is.
 double disc_contact_time(const Vec2& p, const Vec2& u, double r, double horizon_s) {
