@@ -1,0 +1,125 @@
+// The samples: what each (v, w) command does over the horizon (its pieces and their
+// inflation, the direction and chord velocity the penalty reads) and over one control period.
+#include <algorithm>
+#include <cmath>
+
+#include "vofleet/vo_planner.hpp"
+
+namespace vofleet {
+
+namespace {
+
+constexpr int deviation_points = 16;  // time samples per piece for the arc-to-chord deviation
+
+}  // namespace
+
+void VoPlanner::SampleSet::resize(std::size_t n, std::size_t pieces_per_sample) {
+  const auto size = static_cast<Eigen::Index>(n);
+  twist.assign(n, Twist{});
+  usable.assign(n, 1);
+  for (Eigen::ArrayXd* a : {&dir_x, &dir_y, &chord_vx, &chord_vy, &chord_speed, &ahead_x, &ahead_y}) {
+    *a = Eigen::ArrayXd::Zero(size);
+  }
+  motion.assign(n, SampleMotion{});
+  static_inflation.assign(n, 0.0);
+  pieces.resize(n * pieces_per_sample);
+  static_pieces.resize(n * pieces_per_sample);
+}
+
+// The pieces of one arc: piece k runs from arc(k h) to arc((k + 1) h), h = horizon / m. Its
+// inflation is the largest distance between the sub-arc and the chord point moving with it,
+// sampled at 16 points and enlarged by 2%; every piece of a circle is the same sub-arc turned,
+// so piece 0's serves all. The sub-arc's points come from a rotation recurrence on
+// (sin, 1 - cos) of the turn, so that this costs one sin/cos pair instead of 15 pairs.
+void VoPlanner::fill_pieces(Piece* pieces, double& inflation_m, const Twist& twist,
+                            double horizon_s) const {
+  const std::size_t m = pieces_per_sample_;
+  const double piece_s = horizon_s / static_cast<double>(m);
+  Vec2 start = Vec2::Zero();
+  for (std::size_t k = 0; k < m; ++k) {
+    const Vec2 end = arc_displacement(twist, piece_s * static_cast<double>(k + 1));
+    const Vec2 velocity = (end - start) / piece_s;
+    pieces[k] = Piece{start.x(), start.y(), velocity.x(), velocity.y()};
+    start = end;
+  }
+  inflation_m = 0.0;
+  const double turn = twist.w * piece_s;
+  if (!params_.arc_inflation || twist.v == 0.0 || std::abs(turn) < 1e-9) return;
+  // arc(j h / 16) = (v / w) (sin(j d), 1 - cos(j d)), d = w h / 16.
+  const double step = turn / deviation_points;
+  const double c1 = std::cos(step), s1 = std::sin(step);
+  const double half = std::sin(0.5 * step);
+  const double vers1 = 2.0 * half * half;  // 1 - cos(d) without cancellation
+  const double radius = twist.v / twist.w;
+  const double vx = pieces[0].vel_x, vy = pieces[0].vel_y;
+  double sin_j = 0.0, vers_j = 0.0, worst = 0.0;
+  for (int j = 1; j < deviation_points; ++j) {
+    const double sin_next = sin_j * c1 + s1 * (1.0 - vers_j);
+    vers_j = vers1 + c1 * vers_j + s1 * sin_j;
+    sin_j = sin_next;
+    const double s = piece_s * j / deviation_points;
+    const double dx = radius * sin_j - vx * s, dy = radius * vers_j - vy * s;
+    worst = std::max(worst, dx * dx + dy * dy);  // (squared: the root of the largest is the largest root)
+  }
+  // The sampled maximum of this smooth function falls short of the true one by O(h^2):
+  // 2% more covers it for any turn up to a full circle within one piece.
+  inflation_m = std::sqrt(worst) * 1.02;
+}
+
+void VoPlanner::fill_sample(SampleSet& set, std::size_t index, const Twist& twist,
+                            bool with_static_pieces) const {
+  fill_motion(set, index, twist, with_static_pieces);
+  fill_heading(set, index);
+}
+
+void VoPlanner::fill_motion(SampleSet& set, std::size_t index, const Twist& twist,
+                            bool with_static_pieces) const {
+  set.twist[index] = twist;
+  const WheelSpeeds wheels = inverse_kinematics(twist, drive_);
+  const double wheel_limit = drive_.wheel_speed_max_radps * (1.0 + 1e-12);
+  set.usable[index] = std::abs(wheels.left) <= wheel_limit && std::abs(wheels.right) <= wheel_limit;
+  fill_pieces(&set.pieces[index * pieces_per_sample_], set.motion[index].inflation_m, twist, params_.horizon_s);
+  set.motion[index].travel_m = std::abs(twist.v) * params_.horizon_s;
+  if (with_static_pieces) {
+    fill_pieces(&set.static_pieces[index * pieces_per_sample_], set.static_inflation[index], twist,
+                params_.static_horizon_s);
+  }
+}
+
+void VoPlanner::fill_heading(SampleSet& set, std::size_t index) const {
+  const Twist& twist = set.twist[index];
+  // The direction it drives over the horizon: its chord, or its heading at mid-horizon when
+  // it turns on the spot.
+  const Vec2 chord = arc_displacement(twist, params_.horizon_s);
+  const double len = chord.norm();
+  const double mid = 0.5 * twist.w * params_.horizon_s;
+  const Vec2 direction = len > 1e-12 ? Vec2(chord / len) : Vec2(std::cos(mid), std::sin(mid));
+  const auto i = static_cast<Eigen::Index>(index);
+  set.dir_x[i] = direction.x();
+  set.dir_y[i] = direction.y();
+  set.chord_vx[i] = chord.x() / params_.horizon_s;
+  set.chord_vy[i] = chord.y() / params_.horizon_s;
+  set.chord_speed[i] = len / params_.horizon_s;
+  const Vec2 ahead = arc_displacement(twist, params_.slot_lookahead_s);
+  set.ahead_x[i] = ahead.x();
+  set.ahead_y[i] = ahead.y();
+}
+
+// Over a control period h the arc deviates from the chord point moving with it by at most
+// |v| h |w h| / 8 while |w h| <= 1 rad (the sagitta's leading term, which bounds it there), and
+// never by more than |v| h (both points stay within |v| min(s, h - s) of the chord's ends).
+void VoPlanner::fill_period(std::size_t index) {
+  const Twist& twist = sample_twist(index);
+  PeriodMotion& period = period_[index];
+  if (!(period_s_ > 0.0)) {
+    period = PeriodMotion{};
+    return;
+  }
+  const Vec2 chord = arc_displacement(twist, period_s_);
+  period.vx = chord.x() / period_s_;
+  period.vy = chord.y() / period_s_;
+  const double length = std::abs(twist.v) * period_s_, turn = std::abs(twist.w) * period_s_;
+  period.inflation_m = turn <= 1.0 ? 0.125 * length * turn : length;
+}
+
+}  // namespace vofleet
