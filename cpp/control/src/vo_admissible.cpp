@@ -1,0 +1,103 @@
+// The test of one sample against this call's obstacles: no piece of its motion may enter a
+// moving disc's cone or come too near a static obstacle, and with neighbours_may_stop it must
+// keep out of contact during the control period with every disc held where it is now.
+#include <algorithm>
+#include <cmath>
+
+#include "vo_internal.hpp"
+#include "vofleet/vo_planner.hpp"
+
+namespace vofleet {
+
+using vo_internal::closest_squared;
+using vo_internal::comes_within;
+using vo_internal::rotate;
+
+bool VoPlanner::clear_within_period(std::size_t index, const NearDisc& d, double extra_m) const {
+  const Vec2 P(d.now_x, d.now_y);
+  const PeriodMotion& period = period_[index];
+  const Vec2 U(period.vx, period.vy);
+  const double reach = d.contact_real + period.inflation_m + extra_m;
+  const double limit = std::min(P.squaredNorm() - 1e-12, reach * reach);
+  return closest_squared(P, U, period_s_) >= limit;
+}
+
+// A sample is admissible when no piece of its motion enters any obstacle's cone. For an
+// obstacle already closer than the sum of radii plus the margin, the test becomes "gets no
+// closer than now", so that a robot inside the margin can always move out of it.
+//
+// Everything is in the robot's frame (the discs were turned into it once per call), so a
+// piece test is a few multiplications: the obstacle relative to the robot over piece k is
+// P - U s, s in [0, h], with P = (disc at t_k) - (piece start) and U = (piece velocity) - (disc
+// velocity). The disc that rejected the previous sample is tested first: neighbouring samples
+// in penalty order are mostly rejected by the same disc. The answer does not depend on the order.
+bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
+  const std::size_t m = pieces_per_sample_;
+  const Piece* pieces = sample_pieces(index);
+  const SampleMotion& motion = sample_motion(index);
+  const double inflation = motion.inflation_m;
+  const bool may_stop = params_.neighbours_may_stop;
+  // Every point the sample's pieces pass lies within its arc length of the start.
+  const double travel = motion.travel_m;
+  const std::size_t count = near_moving_.size();
+  for (std::size_t q = 0; q < count; ++q) {
+    std::size_t j = last_blocker_ + q;
+    if (j >= count) j -= count;
+    const NearDisc& d = near_moving_[j];
+    if (d.may_skip(may_stop) && d.beyond_reach(inflation, travel)) continue;
+    const double limit = d.limit_sq(inflation);
+    const double* px = &near_piece_x_[j * m];
+    const double* py = &near_piece_y_[j * m];
+    for (std::size_t k = 0; k < m; ++k) {
+      const Piece& pc = pieces[k];
+      if (comes_within(px[k], py[k], pc.start_x, pc.start_y, pc.vel_x, pc.vel_y, d.vel_x, d.vel_y, piece_s_, limit)) {
+        last_blocker_ = j;
+        return false;
+      }
+    }
+    if (may_stop && d.stop_check && !clear_within_period(index, d, 0.0)) {
+      last_blocker_ = j;
+      return false;
+    }
+  }
+  return near_statics_.empty() || statics_admissible(index, pose);
+}
+
+bool VoPlanner::statics_admissible(std::size_t index, const Pose2& pose) const {
+  const std::size_t m = pieces_per_sample_;
+  const Piece* pieces = sample_static_pieces(index);
+  const double inflation = sample_static_inflation(index);
+  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
+  const Vec2 p = pose.position();
+  // The pieces in the world frame, once for all obstacles.
+  Vec2 from[16], to[16];
+  for (std::size_t k = 0; k < m; ++k) {
+    from[k] = p + rotate(Vec2(pieces[k].start_x, pieces[k].start_y), c, sn);
+    to[k] = from[k] + rotate(Vec2(pieces[k].vel_x, pieces[k].vel_y), c, sn) * static_piece_s_;
+  }
+  const double clearance = robot_radius_ + params_.safety_margin_m;
+  for (const NearStatic& ns : near_statics_) {
+    const StaticObstacle& o = *ns.obstacle;
+    const bool inside_margin = ns.distance_m < clearance;
+    for (std::size_t k = 0; k < m; ++k) {
+      double dist;
+      if (o.kind == StaticObstacle::Kind::circle) {
+        dist = std::max(0.0, point_segment_distance(o.circle.center, from[k], to[k]) - o.circle.radius_m);
+      } else {
+        dist = segment_polygon_distance(o.polygon, from[k], to[k]);
+      }
+      if (inside_margin) {
+        // As for discs: no closer than now, and the arc not into contact.
+        const double least = ns.distance_m < robot_radius_
+                                 ? ns.distance_m - 1e-9
+                                 : std::max(ns.distance_m - 1e-9, robot_radius_ + inflation);
+        if (dist < least) return false;
+      } else if (dist < clearance + inflation) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace vofleet

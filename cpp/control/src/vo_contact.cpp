@@ -1,0 +1,160 @@
+// Time to contact: when a sample's pieces first come within the margins (or within contact)
+// of an obstacle, and how far from the margins they keep: what the fallback ranks samples by
+// when none is admissible, and passive safety brakes for.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "vo_internal.hpp"
+#include "vofleet/vo_planner.hpp"
+
+namespace vofleet {
+
+using vo_internal::closest_squared;
+using vo_internal::inf;
+using vo_internal::rotate;
+
+namespace {
+
+constexpr double static_contact_resolution_s = 1e-12;  // of a time to contact a static obstacle
+
+/// First time (s) in [0, horizon] at which |p - u t| = r, or +inf when it never is.
+double disc_contact_time(const Vec2& p, const Vec2& u, double r, double horizon_s) {
+  const double c = p.squaredNorm() - r * r;
+  const double b = p.dot(u);
+  if (c < 0.0) return b > 0.0 ? 0.0 : inf;  // overlapping: approaching is contact now
+  const double a = u.squaredNorm();
+  if (a <= 0.0) return inf;
+  const double disc = b * b - a * c;
+  if (disc < 0.0 || b <= 0.0) return inf;
+  const double t = (b - std::sqrt(disc)) / a;
+  return t <= horizon_s ? t : inf;
+}
+
+}  // namespace
+
+double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double cutoff_s, bool with_margin,
+                                     std::size_t* first_disc) const {
+  const std::size_t m = pieces_per_sample_;
+  double first = params_.horizon_s;
+  const Piece* pieces = sample_pieces(index);
+  const double inflation = sample_motion(index).inflation_m;
+  const std::size_t count = near_moving_.size();
+  const std::size_t from = first_disc != nullptr && *first_disc < count ? *first_disc : 0;
+  for (std::size_t q = 0; q < count; ++q) {
+    std::size_t j = from + q;
+    if (j >= count) j -= count;
+    const NearDisc& d = near_moving_[j];
+    // As in admissible(): close to contact, an arc that strays from its chord by more than
+    // the gap may touch at once, whatever its chord does.
+    const double gap = d.distance_m - d.contact_m;
+    if (d.inside_margin && gap >= 0.0 && inflation > gap) {
+      if (first_disc != nullptr) *first_disc = j;
+      return 0.0;
+    }
+    const double reach = with_margin ? d.radius_m : d.contact_m;
+    const double r = std::min(reach, d.distance_m) + inflation;
+    for (std::size_t k = 0; k < m && piece_s_ * static_cast<double>(k) < first; ++k) {
+      const Piece& pc = pieces[k];
+      const Vec2 P(near_piece_x_[j * m + k] - pc.start_x, near_piece_y_[j * m + k] - pc.start_y);
+      const Vec2 U(pc.vel_x - d.vel_x, pc.vel_y - d.vel_y);
+      const double t = disc_contact_time(P, U, r, piece_s_);
+      if (std::isfinite(t)) {
+        first = std::min(first, piece_s_ * static_cast<double>(k) + t);
+        break;
+      }
+    }
+    if (first <= cutoff_s || first <= 0.0) {
+      if (first_disc != nullptr) *first_disc = j;
+      return std::max(0.0, first);  // (0 is exact)
+    }
+  }
+  if (near_statics_.empty()) return std::max(0.0, first);
+  const Piece* spieces = sample_static_pieces(index);
+  const double static_inflation = sample_static_inflation(index);
+  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
+  const Vec2 p = pose.position();
+  const double clearance = robot_radius_ + params_.safety_margin_m;
+  const double reach = with_margin ? clearance : robot_radius_;
+  for (const NearStatic& ns : near_statics_) {
+    const StaticObstacle& o = *ns.obstacle;
+    const double gap = ns.distance_m - robot_radius_;
+    if (ns.distance_m < clearance && gap >= 0.0 && static_inflation > gap) return 0.0;
+    const double limit = std::min(reach, ns.distance_m - 1e-9) + static_inflation;
+    for (std::size_t k = 0; k < m && static_piece_s_ * static_cast<double>(k) < first; ++k) {
+      const Piece& pc = spieces[k];
+      const Vec2 a = p + rotate(Vec2(pc.start_x, pc.start_y), c, sn);
+      const Vec2 velocity = rotate(Vec2(pc.vel_x, pc.vel_y), c, sn);
+      auto distance_along = [&](double s) {
+        const Vec2 b = a + velocity * s;
+        if (o.kind == StaticObstacle::Kind::circle) {
+          return std::max(0.0, point_segment_distance(o.circle.center, a, b) - o.circle.radius_m);
+        }
+        return segment_polygon_distance(o.polygon, a, b);
+      };
+      if (distance_along(static_piece_s_) >= limit) continue;
+      // Bisection on the first time the swept piece comes too close (its distance never grows
+      // with s), to static_contact_resolution_s: far below the fallback's tie of 1e-9 s, so that
+      // the times it compares are the contact times (twenty halvings of a piece left up to 2 us,
+      // and the fallback took a sample that touches a box at once over one clear for 3 ns). It
+      // stops sooner once the rest cannot matter: contact surely at or before cutoff_s, or not
+      // before the earliest contact found so far. lo never passes the contact time.
+      const double t0 = static_piece_s_ * static_cast<double>(k);
+      double lo = 0.0, hi = distance_along(0.0) < limit ? 0.0 : static_piece_s_;
+      for (int it = 0; it < 64 && hi - lo > static_contact_resolution_s && t0 + hi > cutoff_s && t0 + lo < first;
+           ++it) {
+        const double mid = 0.5 * (lo + hi);
+        if (distance_along(mid) < limit) hi = mid; else lo = mid;
+      }
+      first = std::min(first, t0 + lo);
+      break;
+    }
+    if (first <= cutoff_s) break;
+  }
+  return std::max(0.0, first);
+}
+
+double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, double until_s) const {
+  const std::size_t m = pieces_per_sample_;
+  const Piece* pieces = sample_pieces(index);
+  const double inflation = sample_motion(index).inflation_m;
+  double least = inf;
+  for (std::size_t j = 0; j < near_moving_.size(); ++j) {
+    const NearDisc& d = near_moving_[j];
+    for (std::size_t k = 0; k < m; ++k) {
+      const double t0 = piece_s_ * static_cast<double>(k);
+      if (t0 >= until_s) break;
+      const Piece& pc = pieces[k];
+      const Vec2 P(near_piece_x_[j * m + k] - pc.start_x, near_piece_y_[j * m + k] - pc.start_y);
+      const Vec2 U(pc.vel_x - d.vel_x, pc.vel_y - d.vel_y);
+      const double span = std::min(piece_s_, until_s - t0);
+      least = std::min(least, d.scale * (std::sqrt(closest_squared(P, U, span)) - d.radius_m - inflation));
+    }
+  }
+  if (near_statics_.empty()) return least;
+  const Piece* spieces = sample_static_pieces(index);
+  const double static_inflation = sample_static_inflation(index);
+  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
+  const Vec2 p = pose.position();
+  const double clearance = robot_radius_ + params_.safety_margin_m + static_inflation;
+  for (const NearStatic& ns : near_statics_) {
+    const StaticObstacle& o = *ns.obstacle;
+    for (std::size_t k = 0; k < m; ++k) {
+      const double t0 = static_piece_s_ * static_cast<double>(k);
+      if (t0 >= until_s) break;
+      const double span = std::min(static_piece_s_, until_s - t0);
+      const Vec2 a = p + rotate(Vec2(spieces[k].start_x, spieces[k].start_y), c, sn);
+      const Vec2 b = a + rotate(Vec2(spieces[k].vel_x, spieces[k].vel_y), c, sn) * span;
+      // A distance, 0 when the piece enters the obstacle, as for polygons and in the tests of
+      // contact: a circle's depth would rank two pieces through it by how deep they go, where
+      // a box's cannot, and the ranking would no longer be by distance to the margins.
+      const double dist = o.kind == StaticObstacle::Kind::circle
+                              ? std::max(0.0, point_segment_distance(o.circle.center, a, b) - o.circle.radius_m)
+                              : segment_polygon_distance(o.polygon, a, b);
+      least = std::min(least, dist - clearance);
+    }
+  }
+  return least;
+}
+
+}  // namespace vofleet
