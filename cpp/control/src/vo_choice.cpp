@@ -1,10 +1,97 @@
 // The choice: every sample's penalty, the lazy best-first order of the samples by penalty and
 // the search for the first admissible one in it.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 
+#include "vo_internal.hpp"
 #include "vofleet/vo_planner.hpp"
 
 namespace vofleet {
+
+using vo_internal::rotate;
+
+void VoPlanner::fill_penalties(const PlannerRobot& robot, const Vec2& target, const Vec2* slot_ahead) {
+  const Vec2 p = robot.pose.position();
+  const double c = std::cos(robot.pose.theta), sn = std::sin(robot.pose.theta);
+  // Penalties: distance to the preferred velocity and consistency with the target direction,
+  // for every sample at once.
+  const Vec2 to_target = target - p;
+  const double target_dist = to_target.norm();
+  const double speed_scale = 1.0 / std::max(drive_.v_max_mps, -drive_.v_min_mps);
+  const double pvx = extra_.chord_vx[0], pvy = extra_.chord_vy[0], pref_speed = extra_.chord_speed[0];
+  // The target direction in the robot frame; with the robot on its target the terms that use
+  // it drop out (weight 0: a term that is 0 leaves the sum's bits as they were).
+  const Vec2 local = target_dist > 1e-9 ? Vec2(rotate(to_target / target_dist, c, -sn)) : Vec2::Zero();
+  const double weight_heading = target_dist > 1e-9 ? params_.weight_heading : 0.0;
+  const double weight_keep_right = target_dist > 1e-9 ? params_.weight_keep_right : 0.0;
+  // One pass over the samples, the terms summed in this order:
+  // - the distance of the chord velocity from the preferred one;
+  // - heading: how far the sample's direction turns from the target direction;
+  // - keep right: a sample that drives left of the target direction pays for it, so that an
+  //   avoiding robot passes others on their left and robots that meet head on pick mirrored
+  //   sides instead of dancing;
+  // - going round rather than slowing: a sample slower than the preferred command pays for the
+  //   speed it loses, so that a robot does not slow down just to push a conflict beyond the
+  //   horizon (the truncated cone's way into a standstill).
+  // (The grid's samples and this call's two, from their two sets, into one array.)
+  auto penalties = [&](const SampleSet& set, auto&& into) {
+    into = (params_.weight_command * ((set.chord_vx - pvx).square() + (set.chord_vy - pvy).square()).sqrt()) *
+               speed_scale +
+           weight_heading * (0.5 * (1.0 - (set.dir_x * local.x() + set.dir_y * local.y()))) +
+           weight_keep_right * (local.x() * set.dir_y - local.y() * set.dir_x).max(0.0) +
+           (params_.weight_slowdown * speed_scale) * (pref_speed - set.chord_speed).max(0.0);
+  };
+  const auto grid_size = static_cast<Eigen::Index>(grid_count_);
+  penalties(grid(), penalty_.head(grid_size));
+  penalties(extra_, penalty_.tail(2));
+  // Formation-aware avoidance: the distance from where the sample is at slot_lookahead_s to
+  // where the slot will be then, in units of the farthest the robot drives in that time.
+  if (slot_ahead != nullptr && params_.weight_slot > 0.0) {
+    const Vec2 slot = rotate(*slot_ahead - p, c, -sn);  // robot frame
+    const double reach_scale = speed_scale / params_.slot_lookahead_s;
+    auto slot_term = [&](const SampleSet& set, auto&& into) {
+      into += (params_.weight_slot * reach_scale) *
+             ((set.ahead_x - slot.x()).square() + (set.ahead_y - slot.y()).square()).sqrt();
+    };
+    slot_term(grid(), penalty_.head(grid_size));
+    slot_term(extra_, penalty_.tail(2));
+  }
+}
+
+void VoPlanner::order_by_penalty() {
+  // Best-first over the rest: the first admissible sample in penalty order is the optimum.
+  // The order is built lazily: a counting sort into buckets by penalty (monotone, so bucket
+  // order never contradicts penalty order), then each bucket is sorted only when reached.
+  // The range over every sample (the preferred and unusable ones too: only monotony matters).
+  // The preferred and unusable samples go to one more bucket, past the last, that the search
+  // never reaches: the passes below then have no branch.
+  const double lo = penalty_.minCoeff(), hi = penalty_.maxCoeff();
+  const int buckets = bucket_count_;
+  const double scale = hi > lo ? static_cast<double>(buckets) / (hi - lo) : 0.0;
+  // (Raw pointers: the passes over every sample are a large share of a call that avoids.)
+  bucket_of_ = ((penalty_ - lo) * scale).min(static_cast<double>(buckets - 1)).cast<int>();
+  int* bucket_of = bucket_of_.data();
+  int* start = bucket_start_.data();
+  std::fill(bucket_start_.begin(), bucket_start_.end(), 0);
+  const char* grid_usable = grid().usable.data();
+  for (std::size_t i = 0; i < grid_count_; ++i) {
+    const int b = grid_usable[i] != 0 ? bucket_of[i] : buckets;
+    bucket_of[i] = b;
+    ++start[b + 1];
+  }
+  bucket_of[pref_index()] = buckets;
+  if (extra_.usable[align_index() - grid_count_] == 0) bucket_of[align_index()] = buckets;
+  ++start[buckets + 1];
+  ++start[bucket_of[align_index()] + 1];
+  for (std::size_t b = 0; b + 1 < bucket_start_.size(); ++b) start[b + 1] += start[b];
+  order_.assign(bucket_start_.begin(), bucket_start_.end() - 1);  // fill positions (scratch)
+  int* fill = order_.data();
+  int* items = bucket_items_.data();
+  for (std::size_t i = 0; i < sample_count_; ++i) items[fill[bucket_of[i]]++] = static_cast<int>(i);
+  order_.clear();
+  next_bucket_ = 0;
+}
 
 bool VoPlanner::next_bucket() {
   const auto buckets = static_cast<std::size_t>(bucket_count_);
@@ -28,6 +115,25 @@ bool VoPlanner::next_bucket() {
     return true;
   }
   return false;
+}
+
+std::size_t VoPlanner::first_admissible(const Pose2& pose, int& samples_evaluated) {
+  // A robot whose last search tested many samples (or found none admissible: it tested all)
+  // is likely to again: for it the nearest disc's cone first rules out its samples for the
+  // whole grid at once (cone_filter), and the search skips those without a test. The answer
+  // and samples_evaluated stay the search's. (On the dense Circle, n = 100, thresholds from 30
+  // to 403 samples of the default grid's 403 cost the same within 1 %, 4 % less than none.)
+  constexpr int filter_from = 100;
+  const bool filtered = !near_moving_.empty() && last_evaluated_ >= filter_from;
+  if (filtered) cone_filter(0);
+  for (std::size_t next = 0;; ++next) {
+    if (next == order_.size() && !next_bucket()) break;
+    const std::size_t index = static_cast<std::size_t>(order_[next]);
+    ++samples_evaluated;
+    if (filtered && index < grid_count_ && hit_[index] != 0.0) continue;
+    if (admissible(index, pose)) return index;
+  }
+  return no_sample;
 }
 
 }  // namespace vofleet

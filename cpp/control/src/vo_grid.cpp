@@ -92,4 +92,22 @@ void VoPlanner::fill_grid(SampleSet& set, const VelocityWindow& window) const {
   }
 }
 
+VelocityWindow VoPlanner::update_window(const PlannerRobot& robot, double dt_s) {
+  // The samples' motion over the control period, for the stop test: recomputed only when the
+  // period changes (the grid below fills it for the samples it rebuilds).
+  if (dt_s != period_s_) {
+    period_s_ = dt_s;
+    for (std::size_t i = 0; i < sample_count_; ++i) fill_period(i);
+  }
+  // The window of reachable commands; rebuild the grid only when it moved.
+  const VelocityWindow window = drive_.has_acceleration_limits()
+                                    ? dynamic_window(robot.current, dt_s, drive_)
+                                    : dynamic_window({}, 0.0, drive_);
+  if (!grid_valid_ || window.v_lo != grid_window_.v_lo || window.v_hi != grid_window_.v_hi ||
+      window.w_lo != grid_window_.w_lo || window.w_hi != grid_window_.w_hi) {
+    build_grid(window);
+  }
+  return window;
+}
+
 }  // namespace vofleet

@@ -122,4 +122,40 @@ void VoPlanner::fill_period(std::size_t index) {
   period.inflation_m = turn <= 1.0 ? 0.125 * length * turn : length;
 }
 
+Twist VoPlanner::preferred_sample(const PlannerRobot& robot, const Twist& preferred, const VelocityWindow& window,
+                                  double dt_s) {
+  Twist pref = apply_limits(preferred, robot.current, dt_s, drive_);
+  pref.v = std::clamp(pref.v, window.v_lo, window.v_hi);
+  pref.w = std::clamp(pref.w, window.w_lo, window.w_hi);
+  // Its static pieces are made once the statics in range are known (complete_extra_sample), its
+  // heading only if it is not free.
+  fill_motion(extra_, 0, pref, false);
+  return pref;
+}
+
+// The period tests (clear_within_period) read this call's samples' period motion only for a
+// disc with stop_check: without one it is not made (two sines and a store fewer).
+void VoPlanner::complete_extra_sample(std::size_t index, bool period_tests) {
+  if (period_tests) fill_period(index);
+  if (near_statics_.empty()) return;
+  const std::size_t m = pieces_per_sample_;
+  const std::size_t e = index - grid_count_;
+  fill_pieces(&extra_.static_pieces[e * m], extra_.static_inflation[e], extra_.twist[e], params_.static_horizon_s);
+}
+
+// Turning on the spot until the robot faces its target at mid-horizon: the grid's turn rates
+// rarely hit that heading, and without it a robot whose way ahead is blocked weighs "stop"
+// against turns that overshoot, stops, and waits for ever.
+void VoPlanner::add_align_sample(const PlannerRobot& robot, const Vec2& target, const VelocityWindow& window,
+                                 bool period_tests) {
+  const Vec2 to = target - robot.pose.position();
+  const double bearing = to.squaredNorm() > 1e-18 ? std::atan2(to.y(), to.x()) : robot.pose.theta;
+  const double turn = wrap_angle(bearing - robot.pose.theta);
+  fill_sample(extra_, 1,
+              {std::clamp(0.0, window.v_lo, window.v_hi),
+               std::clamp(2.0 * turn / params_.horizon_s, window.w_lo, window.w_hi)},
+              false);
+  complete_extra_sample(align_index(), period_tests);
+}
+
 }  // namespace vofleet

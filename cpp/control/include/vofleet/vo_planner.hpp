@@ -252,7 +252,7 @@ class VoPlanner {
     double distance_sq;   ///< distance_m^2
     bool inside_margin;   ///< already closer than radius_m: "gets no closer than now"
     double scale;         ///< real distance per distance in this frame: 1, or 2 for a reciprocal
-                          ///< virtual disc (half-distances, see plan())
+                          ///< virtual disc (half-distances, see gather_moving())
     /// The disc could be touched within one control period, standing or moving on at its speed
     /// (real frame): the period tests apply.
     bool stop_check;
@@ -368,6 +368,53 @@ class VoPlanner {
   /// Appends the next non-empty bucket of samples to order_, sorted by (penalty, index);
   /// false when every bucket is used up.
   bool next_bucket();
+
+  // The steps of plan(), in the order it takes them (each in the file named).
+  /// Window (vo_grid.cpp): the samples' period motion for dt_s, the window of commands reachable
+  /// within dt_s, and the grid over it (rebuilt only when the window moved).
+  VelocityWindow update_window(const PlannerRobot& robot, double dt_s);
+  /// Samples (vo_samples.cpp): the preferred command within the window, as sample pref_index()
+  /// (its motion: its heading only once it is not free).
+  Twist preferred_sample(const PlannerRobot& robot, const Twist& preferred, const VelocityWindow& window,
+                         double dt_s);
+  /// Cones (vo_cones.cpp): the moving discs within range that the robot could reach within the
+  /// horizon, in its frame (near_moving_, near_piece_x_, near_piece_y_); true when the period
+  /// tests apply to one of them (NearDisc::stop_check).
+  bool gather_moving(const PlannerRobot& robot, const VelocityWindow& window, const MovingDisc* moving,
+                     std::size_t moving_count, double dt_s);
+  /// Cones (vo_cones.cpp): the static obstacles within reach (near_statics_).
+  void gather_statics(const PlannerRobot& robot, const VelocityWindow& window, const StaticObstacle* statics,
+                      std::size_t static_count);
+  /// Samples (vo_samples.cpp): what the tests against this call's obstacles read of this call's
+  /// sample `index` (pref_index() or align_index()): its period motion when `period_tests`, its
+  /// static pieces when a static obstacle is in range.
+  void complete_extra_sample(std::size_t index, bool period_tests);
+  /// Samples (vo_samples.cpp): the turn on the spot towards the target, as sample align_index().
+  void add_align_sample(const PlannerRobot& robot, const Vec2& target, const VelocityWindow& window,
+                        bool period_tests);
+  /// Penalty (vo_choice.cpp): penalty_ of every sample (VoParams::weight_command and after).
+  void fill_penalties(const PlannerRobot& robot, const Vec2& target, const Vec2* slot_ahead);
+  /// Choice (vo_choice.cpp): the samples scattered into penalty buckets (order_ empty, the
+  /// preferred and unusable samples in the bucket never searched).
+  void order_by_penalty();
+  /// Choice (vo_choice.cpp): the first admissible sample in penalty order, or no_sample; counts
+  /// the samples it goes through into `samples_evaluated`.
+  std::size_t first_admissible(const Pose2& pose, int& samples_evaluated);
+  /// Fallback (vo_fallback.cpp): with no sample admissible, the one that stays clear longest (see
+  /// PlanStatus::no_admissible) and its time to contact with the margins.
+  struct Fallback {
+    std::size_t index;
+    double time_to_collision_s;
+  };
+  Fallback fallback(const Pose2& pose, double dt_s);
+  /// Fallback (vo_fallback.cpp): passive safety's test of the fallback's sample: true when the
+  /// robot must stop instead (VoParams::passive_safety).
+  bool must_brake(std::size_t index, const PlannerRobot& robot, double dt_s) const;
+  // The stop command is the grid's last sample; the preferred and align samples follow it.
+  std::size_t stop_index() const { return grid_count_ - 1; }
+  std::size_t pref_index() const { return grid_count_; }
+  std::size_t align_index() const { return grid_count_ + 1; }
+  static constexpr std::size_t no_sample = static_cast<std::size_t>(-1);
 
   VoParams params_;
   DiffDriveParams drive_;
