@@ -321,12 +321,19 @@ class VoPlanner {
     }
     void resize(std::size_t n, std::size_t pieces_per_sample);
   };
+  // The samples (vo_samples.cpp), and the grid of them with its cache (vo_grid.cpp).
   void fill_sample(SampleSet& set, std::size_t index, const Twist& twist, bool with_static_pieces) const;
   // fill_sample's two parts: what the cone tests read, and what the penalty reads.
   void fill_motion(SampleSet& set, std::size_t index, const Twist& twist, bool with_static_pieces) const;
   void fill_heading(SampleSet& set, std::size_t index) const;
+  void fill_pieces(Piece* pieces, double& inflation_m, const Twist& twist, double horizon_s) const;
+  /// The sample's motion over one control period (dt_s): its chord velocity and the largest
+  /// distance between the arc and the chord point moving with it. Recomputed for every sample
+  /// when the control period changes.
+  void fill_period(std::size_t index);
   void fill_grid(SampleSet& set, const VelocityWindow& window) const;
   std::shared_ptr<const SampleSet> shared_grid(const VelocityWindow& window) const;
+  void build_grid(const VelocityWindow& window);
   // Sample i of this planner: the grid's for i < grid_count_, else this call's (extra_).
   const SampleSet& grid() const { return grid_ ? *grid_ : own_grid_; }
   const SampleSet& set_of(std::size_t i) const { return i < grid_count_ ? grid() : extra_; }
@@ -338,22 +345,19 @@ class VoPlanner {
     return &set_of(i).static_pieces[in_set(i) * pieces_per_sample_];
   }
   double sample_static_inflation(std::size_t i) const { return set_of(i).static_inflation[in_set(i)]; }
-  void fill_pieces(Piece* pieces, double& inflation_m, const Twist& twist, double horizon_s) const;
-  void build_grid(const VelocityWindow& window);
+  // The test of one sample against this call's obstacles (vo_admissible.cpp).
   bool admissible(std::size_t index, const Pose2& pose);
   bool statics_admissible(std::size_t index, const Pose2& pose) const;
-  void cone_filter(std::size_t disc);
-  void contact_filter(std::size_t disc, double until_s);
-  void sweep_pieces(std::size_t disc, bool now, double until_s);
   /// True when, during the control period, the sample keeps out of contact plus extra_m (m) with
   /// disc d held where it is now (already closer: gets no closer). With extra_m = 0 it is the
   /// test of VoParams::neighbours_may_stop; with the disc's speed times the period, every place
   /// the disc can reach is kept out of (passive safety's test of the fallback).
   bool clear_within_period(std::size_t index, const NearDisc& d, double extra_m) const;
-  /// The sample's motion over one control period (dt_s): its chord velocity and the largest
-  /// distance between the arc and the chord point moving with it. Recomputed for every sample
-  /// when the control period changes.
-  void fill_period(std::size_t index);
+  // The same tests on every grid sample at once, vectorised (vo_filters.cpp).
+  void cone_filter(std::size_t disc);
+  void contact_filter(std::size_t disc, double until_s);
+  void sweep_pieces(std::size_t disc, bool now, double until_s);
+  // Time to contact (vo_contact.cpp).
   /// Time (s) to the first contact of the sample with any obstacle in range (the sum of radii
   /// plus the margin, or without the margin), capped at the horizon; stops early (returning a
   /// value <= cutoff_s) once it is at or below cutoff_s. With `first_disc`, the moving discs are
@@ -365,6 +369,7 @@ class VoPlanner {
   /// The least distance (m) the sample's pieces keep from any obstacle in range during
   /// [0, until_s], beyond the sum of radii plus the margin (negative: inside the margin).
   double predicted_clearance(std::size_t index, const Pose2& pose, double until_s) const;
+  // The best-first order (vo_choice.cpp).
   /// Appends the next non-empty bucket of samples to order_, sorted by (penalty, index);
   /// false when every bucket is used up.
   bool next_bucket();
