@@ -252,7 +252,7 @@ class VoPlanner {
     double distance_sq;   ///< distance_m^2
     bool inside_margin;   ///< already closer than radius_m: "gets no closer than now"
     double scale;         ///< real distance per distance in this frame: 1, or 2 for a reciprocal
-                          ///< virtual disc (half-distances, see plan())
+                          ///< virtual disc (half-distances, see gather_moving())
     /// The disc could be touched within one control period, standing or moving on at its speed
     /// (real frame): the period tests apply.
     bool stop_check;
@@ -321,12 +321,19 @@ class VoPlanner {
     }
     void resize(std::size_t n, std::size_t pieces_per_sample);
   };
+  // The samples (vo_samples.cpp), and the grid of them with its cache (vo_grid.cpp).
   void fill_sample(SampleSet& set, std::size_t index, const Twist& twist, bool with_static_pieces) const;
   // fill_sample's two parts: what the cone tests read, and what the penalty reads.
   void fill_motion(SampleSet& set, std::size_t index, const Twist& twist, bool with_static_pieces) const;
   void fill_heading(SampleSet& set, std::size_t index) const;
+  void fill_pieces(Piece* pieces, double& inflation_m, const Twist& twist, double horizon_s) const;
+  /// The sample's motion over one control period (dt_s): its chord velocity and the largest
+  /// distance between the arc and the chord point moving with it. Recomputed for every sample
+  /// when the control period changes.
+  void fill_period(std::size_t index);
   void fill_grid(SampleSet& set, const VelocityWindow& window) const;
   std::shared_ptr<const SampleSet> shared_grid(const VelocityWindow& window) const;
+  void build_grid(const VelocityWindow& window);
   // Sample i of this planner: the grid's for i < grid_count_, else this call's (extra_).
   const SampleSet& grid() const { return grid_ ? *grid_ : own_grid_; }
   const SampleSet& set_of(std::size_t i) const { return i < grid_count_ ? grid() : extra_; }
@@ -338,22 +345,19 @@ class VoPlanner {
     return &set_of(i).static_pieces[in_set(i) * pieces_per_sample_];
   }
   double sample_static_inflation(std::size_t i) const { return set_of(i).static_inflation[in_set(i)]; }
-  void fill_pieces(Piece* pieces, double& inflation_m, const Twist& twist, double horizon_s) const;
-  void build_grid(const VelocityWindow& window);
+  // The test of one sample against this call's obstacles (vo_admissible.cpp).
   bool admissible(std::size_t index, const Pose2& pose);
   bool statics_admissible(std::size_t index, const Pose2& pose) const;
-  void cone_filter(std::size_t disc);
-  void contact_filter(std::size_t disc, double until_s);
-  void sweep_pieces(std::size_t disc, bool now, double until_s);
   /// True when, during the control period, the sample keeps out of contact plus extra_m (m) with
   /// disc d held where it is now (already closer: gets no closer). With extra_m = 0 it is the
   /// test of VoParams::neighbours_may_stop; with the disc's speed times the period, every place
   /// the disc can reach is kept out of (passive safety's test of the fallback).
   bool clear_within_period(std::size_t index, const NearDisc& d, double extra_m) const;
-  /// The sample's motion over one control period (dt_s): its chord velocity and the largest
-  /// distance between the arc and the chord point moving with it. Recomputed for every sample
-  /// when the control period changes.
-  void fill_period(std::size_t index);
+  // The same tests on every grid sample at once, vectorised (vo_filters.cpp).
+  void cone_filter(std::size_t disc);
+  void contact_filter(std::size_t disc, double until_s);
+  void sweep_pieces(std::size_t disc, bool now, double until_s);
+  // Time to contact (vo_contact.cpp).
   /// Time (s) to the first contact of the sample with any obstacle in range (the sum of radii
   /// plus the margin, or without the margin), capped at the horizon; stops early (returning a
   /// value <= cutoff_s) once it is at or below cutoff_s. With `first_disc`, the moving discs are
@@ -365,9 +369,57 @@ class VoPlanner {
   /// The least distance (m) the sample's pieces keep from any obstacle in range during
   /// [0, until_s], beyond the sum of radii plus the margin (negative: inside the margin).
   double predicted_clearance(std::size_t index, const Pose2& pose, double until_s) const;
+  // The best-first order (vo_choice.cpp).
   /// Appends the next non-empty bucket of samples to order_, sorted by (penalty, index);
   /// false when every bucket is used up.
   bool next_bucket();
+
+  // The steps of plan(), in the order it takes them (each in the file named).
+  /// Window (vo_grid.cpp): the samples' period motion for dt_s, the window of commands reachable
+  /// within dt_s, and the grid over it (rebuilt only when the window moved).
+  VelocityWindow update_window(const PlannerRobot& robot, double dt_s);
+  /// Samples (vo_samples.cpp): the preferred command within the window, as sample pref_index()
+  /// (its motion: its heading only once it is not free).
+  Twist preferred_sample(const PlannerRobot& robot, const Twist& preferred, const VelocityWindow& window,
+                         double dt_s);
+  /// Cones (vo_cones.cpp): the moving discs within range that the robot could reach within the
+  /// horizon, in its frame (near_moving_, near_piece_x_, near_piece_y_); true when the period
+  /// tests apply to one of them (NearDisc::stop_check).
+  bool gather_moving(const PlannerRobot& robot, const VelocityWindow& window, const MovingDisc* moving,
+                     std::size_t moving_count, double dt_s);
+  /// Cones (vo_cones.cpp): the static obstacles within reach (near_statics_).
+  void gather_statics(const PlannerRobot& robot, const VelocityWindow& window, const StaticObstacle* statics,
+                      std::size_t static_count);
+  /// Samples (vo_samples.cpp): what the tests against this call's obstacles read of this call's
+  /// sample `index` (pref_index() or align_index()): its period motion when `period_tests`, its
+  /// static pieces when a static obstacle is in range.
+  void complete_extra_sample(std::size_t index, bool period_tests);
+  /// Samples (vo_samples.cpp): the turn on the spot towards the target, as sample align_index().
+  void add_align_sample(const PlannerRobot& robot, const Vec2& target, const VelocityWindow& window,
+                        bool period_tests);
+  /// Penalty (vo_choice.cpp): penalty_ of every sample (VoParams::weight_command and after).
+  void fill_penalties(const PlannerRobot& robot, const Vec2& target, const Vec2* slot_ahead);
+  /// Choice (vo_choice.cpp): the samples scattered into penalty buckets (order_ empty, the
+  /// preferred and unusable samples in the bucket never searched).
+  void order_by_penalty();
+  /// Choice (vo_choice.cpp): the first admissible sample in penalty order, or no_sample; counts
+  /// the samples it goes through into `samples_evaluated`.
+  std::size_t first_admissible(const Pose2& pose, int& samples_evaluated);
+  /// Fallback (vo_fallback.cpp): with no sample admissible, the one that stays clear longest (see
+  /// PlanStatus::no_admissible) and its time to contact with the margins.
+  struct Fallback {
+    std::size_t index;
+    double time_to_collision_s;
+  };
+  Fallback fallback(const Pose2& pose, double dt_s);
+  /// Fallback (vo_fallback.cpp): passive safety's test of the fallback's sample: true when the
+  /// robot must stop instead (VoParams::passive_safety).
+  bool must_brake(std::size_t index, const PlannerRobot& robot, double dt_s) const;
+  // The stop command is the grid's last sample; the preferred and align samples follow it.
+  std::size_t stop_index() const { return grid_count_ - 1; }
+  std::size_t pref_index() const { return grid_count_; }
+  std::size_t align_index() const { return grid_count_ + 1; }
+  static constexpr std::size_t no_sample = static_cast<std::size_t>(-1);
 
   VoParams params_;
   DiffDriveParams drive_;
