@@ -11,7 +11,7 @@ OUT ?= out
 JOBS ?= $(shell nproc)
 VPY := $(VENV)/bin/python
 
-.PHONY: demo test deps venv install cpp-build cpp-test py-test clean
+.PHONY: demo test deps venv install cpp-build cpp-test py-test stubs clean
 
 demo: install
 	$(VENV)/bin/vofleet paper --out $(OUT)/paper
@@ -29,7 +29,7 @@ venv: $(VPY)
 
 # Builds the extension in build/py-* (kept between runs, so a rebuild is incremental).
 install: venv
-	$(VPY) -m pip install --quiet "scikit-build-core>=0.10" "pybind11>=2.11"
+	$(VPY) -m pip install --quiet "scikit-build-core>=0.10" "pybind11>=3.1"
 	$(VPY) -m pip install --quiet --no-build-isolation --config-settings=build-dir=$(PY_BUILD) ".[test]"
 
 # VOFLEET_REQUIRE_TEST_TOOLS: a missing GoogleTest fails the configure and a missing cross
@@ -44,6 +44,10 @@ cpp-test: cpp-build
 
 py-test: install
 	$(VPY) -m pytest tests/python -q
+
+# python/vofleet/_core.pyi from the built module (tests/python/test_stubs.py checks it is current).
+stubs: install
+	$(VPY) tools/stubs.py
 
 clean:
 	rm -rf build $(OUT)

@@ -257,7 +257,7 @@ void init_results(py::module_& m) {
   });
   // Pickling through the fields; the __repr__ above stays (a full one would print every array).
   recording.def(py::pickle(
-      [](const py::object& self) {
+      [](const py::object& self) -> py::tuple {
         return py::make_tuple(self.attr("t"), self.attr("robots"), self.attr("humans"),
                               self.attr("formations"));
       },
