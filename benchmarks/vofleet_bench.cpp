@@ -2,7 +2,7 @@
 //
 //   vofleet_bench SCENE_FILE [--repeats R] [--max-steps S] [--budget-s B] [--by-status]
 //
-// SCENE_FILE is the plain-text scene `vofleet bench` writes (python/vofleet/bench.py,
+// SCENE_FILE is the plain-text scene `vofleet bench` writes (python/vofleet/bench/scenes.py,
 // write_scene_file): one keyword a line,
 //   dt DT | time_limit S | max_neighbours K | check_collisions 0/1
 //   vo LINEAR_SAMPLES ANGULAR_SAMPLES HORIZON_S NEIGHBOUR_RANGE_M [RECIPROCITY: vo|rvo|hrvo]

@@ -11,9 +11,9 @@ from typing import Any, Callable, Optional, Protocol, Union
 import numpy as np
 
 from . import _core
-from .files import new_file_mode, write_atomic  # noqa: F401 - re-exported: they were defined here
+from .files import write_atomic
 
-__all__ = ["RunResult", "RunnableScenario", "run_scenario", "write_atomic", "new_file_mode", "format_table"]
+__all__ = ["RunResult", "RunnableScenario", "run_scenario", "format_table", "json_value"]
 
 
 class RunnableScenario(Protocol):

@@ -1,4 +1,4 @@
-// The dense differential-drive Circle of the benchmark (python/vofleet/bench.py, circle_scene):
+// The dense differential-drive Circle of the benchmark (python/vofleet/bench/scenes.py, circle_scene):
 // N robots of radius 0.3 m on a circle of radius max(4, 1.2 N 2r / pi) swap to their antipodes at
 // 1 m/s with dt = 0.1 s. Every robot must arrive within 6 times its free-flight steps, with no
 // contact between footprints (FCL), and the same run twice gives the same result; larger Circles

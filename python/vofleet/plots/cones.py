@@ -151,7 +151,7 @@ class ConeOverlay:
         """Position (m) and velocity (m/s) of a neighbour at instant k, as the planner saw it."""
         if kind == "robot":
             r = self.scene.robots[index]
-            # The command it was executing (simulation.cpp, gather_neighbours).
+            # The command it was executing (cpp/sim/src/perceiver.cpp, Perceiver::gather).
             return (np.array([r.x[k], r.y[k]]),
                     r.v[k] * np.array([math.cos(r.theta[k]), math.sin(r.theta[k])]))
         h = self.scene.humans[index]
