@@ -1,3 +1,8 @@
+// The VO planner: its parameters' check, its construction, and plan() as the method's steps.
+// Each step is in the file of its concept: the window and grid (vo_grid.cpp), the samples
+// (vo_samples.cpp), the cones (vo_cones.cpp), the test of one sample (vo_admissible.cpp), the
+// penalty and the choice (vo_choice.cpp), the fallback (vo_fallback.cpp); the vectorised passes
+// (vo_filters.cpp) and the times to contact (vo_contact.cpp) serve them.
 #include "vofleet/vo_planner.hpp"
 
 #include <algorithm>
