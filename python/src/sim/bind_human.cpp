@@ -18,15 +18,15 @@ void init_human(py::module_& m) {
       .value("social_force", HumanModel::social_force,
              "Helbing & Molnar's social force: heads for its waypoints, avoids others");
 
-  py::class_<SocialForceParams> social(
+  py::class_<SocialForceParams> social_force(
       m, "SocialForceParams",
       "The social-force model of Helbing & Molnar (1995) with the circular repulsion of Helbing, "
       "Farkas & Vicsek (2000), per unit mass: dv/dt = (v0 e - v) / tau + sum A exp((r - d) / B) "
       "n w(phi) over humans and (when noticed) robots + sum A_o exp((r - d) / B_o) n over static "
       "obstacles, w(phi) = lambda + (1 - lambda)(1 + cos phi) / 2; semi-implicit Euler, |v| "
       "clamped to max_speed_mps.");
-  def_fields(social);
-  social
+  def_fields(social_force);
+  social_force
       .def("validate", &SocialForceParams::validate, py::arg("prefix") = "social",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
 
