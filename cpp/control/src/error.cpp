@@ -5,7 +5,6 @@
 
 namespace vofleet {
 
-namespace {
 std::string format_number(double value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
@@ -14,7 +13,6 @@ std::string format_number(double value) {
   out << value;
   return out.str();
 }
-}  // namespace
 
 ConfigError::ConfigError(const std::string& field, const std::string& expectation,
                          const std::string& got)

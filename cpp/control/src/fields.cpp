@@ -1,21 +1,11 @@
 #include "vofleet/fields.hpp"
 
-#include <cmath>
-#include <sstream>
+#include <string>
+
+#include "vofleet/error.hpp"
 
 namespace vofleet {
 namespace detail {
-
-namespace {
-
-std::string bound_text(double bound) {
-  std::ostringstream out;
-  out.precision(12);
-  out << bound;
-  return out.str();
-}
-
-}  // namespace
 
 void check_number(const std::string& name, Check check, double max, double value) {
   switch (check) {
@@ -34,13 +24,14 @@ void check_number(const std::string& name, Check check, double max, double value
       break;
     case Check::at_least_1:
     case Check::at_least_2:
+    case Check::at_least_3: {
+      const double least = check == Check::at_least_1 ? 1.0 : check == Check::at_least_2 ? 2.0 : 3.0;
       require_finite(name, value);
-      if (value < (check == Check::at_least_1 ? 1.0 : 2.0)) {
-        throw ConfigError(name, check == Check::at_least_1 ? "must be >= 1" : "must be >= 2", value);
-      }
+      if (value < least) throw ConfigError(name, "must be >= " + format_number(least), value);
       break;
+    }
   }
-  if (value > max) throw ConfigError(name, "must be <= " + bound_text(max), value);
+  if (value > max) throw ConfigError(name, "must be <= " + format_number(max), value);
 }
 
 void check_whole_number(const std::string& name, Check check, double max, long long value) {
@@ -48,12 +39,13 @@ void check_whole_number(const std::string& name, Check check, double max, long l
     case Check::none: return;
     case Check::at_least_1: require_at_least(name, value, 1); break;
     case Check::at_least_2: require_at_least(name, value, 2); break;
+    case Check::at_least_3: require_at_least(name, value, 3); break;
     case Check::positive: require_at_least(name, value, 1); break;
     case Check::non_negative: require_at_least(name, value, 0); break;
     default: break;
   }
   if (static_cast<double>(value) > max) {
-    throw ConfigError(name, "must be <= " + bound_text(max), std::to_string(value));
+    throw ConfigError(name, "must be <= " + format_number(max), std::to_string(value));
   }
 }
 

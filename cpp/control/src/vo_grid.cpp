@@ -10,29 +10,18 @@
 
 namespace vofleet {
 
-// One grid for every planner whose grid would come out the same: the key holds everything the
-// grid depends on (the sampling parameters, the drive, the window). Entries are weak: a grid
-// lives as long as a planner uses it.
+// One grid for every planner whose grid would come out the same. The key holds everything the
+// grid could depend on: every field of the planner's and the drive's parameters (their field
+// tables, so that a field added there is in the key too) and the window. Planners that differ
+// in a field the grid does not read (a weight) keep a grid each: wasteful, never wrong. Entries
+// are weak: a grid lives as long as a planner uses it.
 std::shared_ptr<const VoPlanner::SampleSet> VoPlanner::shared_grid(const VelocityWindow& window) const {
   static std::mutex mutex;
   static std::map<std::vector<double>, std::weak_ptr<const SampleSet>> grids;
-  const std::vector<double> key{static_cast<double>(params_.linear_samples),
-                                static_cast<double>(params_.angular_samples),
-                                static_cast<double>(params_.arc_segments),
-                                params_.horizon_s,
-                                params_.static_horizon_s,
-                                params_.slot_lookahead_s,
-                                params_.arc_inflation ? 1.0 : 0.0,
-                                drive_.wheel_radius_m,
-                                drive_.track_width_m,
-                                drive_.v_max_mps,
-                                drive_.v_min_mps,
-                                drive_.w_max_radps,
-                                drive_.wheel_speed_max_radps,
-                                window.v_lo,
-                                window.v_hi,
-                                window.w_lo,
-                                window.w_hi};
+  std::vector<double> key;
+  append_field_values(params_, key);
+  append_field_values(drive_, key);
+  key.insert(key.end(), {window.v_lo, window.v_hi, window.w_lo, window.w_hi});
   const std::lock_guard<std::mutex> lock(mutex);
   if (auto found = grids.find(key); found != grids.end()) {
     if (std::shared_ptr<const SampleSet> grid = found->second.lock()) return grid;

@@ -1,4 +1,4 @@
-// The VO planner: its parameters' check, its construction, and plan() as the method's steps.
+// The VO planner: its construction, and plan() as the method's steps.
 // Each step is in the file of its concept: the window and grid (vo_grid.cpp), the samples
 // (vo_samples.cpp), the cones (vo_cones.cpp), the test of one sample (vo_admissible.cpp), the
 // penalty and the choice (vo_choice.cpp), the fallback (vo_fallback.cpp); the vectorised passes
@@ -9,7 +9,6 @@
 #include <cmath>
 
 #include "vo_internal.hpp"
-#include "vofleet/error.hpp"
 
 namespace vofleet {
 
@@ -45,49 +44,6 @@ const char* to_string(PlanStatus status) {
     case PlanStatus::invalid_input: return "invalid_input";
   }
   return "unknown";
-}
-
-const char* to_string(Reciprocity reciprocity) {
-  switch (reciprocity) {
-    case Reciprocity::vo: return "vo";
-    case Reciprocity::rvo: return "rvo";
-    case Reciprocity::hrvo: return "hrvo";
-  }
-  return "unknown";
-}
-
-void VoParams::validate(const std::string& prefix) const {
-  require_positive(join_field(prefix, "horizon_s"), horizon_s);
-  require_positive(join_field(prefix, "static_horizon_s"), static_horizon_s);
-  require_non_negative(join_field(prefix, "safety_margin_m"), safety_margin_m);
-  require_at_least(join_field(prefix, "linear_samples"), linear_samples, 2);
-  require_at_least(join_field(prefix, "angular_samples"), angular_samples, 2);
-  if (static_cast<long long>(linear_samples) * angular_samples > 1000000) {
-    throw ConfigError(join_field(prefix, "linear_samples"),
-                      "times angular_samples must be <= 1000000",
-                      static_cast<double>(linear_samples) * angular_samples);
-  }
-  require_non_negative(join_field(prefix, "weight_command"), weight_command);
-  require_non_negative(join_field(prefix, "weight_heading"), weight_heading);
-  require_non_negative(join_field(prefix, "weight_keep_right"), weight_keep_right);
-  require_non_negative(join_field(prefix, "weight_slowdown"), weight_slowdown);
-  require_positive(join_field(prefix, "neighbour_range_m"), neighbour_range_m);
-  require_non_negative(join_field(prefix, "weight_slot"), weight_slot);
-  require_positive(join_field(prefix, "slot_lookahead_s"), slot_lookahead_s);
-  if (slot_lookahead_s > horizon_s) {
-    throw ConfigError(join_field(prefix, "slot_lookahead_s"), "must be <= horizon_s", slot_lookahead_s);
-  }
-  require_at_least(join_field(prefix, "arc_segments"), arc_segments, 1);
-  if (arc_segments > 16) {
-    throw ConfigError(join_field(prefix, "arc_segments"), "must be <= 16", arc_segments);
-  }
-  if (reciprocity != Reciprocity::vo && reciprocity != Reciprocity::rvo && reciprocity != Reciprocity::hrvo) {
-    throw ConfigError(join_field(prefix, "reciprocity"), "must be vo, rvo or hrvo",
-                      static_cast<double>(static_cast<int>(reciprocity)));
-  }
-  require_non_negative(join_field(prefix, "position_sigma_m"), position_sigma_m);
-  require_non_negative(join_field(prefix, "velocity_sigma_mps"), velocity_sigma_mps);
-  require_non_negative(join_field(prefix, "uncertainty_k"), uncertainty_k);
 }
 
 VoPlanner::VoPlanner(VoParams params, DiffDriveParams drive)

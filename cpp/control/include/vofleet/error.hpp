@@ -29,6 +29,9 @@ void require_non_negative(const std::string& field, double value);  ///< finite 
 void require_positive_or_inf(const std::string& field, double value);
 void require_at_least(const std::string& field, long long value, long long minimum);
 
+/// A number as the messages write it: 12 significant digits, or nan, inf, -inf.
+std::string format_number(double value);
+
 /// `prefix` joined to `name` with a dot, or `name` alone when the prefix is empty.
 std::string join_field(const std::string& prefix, const std::string& name);
 

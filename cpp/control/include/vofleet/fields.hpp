@@ -21,6 +21,7 @@
 #include <tuple>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "vofleet/error.hpp"
 
@@ -36,6 +37,7 @@ enum class Check {
   positive_or_inf,  ///< > 0, +inf meaning "no limit"
   at_least_1,       ///< a whole number >= 1
   at_least_2,       ///< a whole number >= 2
+  at_least_3,       ///< a whole number >= 3
   unit_interval,    ///< finite, in [0, 1]
 };
 
@@ -50,6 +52,7 @@ constexpr const char* to_string(Check check) {
     case Check::positive_or_inf: return "positive_or_inf";
     case Check::at_least_1: return "at_least_1";
     case Check::at_least_2: return "at_least_2";
+    case Check::at_least_3: return "at_least_3";
     case Check::unit_interval: return "unit_interval";
   }
   return "none";
@@ -98,28 +101,53 @@ constexpr void for_each_field(Fn&& fn) {
 namespace detail {
 void check_number(const std::string& name, Check check, double max, double value);
 void check_whole_number(const std::string& name, Check check, double max, long long value);
+
+template <class S, class F>
+void check_field(const S& value, const std::string& prefix, const F& f) {
+  using T = typename F::Type;
+  if constexpr (std::is_floating_point_v<T>) {
+    detail::check_number(join_field(prefix, f.name), f.check, f.max, value.*(f.member));
+  } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    const T v = value.*(f.member);
+    long long whole = 0;
+    if constexpr (std::is_unsigned_v<T>) {
+      // An unsigned value past the largest long long (a seed) is >= every lower bound.
+      constexpr auto top = std::numeric_limits<long long>::max();
+      whole = static_cast<unsigned long long>(v) > static_cast<unsigned long long>(top) ? top
+                                                                                          : static_cast<long long>(v);
+    } else {
+      whole = static_cast<long long>(v);
+    }
+    detail::check_whole_number(join_field(prefix, f.name), f.check, f.max, whole);
+  }
+}
 }  // namespace detail
+
+/// Throws ConfigError naming `prefix.field` for the first field of `table` (a tuple of Field
+/// of S or of a base of S) outside its range in `value`, in the table's order.
+template <class S, class Table>
+void check_field_table(const S& value, const std::string& prefix, const Table& table) {
+  std::apply([&](const auto&... fs) { (detail::check_field(value, prefix, fs), ...); }, table);
+}
 
 /// Throws ConfigError naming `prefix.field` for the first field of `value` outside its range,
 /// in declaration order (the checks a struct's validate() begins with).
 template <class S>
 void check_fields(const S& value, const std::string& prefix) {
+  check_field_table(value, prefix, S::fields());
+}
+
+/// Appends every field of `value` to `out` as a number, in declaration order (a bool as 0 or 1,
+/// an enumeration as its underlying value, a whole number past 2^53 rounded): a key that
+/// changes with any field, for caches of what a struct's values determine.
+template <class S>
+void append_field_values(const S& value, std::vector<double>& out) {
   for_each_field<S>([&](const auto& f) {
     using T = typename std::decay_t<decltype(f)>::Type;
-    if constexpr (std::is_floating_point_v<T>) {
-      detail::check_number(join_field(prefix, f.name), f.check, f.max, value.*(f.member));
-    } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
-      const T v = value.*(f.member);
-      long long whole = 0;
-      if constexpr (std::is_unsigned_v<T>) {
-        // An unsigned value past the largest long long (a seed) is >= every lower bound.
-        constexpr auto top = std::numeric_limits<long long>::max();
-        whole = static_cast<unsigned long long>(v) > static_cast<unsigned long long>(top) ? top
-                                                                                            : static_cast<long long>(v);
-      } else {
-        whole = static_cast<long long>(v);
-      }
-      detail::check_whole_number(join_field(prefix, f.name), f.check, f.max, whole);
+    if constexpr (std::is_enum_v<T>) {
+      out.push_back(static_cast<double>(static_cast<std::underlying_type_t<T>>(value.*(f.member))));
+    } else {
+      out.push_back(static_cast<double>(value.*(f.member)));
     }
   });
 }

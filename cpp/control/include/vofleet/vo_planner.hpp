@@ -1,4 +1,6 @@
-// Sampling Velocity Obstacle planner in (v, w) for differential-drive robots.
+// Sampling Velocity Obstacle planner in (v, w) for differential-drive robots: its inputs, its
+// result and the planner. Its parameters are in vo_params.hpp, the geometry of one velocity
+// obstacle in vo_cones.hpp.
 #pragma once
 
 #include <cstddef>
@@ -11,119 +13,10 @@
 #include "vofleet/diff_drive.hpp"
 #include "vofleet/geometry.hpp"
 #include "vofleet/types.hpp"
+#include "vofleet/vo_cones.hpp"
+#include "vofleet/vo_params.hpp"
 
 namespace vofleet {
-
-/// How the planner treats the moving discs flagged `MovingDisc::reciprocating` (other robots
-/// that run this planner too). Discs without the flag (humans) are always plain velocity
-/// obstacles: they are not assumed to react.
-enum class Reciprocity {
-  vo,    ///< they do not react either: the velocity obstacle of eq (12)
-  rvo,   ///< each takes half of the avoidance: the reciprocal velocity obstacle (van den Berg
-         ///< et al. 2008), the cone's apex at (v_A + v_B) / 2
-  hrvo,  ///< the hybrid reciprocal velocity obstacle (Snape et al. 2011): the RVO on the side
-         ///< the robot already passes on, the VO on the other, so that both pick the same side
-};
-const char* to_string(Reciprocity reciprocity);
-
-/// Every knob of the planner, with its unit and default.
-struct VoParams {
-  /// tau: the velocity obstacles of moving discs are truncated at this time (s); > 0.
-  double horizon_s = 3.0;
-  /// Truncation time for static obstacles (s); > 0. A robot that can stop at once needs
-  /// only to see as far as it can drive in this time.
-  double static_horizon_s = 2.0;
-  /// Added to the sum of radii of the robot and each obstacle (m); >= 0.
-  double safety_margin_m = 0.1;
-  /// Grid of samples: linear_samples values of v from v_min to v_max (or across the dynamic
-  /// window) times angular_samples values of w from -w_max to w_max. Both >= 2. The
-  /// preferred command, the stop command and a turn on the spot towards the target are always
-  /// evaluated too.
-  int linear_samples = 11;
-  int angular_samples = 21;
-  /// Penalty = weight_command * |u - u_pref| / v_max + weight_heading * (1 - cos e) / 2
-  ///         + weight_keep_right * max(0, sin e) + weight_slowdown * max(0, |u_pref| - |u|) / v_max,
-  /// where u is the velocity a sample produces over the horizon (its chord divided by the
-  /// horizon), u_pref that of the preferred command, and e the angle (positive to the left)
-  /// from the direction to the target to the direction the sample drives over the horizon.
-  /// The penalty only orders the samples: it never makes one admissible. All weights >= 0.
-  double weight_command = 1.0;
-  double weight_heading = 0.5;
-  /// Keep right: samples that drive left of the target direction pay this much per unit of
-  /// sin e, so that robots meeting head on pass each other on the same side (left to left)
-  /// instead of mirroring each other's dodges.
-  double weight_keep_right = 0.3;
-  /// Go round rather than slow down: samples slower than the preferred command pay this much
-  /// per unit of (normalised) speed lost. Without it, slowing until the conflict lies beyond
-  /// the horizon is always cheapest, and robots that meet in a crowd creep to a standstill.
-  double weight_slowdown = 1.0;
-  /// A sample's arc is checked as `arc_segments` chords in sequence, each a straight piece of
-  /// the relative motion (1 = the classic VO of the chord over the whole horizon); >= 1, <= 16.
-  int arc_segments = 3;
-  /// A chord is not its arc: with this on, each piece's cone is inflated by the largest
-  /// distance between the sub-arc and the chord point moving with it (m), so that an admissible
-  /// command's actual rollout keeps the sum of radii plus the margin.
-  bool arc_inflation = true;
-  /// Obstacles farther than this from the robot are ignored (m); > 0.
-  double neighbour_range_m = 10.0;
-  /// Passive safety: when no sample is admissible and the one the fallback picks (it stays
-  /// clear of the margins longest) would touch (the sum of radii, without the margin) sooner
-  /// than the robot can stop (one control period, plus |v| / accel_max_mps2 under an
-  /// acceleration limit), the command is the stop (the slowest command within reach), so that
-  /// a contact the robot cannot avoid finds it at rest: it cannot outrun someone who walks into
-  /// it faster than it drives, but it must not drive into anyone. It also stops when, within the
-  /// period, that sample would come within contact of anywhere a disc can reach moving on at its
-  /// current speed in any direction, or, for another robot (`reciprocating`), would take more
-  /// than half of the gap to it: a robot pressed like this one may pick a fallback towards it in
-  /// the same period, and two halves never meet. Off: it drives the fallback's sample (status
-  /// no_admissible) in every case.
-  bool passive_safety = true;
-  /// Neighbours may stop: a command must also keep out of contact (the sum of radii, without
-  /// the margin) during the coming control period with every moving disc held where it is now,
-  /// as if it stopped at once (and, when already closer than that, get no closer). The cones
-  /// assume each disc keeps its velocity; a robot ahead that brakes (passive safety) or a
-  /// person who stops breaks that promise for one period before the robot sees it, and a robot
-  /// that followed it closely would run into it. Off: the cones alone.
-  bool neighbours_may_stop = true;
-  /// How other robots (discs flagged `reciprocating`) are avoided: vo (default: they are
-  /// obstacles that keep their velocity), rvo or hrvo (they take their share of the
-  /// avoidance). Humans and discs without the flag stay plain velocity obstacles in every
-  /// mode. One of vo, rvo, hrvo.
-  Reciprocity reciprocity = Reciprocity::vo;
-  /// Formation-aware avoidance (followers): when the planner is given where the follower's slot
-  /// will be `slot_lookahead_s` from now (`plan`'s `slot_ahead`), every sample also pays
-  ///   weight_slot * |x(slot_lookahead_s) - s| / (v_max * slot_lookahead_s),
-  /// x(t) the position the sample's arc reaches at time t and s the predicted slot: the
-  /// distance between the two in units of the farthest the robot can drive in that time, so
-  /// that weight_slot is dimensionless like the other weights. Of the samples that avoid, the
-  /// one that stays nearer its slot is preferred; like every term it only orders the samples.
-  /// >= 0; 0 (the default) turns it off.
-  double weight_slot = 0.0;
-  /// The look-ahead time of the slot term (s); > 0 and <= horizon_s. The default, 1 s, is the
-  /// end of the first of the default three pieces of the 3 s horizon.
-  double slot_lookahead_s = 1.0;
-  /// Sensing uncertainty the planner is told (SensingParams in sensing.hpp): the standard
-  /// deviation of each coordinate of a moving disc's perceived position (m) and velocity (m/s),
-  /// both >= 0, and the factor uncertainty_k (-) >= 0. Every moving disc's margin grows by
-  /// uncertainty_inflation_m() = k * (position_sigma_m + velocity_sigma_mps * horizon_s / 2):
-  /// the position error k sigmas out at the middle of the horizon, where the error of a disc
-  /// extrapolated at a velocity off by sigma_v grows linearly from sigma_p (now) to
-  /// sigma_p + sigma_v tau (at the horizon). It is one constant per call, not one per piece, so
-  /// that it enters exactly like safety_margin_m: every piece's cone, the inside-the-margin
-  /// rule and the time to contact with the margins, but not the contact (sum of radii) that
-  /// passive safety brakes for. Static obstacles are not inflated (they are perceived exactly).
-  /// The defaults (sigmas 0) inflate nothing.
-  double position_sigma_m = 0.0;
-  double velocity_sigma_mps = 0.0;
-  double uncertainty_k = 2.0;
-
-  void validate(const std::string& prefix = "vo") const;
-  int grid_samples() const { return linear_samples * angular_samples; }
-  /// k * (position_sigma_m + velocity_sigma_mps * horizon_s / 2) (m): see position_sigma_m.
-  double uncertainty_inflation_m() const {
-    return uncertainty_k * (position_sigma_m + velocity_sigma_mps * horizon_s / 2.0);
-  }
-};
 
 /// A disc that moves at constant velocity over the horizon: another robot or a human.
 struct MovingDisc {
@@ -163,39 +56,6 @@ struct PlanResult {
   /// sample (s), capped at the horizon.
   double time_to_collision_s = 0.0;
 };
-
-/// One velocity obstacle test, exposed so tests and tools can check commands independently
-/// of the planner: true when the relative motion p(t) = rel_position - rel_velocity * t,
-/// t in [0, horizon_s], comes within `radius_m` of the origin (the truncated cone of eq 12).
-/// When the two already overlap, a velocity is inside when it brings them closer.
-bool in_truncated_cone(const Vec2& rel_position, const Vec2& rel_velocity, double radius_m,
-                       double horizon_s);
-
-/// The shape of a truncated velocity obstacle in velocity space (m/s), for drawing: velocities
-/// of the robot whose relative motion reaches the disc within the horizon. The apex sits at
-/// the obstacle's velocity; the legs are tangent to the cap, the disc of radius r / tau centred
-/// at v_B + p / tau. When the two already overlap the legs are meaningless (`overlapping`).
-struct VoCone {
-  Vec2 apex = Vec2::Zero();
-  Vec2 left = Vec2::UnitX();   ///< unit direction of the left leg
-  Vec2 right = Vec2::UnitX();  ///< unit direction of the right leg
-  Vec2 cap_center = Vec2::Zero();
-  double cap_radius = 0.0;
-  bool overlapping = false;
-};
-VoCone truncated_cone(const Vec2& rel_position, const Vec2& obstacle_velocity, double radius_m,
-                      double horizon_s);
-
-/// The velocity (m/s) that a reciprocating disc is taken to move at, in place of its own, when
-/// it is tested in the robot's frame of half-distances (see VoPlanner's reciprocal virtual disc):
-/// (v_A + v_B) / 2 for rvo, the hybrid apex of Snape et al. (2011) for hrvo, v_B for vo.
-/// `rel_position` is B - A (m), `radius_m` the sum of radii plus the margin. The hybrid apex is
-/// the intersection of the RVO's leg on the side of the centre line where v_A lies with the
-/// VO's opposite leg (v_A exactly on the centre line counts as right of it); when the two
-/// overlap, or the legs are almost parallel (opening angle within 1e-6 of 90 degrees), it is the
-/// RVO's apex. Exposed for tests and drawings.
-Vec2 reciprocal_apex(Reciprocity reciprocity, const Vec2& rel_position, const Vec2& own_velocity,
-                     const Vec2& other_velocity, double radius_m);
 
 /// Samples (v, w), maps each to the velocity it produces over the horizon, rejects those in a
 /// truncated velocity obstacle (eq 12) of any moving disc or static obstacle, and returns the
