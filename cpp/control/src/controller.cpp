@@ -23,23 +23,19 @@ bool inside_any(const StaticObstacle* statics, std::size_t count, const Vec2& p)
 
 }  // namespace
 
-void ControllerConfig::validate(const std::string& prefix) const {
-  require_positive(join_field(prefix, "radius_m"), radius_m);
+void RobotParams::validate(const std::string& prefix) const {
+  check_fields(*this, prefix);
   drive.validate(join_field(prefix, "drive"));
   pursuit.validate(join_field(prefix, "pursuit"));
   tracker.validate(join_field(prefix, "tracker"));
   vo.validate(join_field(prefix, "vo"));
   detour.validate(join_field(prefix, "detour"));
   leader_slowdown.validate(join_field(prefix, "leader_slowdown"));
-  require_at_least(join_field(prefix, "max_neighbours"), static_cast<long long>(max_neighbours), 1);
-  require_at_least(join_field(prefix, "max_statics"), static_cast<long long>(max_statics), 1);
-  require_at_least(join_field(prefix, "max_polygon_vertices"), static_cast<long long>(max_polygon_vertices), 3);
-  validate_speed_spread(join_field(prefix, "speed_spread"), speed_spread);
 }
 
-void ControllerConfig::validate_speed_spread(const std::string& field, double value) {
-  require_non_negative(field, value);
-  if (value > 0.5) throw ConfigError(field, "must be <= 0.5", value);
+void ControllerConfig::validate(const std::string& prefix) const {
+  RobotParams::validate(prefix);
+  check_field_table(*this, prefix, capacity_fields());
 }
 
 double ControllerConfig::symmetry_scale() const {

@@ -37,8 +37,7 @@ void FormationShape::validate(const std::string& prefix) const {
     }
     return;
   }
-  require_positive(join_field(prefix, "spacing_m"), spacing_m);
-  if (kind == ShapeKind::v) require_finite(join_field(prefix, "angle_rad"), angle_rad);
+  check_fields(*this, prefix);
 }
 
 std::vector<SlotOffset> line_formation(std::size_t followers, double spacing_m) {

@@ -19,12 +19,11 @@ const char* to_string(HumanModel model) {
 void SocialForceParams::validate(const std::string& prefix) const { check_fields(*this, prefix); }
 
 void HumanConfig::validate(const std::string& prefix) const {
-  require_positive(join_field(prefix, "radius_m"), radius_m);
+  check_fields(*this, prefix);
   require_finite(join_field(prefix, "start.x"), start.x());
   require_finite(join_field(prefix, "start.y"), start.y());
   require_finite(join_field(prefix, "velocity.x"), velocity.x());
   require_finite(join_field(prefix, "velocity.y"), velocity.y());
-  require_non_negative(join_field(prefix, "speed_mps"), speed_mps);
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const std::string field = join_field(prefix, "waypoints[" + std::to_string(i) + "]");
     require_finite(field + ".x", waypoints[i].x());

@@ -56,15 +56,7 @@ std::uint64_t robot_symmetry_seed(std::uint64_t seed, const std::string& name) {
 
 ControllerConfig controller_config(const RobotConfig& rc, const WorldConfig& world) {
   ControllerConfig cc;
-  cc.radius_m = rc.radius_m;
-  cc.drive = rc.drive;
-  cc.pursuit = rc.pursuit;
-  cc.tracker = rc.tracker;
-  cc.vo = rc.vo;
-  cc.detour = rc.detour;
-  cc.avoidance = rc.avoidance;
-  cc.leader_slowdown = rc.leader_slowdown;
-  cc.speed_spread = rc.speed_spread;
+  static_cast<RobotParams&>(cc) = rc;
   cc.symmetry_seed = robot_symmetry_seed(world.symmetry_seed, rc.name);
   cc.max_neighbours = static_cast<std::size_t>(std::max(1, world.max_neighbours));
   cc.max_statics = std::max<std::size_t>(1, world.statics.size());
@@ -76,17 +68,10 @@ ControllerConfig controller_config(const RobotConfig& rc, const WorldConfig& wor
 
 void RobotConfig::validate(const std::string& prefix) const {
   if (name.empty()) throw ConfigError(join_field(prefix, "name"), "must not be empty", "\"\"");
-  require_positive(join_field(prefix, "radius_m"), radius_m);
+  RobotParams::validate(prefix);
   require_finite(join_field(prefix, "start.x"), start.x);
   require_finite(join_field(prefix, "start.y"), start.y);
   require_finite(join_field(prefix, "start.theta"), start.theta);
-  drive.validate(join_field(prefix, "drive"));
-  pursuit.validate(join_field(prefix, "pursuit"));
-  tracker.validate(join_field(prefix, "tracker"));
-  vo.validate(join_field(prefix, "vo"));
-  detour.validate(join_field(prefix, "detour"));
-  leader_slowdown.validate(join_field(prefix, "leader_slowdown"));
-  ControllerConfig::validate_speed_spread(join_field(prefix, "speed_spread"), speed_spread);
   if (path.empty() && leader.empty()) {
     throw ConfigError(prefix, "needs a path or a leader", "neither");
   }
@@ -120,15 +105,7 @@ void FormationConfig::validate(const std::string& prefix) const {
 }
 
 void WorldConfig::validate() const {
-  require_positive("dt_s", dt_s);
-  require_positive("time_limit_s", time_limit_s);
-  require_non_negative("linger_s", linger_s);
-  require_at_least("max_neighbours", max_neighbours, 1);
-  require_positive("clearance_range_m", clearance_range_m);
-  require_non_negative("moving_threshold_mps", moving_threshold_mps);
-  require_positive("stall_window_s", stall_window_s);
-  require_positive("stall_distance_m", stall_distance_m);
-  require_at_least("threads", threads, 0);
+  check_fields(*this, "");
   if (robots.empty()) throw ConfigError("robots", "needs at least one robot", "none");
   std::unordered_map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < robots.size(); ++i) {

@@ -17,12 +17,14 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <utility>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "vofleet/detour.hpp"
 #include "vofleet/diff_drive.hpp"
+#include "vofleet/fields.hpp"
 #include "vofleet/formation.hpp"
 #include "vofleet/geometry.hpp"
 #include "vofleet/pure_pursuit.hpp"
@@ -31,8 +33,10 @@
 
 namespace vofleet {
 
-/// Everything one robot's controller needs, with its capacities.
-struct ControllerConfig {
+/// What a robot's controller is made of, in the simulation's robots (RobotConfig) as in a
+/// robot's own controller (ControllerConfig): the footprint, the drive, the preferred command's
+/// parameters, the planner, the detour, and the switches round them.
+struct RobotParams {
   double radius_m = 0.3;  ///< footprint radius (m); > 0
   DiffDriveParams drive;
   PurePursuitParams pursuit;
@@ -41,6 +45,37 @@ struct ControllerConfig {
   DetourParams detour;
   /// false: the preferred command goes to the wheels unfiltered (no VO, no detour).
   bool avoidance = true;
+  /// Path followers that lead a formation: slow down while the followers lag (formation.hpp);
+  /// off by default.
+  LeaderSlowdownParams leader_slowdown;
+  /// Seeded symmetry breaking (-): the preferred command (v and w, so the curvature is kept) is
+  /// scaled by 1 - speed_spread * u, u in [0, 1) drawn once from the robot's seed
+  /// (ControllerConfig::symmetry_seed). Robots that start in perfect symmetry (a Circle swap)
+  /// then arrive where they meet at different times instead of freezing in a ring where each
+  /// waits for the others. In [0, 0.5]; 0 (the default) scales nothing.
+  double speed_spread = 0.0;
+
+  // The scalar fields; the parameter structs declare their own.
+  static constexpr auto fields() {
+    using P = RobotParams;
+    return std::make_tuple(
+        field("radius_m", &P::radius_m, "m", Check::positive, "footprint radius").with_file_limit(100.0),
+        field("avoidance", &P::avoidance, "-", Check::none,
+              "false: preferred commands go straight to the wheels (no VO, no detour)"),
+        field("speed_spread", &P::speed_spread, "-", Check::non_negative,
+              "seeded symmetry breaking: the preferred command (v and w) is scaled by a factor drawn once "
+              "from [1 - speed_spread, 1] (seed: the world's symmetry_seed and the robot's name), so that "
+              "robots started in perfect symmetry (a Circle swap) do not all meet at once and freeze; 0 = off")
+            .with_max(0.5));
+  }
+
+  /// Throws ConfigError naming `prefix.field` when a value is out of range: the fields above,
+  /// then drive, pursuit, tracker, vo, detour and leader_slowdown.
+  void validate(const std::string& prefix) const;
+};
+
+/// Everything one robot's controller needs (RobotParams), with its capacities and its seed.
+struct ControllerConfig : RobotParams {
   /// Moving discs used per call: of those within vo.neighbour_range_m, the nearest ones (by
   /// distance to the disc's edge) are kept and, when there were more, `neighbours_truncated`
   /// is set; >= 1.
@@ -52,25 +87,28 @@ struct ControllerConfig {
   /// than this is replaced by its enclosing circle (conservative) and `polygon_simplified` is
   /// set; >= 3.
   std::size_t max_polygon_vertices = 16;
-  /// Path followers that lead a formation: slow down while the followers lag (formation.hpp);
-  /// off by default.
-  LeaderSlowdownParams leader_slowdown;
-  /// Seeded symmetry breaking (-): the preferred command (v and w, so the curvature is kept) is
-  /// scaled by 1 - speed_spread * u, u in [0, 1) drawn once from `symmetry_seed`. Robots that
-  /// start in perfect symmetry (a Circle swap) then arrive where they meet at different times
-  /// instead of freezing in a ring where each waits for the others. In [0, 0.5]; 0 (the
-  /// default) scales nothing.
-  double speed_spread = 0.0;
-  /// Seed of that draw; give every robot its own (the simulation derives it from
+  /// Seed of the speed_spread draw; give every robot its own (the simulation derives it from
   /// WorldConfig::symmetry_seed and the robot's name).
   std::uint64_t symmetry_seed = 0;
+
+  /// The fields of its own (RobotParams declares the others).
+  static constexpr auto capacity_fields() {
+    using P = ControllerConfig;
+    return std::make_tuple(
+        field("max_neighbours", &P::max_neighbours, "-", Check::at_least_1,
+              "moving discs used per call; beyond it the nearest are kept"),
+        field("max_statics", &P::max_statics, "-", Check::at_least_1,
+              "static obstacles used per call; beyond it the nearest are kept"),
+        field("max_polygon_vertices", &P::max_polygon_vertices, "-", Check::at_least_3,
+              "larger polygons become their enclosing circle when statics are truncated"),
+        field("symmetry_seed", &P::symmetry_seed, "-", Check::non_negative,
+              "seed of the speed_spread draw: give every robot its own"));
+  }
+  static constexpr auto fields() { return std::tuple_cat(RobotParams::fields(), capacity_fields()); }
 
   void validate(const std::string& prefix = "controller") const;
   /// 1 - speed_spread * u, the factor of the preferred command (see speed_spread).
   double symmetry_scale() const;
-  /// Throws ConfigError naming `field` unless 0 <= value <= 0.5 (speed_spread's range, here
-  /// and in RobotConfig).
-  static void validate_speed_spread(const std::string& field, double value);
 };
 
 /// What the robot perceives at one cycle: world (odometry) frame, SI units, REP 103.

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "vofleet/fields.hpp"
 #include "vofleet/formation.hpp"
 
 namespace vofleet {
@@ -36,6 +37,17 @@ struct FormationShape {
   /// `offsets` only: one slot per follower in the leader's frame (m), no two at one point.
   std::vector<SlotOffset> offsets;
 
+  // The numbers of the lattice shapes; `kind` and `offsets` are its parts.
+  static constexpr auto fields() {
+    using P = FormationShape;
+    return std::make_tuple(
+        field("spacing_m", &P::spacing_m, "m", Check::positive,
+              "distance between neighbouring robots; the V: d of eq (5), (6)"),
+        field("angle_rad", &P::angle_rad, "rad", Check::finite, "the V only: phi of eq (5), (6)"));
+  }
+
+  /// The table's fields for every kind but `offsets`, whose offsets must be finite, none at the
+  /// leader, no two at one point.
   void validate(const std::string& prefix = "shape") const;
 };
 

@@ -115,6 +115,19 @@ struct HumanConfig {
   bool notices_robots = true;
   SocialForceParams social;              ///< used by social_force only
 
+  // The scalar fields; the name, the model, the points and `social` are its parts.
+  static constexpr auto fields() {
+    using P = HumanConfig;
+    return std::make_tuple(
+        field("radius_m", &P::radius_m, "m", Check::positive, "disc radius").with_file_limit(100.0),
+        field("speed_mps", &P::speed_mps, "m/s", Check::non_negative,
+              "walking speed (with heading_deg or waypoints); social_force: the desired speed"),
+        field("loop", &P::loop, "-", Check::none, "start over at the first waypoint after the last"),
+        field("notices_robots", &P::notices_robots, "-", Check::none,
+              "social_force only: robots push this human away too (false: it walks as if they were not "
+              "there)"));
+  }
+
   void validate(const std::string& prefix = "human") const;
 };
 

@@ -10,6 +10,7 @@
 #include "vofleet/controller.hpp"
 #include "vofleet/detour.hpp"
 #include "vofleet/diff_drive.hpp"
+#include "vofleet/fields.hpp"
 #include "vofleet/formation.hpp"
 #include "vofleet/geometry.hpp"
 #include "vofleet/pure_pursuit.hpp"
@@ -21,29 +22,16 @@
 
 namespace vofleet {
 
-/// A robot that follows its own path (Pure Pursuit) or holds a slot of a named leader.
-struct RobotConfig {
+/// A robot that follows its own path (Pure Pursuit) or holds a slot of a named leader: its
+/// controller's parameters (RobotParams: footprint, drive, pursuit, tracker, vo, detour,
+/// avoidance, leader_slowdown, speed_spread; the seed of its speed_spread comes from
+/// WorldConfig::symmetry_seed and the name), where it starts and what it follows.
+struct RobotConfig : RobotParams {
   std::string name;
-  double radius_m = 0.3;          ///< footprint radius; > 0
   Pose2 start;
-  DiffDriveParams drive;
   std::vector<Vec2> path;         ///< waypoints (m): non-empty for a path follower
   std::string leader;             ///< name of the leader: non-empty for a follower
   SlotOffset slot;                ///< the follower's slot in the leader's frame
-  PurePursuitParams pursuit;
-  SlotTrackerParams tracker;
-  VoParams vo;
-  DetourParams detour;
-  /// false: the preferred command goes to the wheels unfiltered (to show what VO prevents);
-  /// detours are off too.
-  bool avoidance = true;
-  /// A path follower that leads: slow down while its followers lag (formation.hpp); the
-  /// simulation gives it the largest formation error of its followers every step. Off by default.
-  LeaderSlowdownParams leader_slowdown;
-  /// Seeded symmetry breaking: the preferred command is scaled by a factor drawn once from
-  /// [1 - speed_spread, 1] (ControllerConfig::speed_spread; the seed comes from
-  /// WorldConfig::symmetry_seed and the name). In [0, 0.5]; 0 (the default) scales nothing.
-  double speed_spread = 0.0;
 
   bool is_follower() const { return !leader.empty(); }
   void validate(const std::string& prefix = "robot") const;
@@ -102,6 +90,36 @@ struct WorldConfig {
   /// Seed of the robots' symmetry breaking (RobotConfig::speed_spread): robot `name` draws from
   /// robot_symmetry_seed(symmetry_seed, name).
   std::uint64_t symmetry_seed = 0;
+
+  // The scalar fields; the lists and sensing are the world's parts.
+  static constexpr auto fields() {
+    using P = WorldConfig;
+    return std::make_tuple(
+        field("dt_s", &P::dt_s, "s", Check::positive, "control and integration period").with_file_limit(10.0),
+        field("time_limit_s", &P::time_limit_s, "s", Check::positive, "the run stops here at the latest"),
+        field("linger_s", &P::linger_s, "s", Check::non_negative,
+              "the run goes on this long after every path follower arrived"),
+        field("max_neighbours", &P::max_neighbours, "-", Check::at_least_1,
+              "moving discs given to each planner, nearest first")
+            .with_file_limit(1000.0),
+        field("check_collisions", &P::check_collisions, "-", Check::none,
+              "count contacts with the FCL world every step"),
+        field("record", &P::record, "-", Check::none, "keep the time series (off for large benchmarks)"),
+        field("clearance_range_m", &P::clearance_range_m, "m", Check::positive,
+              "clearance is measured up to this distance"),
+        field("moving_threshold_mps", &P::moving_threshold_mps, "m/s", Check::non_negative,
+              "a robot faster than this when a contact begins is at fault, slower it is passive"),
+        field("stall_window_s", &P::stall_window_s, "s", Check::positive,
+              "a robot not at its goal that moves less than stall_distance_m in this time is stalled"),
+        field("stall_distance_m", &P::stall_distance_m, "m", Check::positive, "see stall_window_s"),
+        field("threads", &P::threads, "-", Check::non_negative,
+              "threads for the robots' controllers (0: one per core, at most one per 64 robots); the results "
+              "do not depend on it")
+            .with_file_limit(256.0),
+        field("symmetry_seed", &P::symmetry_seed, "-", Check::non_negative,
+              "seed of the robots' symmetry breaking (`speed_spread`): robot `name` draws from SplitMix64 of "
+              "the seed and the FNV-1a hash of its name"));
+  }
 
   /// Checks every field (names like `robots[2].drive.v_max_mps`), unique names, that each
   /// leader exists, is not the robot itself, and that leaders form no cycle; that each
