@@ -14,13 +14,11 @@ std::string range_text(vofleet::Check check, double max) {
     case Check::positive_or_inf: out = "> 0, inf = no limit"; break;
     case Check::at_least_1: out = ">= 1"; break;
     case Check::at_least_2: out = ">= 2"; break;
+    case Check::at_least_3: out = ">= 3"; break;
     case Check::unit_interval: out = "in [0, 1]"; break;
   }
   if (std::isfinite(max)) {
-    std::ostringstream bound;
-    bound.precision(12);
-    bound << max;
-    out += (out.empty() ? "<= " : ", <= ") + bound.str();
+    out += (out.empty() ? "<= " : ", <= ") + vofleet::format_number(max);
   }
   return out;
 }

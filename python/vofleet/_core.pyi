@@ -985,9 +985,14 @@ class VoParams:
     """
     Every knob of the VO planner, with its unit and default.
     """
+    @staticmethod
+    def fields() -> list:
+        """
+        The field table: one dict per field (name, kind, unit, check, max, file_limit, doc, choices), in declaration order.
+        """
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, horizon_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, static_horizon_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, safety_margin_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, linear_samples: typing.SupportsInt | typing.SupportsIndex = 11, angular_samples: typing.SupportsInt | typing.SupportsIndex = 21, weight_command: typing.SupportsFloat | typing.SupportsIndex = 1.0, weight_heading: typing.SupportsFloat | typing.SupportsIndex = 0.5, arc_segments: typing.SupportsInt | typing.SupportsIndex = 3, arc_inflation: bool = True, neighbour_range_m: typing.SupportsFloat | typing.SupportsIndex = 10.0, weight_keep_right: typing.SupportsFloat | typing.SupportsIndex = 0.3, weight_slowdown: typing.SupportsFloat | typing.SupportsIndex = 1.0, passive_safety: bool = True, reciprocity: Reciprocity = Reciprocity.vo, weight_slot: typing.SupportsFloat | typing.SupportsIndex = 0.0, slot_lookahead_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, position_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, velocity_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, uncertainty_k: typing.SupportsFloat | typing.SupportsIndex = 2.0, neighbours_may_stop: bool = True) -> None:
+    def __init__(self, horizon_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, static_horizon_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, safety_margin_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, linear_samples: typing.SupportsInt | typing.SupportsIndex = 11, angular_samples: typing.SupportsInt | typing.SupportsIndex = 21, weight_command: typing.SupportsFloat | typing.SupportsIndex = 1.0, weight_heading: typing.SupportsFloat | typing.SupportsIndex = 0.5, weight_keep_right: typing.SupportsFloat | typing.SupportsIndex = 0.3, weight_slowdown: typing.SupportsFloat | typing.SupportsIndex = 1.0, arc_segments: typing.SupportsInt | typing.SupportsIndex = 3, arc_inflation: bool = True, neighbour_range_m: typing.SupportsFloat | typing.SupportsIndex = 10.0, passive_safety: bool = True, neighbours_may_stop: bool = True, reciprocity: Reciprocity = Reciprocity.vo, weight_slot: typing.SupportsFloat | typing.SupportsIndex = 0.0, slot_lookahead_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, position_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, velocity_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, uncertainty_k: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1008,7 +1013,7 @@ class VoParams:
     @property
     def angular_samples(self) -> int:
         """
-        Values of w sampled from -w_max to w_max; >= 2
+        number of w values sampled across the window; >= 2
         """
     @angular_samples.setter
     def angular_samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1016,7 +1021,7 @@ class VoParams:
     @property
     def arc_inflation(self) -> bool:
         """
-        Inflate each piece's cone by the largest distance between its sub-arc and the chord point, so an admissible rollout keeps the margin
+        inflate each piece's cone by its arc-to-chord deviation
         """
     @arc_inflation.setter
     def arc_inflation(self, arg0: bool) -> None:
@@ -1024,7 +1029,7 @@ class VoParams:
     @property
     def arc_segments(self) -> int:
         """
-        A sample's arc is checked as this many chords in sequence (1 = the classic VO of one chord over the horizon); >= 1, <= 16
+        straight pieces a sample's arc is checked as (1 = classic VO); >= 1, <= 16
         """
     @arc_segments.setter
     def arc_segments(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1032,7 +1037,7 @@ class VoParams:
     @property
     def horizon_s(self) -> float:
         """
-        tau: cones of moving discs are truncated at this time (s); > 0
+        truncation time tau of the cones of moving discs (s); > 0
         """
     @horizon_s.setter
     def horizon_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1040,7 +1045,7 @@ class VoParams:
     @property
     def linear_samples(self) -> int:
         """
-        Values of v sampled from v_min to v_max (or across the dynamic window); >= 2
+        number of v values sampled across the window; >= 2
         """
     @linear_samples.setter
     def linear_samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1048,7 +1053,7 @@ class VoParams:
     @property
     def neighbour_range_m(self) -> float:
         """
-        Obstacles farther than this are ignored (m); > 0
+        obstacles farther than this are ignored (m); > 0
         """
     @neighbour_range_m.setter
     def neighbour_range_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1056,7 +1061,7 @@ class VoParams:
     @property
     def neighbours_may_stop(self) -> bool:
         """
-        A command must also keep out of contact during the control period with every moving disc held where it is now, as if it stopped at once
+        a command must also keep out of contact during the control period with every moving disc held where it is now, as if it stopped at once (a robot braking ahead, a person stopping)
         """
     @neighbours_may_stop.setter
     def neighbours_may_stop(self, arg0: bool) -> None:
@@ -1064,7 +1069,7 @@ class VoParams:
     @property
     def passive_safety(self) -> bool:
         """
-        When the no-admissible fallback's sample touches (no margin) sooner than the robot can stop, command the stop (status braking): at rest when contact comes
+        stop when the no-admissible fallback would touch sooner than stopping takes
         """
     @passive_safety.setter
     def passive_safety(self, arg0: bool) -> None:
@@ -1072,7 +1077,7 @@ class VoParams:
     @property
     def position_sigma_m(self) -> float:
         """
-        Told sigma of each coordinate of a moving disc's perceived position (m); >= 0
+        sensing uncertainty the planner is told: sigma of each coordinate of a moving disc's perceived position (see `sensing`) (m); >= 0
         """
     @position_sigma_m.setter
     def position_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1080,7 +1085,7 @@ class VoParams:
     @property
     def reciprocity(self) -> Reciprocity:
         """
-        How other robots (discs flagged reciprocating) are avoided: vo, rvo or hrvo; humans are always plain velocity obstacles
+        other robots are avoided as velocity obstacles that do not react (vo), as reciprocal ones taking half of the avoidance (rvo), or as hybrid reciprocal ones (hrvo, Snape et al. 2011); humans are always vo
         """
     @reciprocity.setter
     def reciprocity(self, arg0: Reciprocity) -> None:
@@ -1088,7 +1093,7 @@ class VoParams:
     @property
     def safety_margin_m(self) -> float:
         """
-        Added to the sum of radii of the robot and each obstacle (m); >= 0
+        added to the sum of radii of robot and obstacle (m); >= 0
         """
     @safety_margin_m.setter
     def safety_margin_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1096,7 +1101,7 @@ class VoParams:
     @property
     def slot_lookahead_s(self) -> float:
         """
-        Look-ahead time of the slot term (s); > 0, <= horizon_s
+        look-ahead time of weight_slot's term; <= horizon_s (s); > 0
         """
     @slot_lookahead_s.setter
     def slot_lookahead_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1104,7 +1109,7 @@ class VoParams:
     @property
     def static_horizon_s(self) -> float:
         """
-        Truncation time for static obstacles (s); > 0
+        truncation time of the cones of static obstacles (s); > 0
         """
     @static_horizon_s.setter
     def static_horizon_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1112,7 +1117,7 @@ class VoParams:
     @property
     def uncertainty_k(self) -> float:
         """
-        Every moving disc's margin grows by k (position_sigma_m + velocity_sigma_mps horizon_s / 2); >= 0
+        every moving disc's margin grows by uncertainty_k * (position_sigma_m + velocity_sigma_mps * horizon_s / 2): k sigmas of the position error at the middle of the horizon; static obstacles are not inflated; >= 0
         """
     @uncertainty_k.setter
     def uncertainty_k(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1120,7 +1125,7 @@ class VoParams:
     @property
     def velocity_sigma_mps(self) -> float:
         """
-        Told sigma of each coordinate of its perceived velocity (m/s); >= 0
+        the same for its perceived velocity (m/s); >= 0
         """
     @velocity_sigma_mps.setter
     def velocity_sigma_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1128,7 +1133,7 @@ class VoParams:
     @property
     def weight_command(self) -> float:
         """
-        Weight of |(dv / v_span, dw / w_span)| in the penalty; >= 0
+        penalty weight of the distance to the preferred (v, w); >= 0
         """
     @weight_command.setter
     def weight_command(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1136,7 +1141,7 @@ class VoParams:
     @property
     def weight_heading(self) -> float:
         """
-        Weight of (1 - cos e) / 2, e the angle between a sample's chord and the target direction; >= 0
+        penalty weight of the deviation from the target direction; >= 0
         """
     @weight_heading.setter
     def weight_heading(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1144,7 +1149,7 @@ class VoParams:
     @property
     def weight_keep_right(self) -> float:
         """
-        Weight of max(0, sin e): a sample driving left of the target direction pays, so robots meeting head on pass left to left; >= 0
+        penalty weight of driving left of the target direction (robots meeting head on pass left to left); >= 0
         """
     @weight_keep_right.setter
     def weight_keep_right(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1152,7 +1157,7 @@ class VoParams:
     @property
     def weight_slot(self) -> float:
         """
-        Weight of |x(slot_lookahead_s) - slot| / (v_max * slot_lookahead_s): of the avoiding samples a follower prefers those that stay near its slot; >= 0, 0 = off
+        followers: penalty weight of the distance between where a sample is at slot_lookahead_s and where the slot will be then (predicted from the leader's (v, w)), per v_max * slot_lookahead_s metres; 0 = off; >= 0
         """
     @weight_slot.setter
     def weight_slot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1160,7 +1165,7 @@ class VoParams:
     @property
     def weight_slowdown(self) -> float:
         """
-        Weight of max(0, |u_pref| - |u|) / v_max: going round beats creeping to a standstill; >= 0
+        penalty weight of the speed lost against the preferred command (going round beats creeping to a standstill); >= 0
         """
     @weight_slowdown.setter
     def weight_slowdown(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1485,9 +1490,14 @@ class FormationShape:
     One shape of a formation (leader's frame, m).
     """
     kind: ShapeKind
+    @staticmethod
+    def fields() -> list:
+        """
+        The field table: one dict per field (name, kind, unit, check, max, file_limit, doc, choices), in declaration order.
+        """
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, kind: ShapeKind = ShapeKind.v, spacing_m: typing.SupportsFloat | typing.SupportsIndex = 1.5, angle_rad: typing.SupportsFloat | typing.SupportsIndex = 0.5235987755982988, offsets: collections.abc.Sequence[SlotOffset] = []) -> None:
+    def __init__(self, *, kind: ShapeKind = ShapeKind.v, offsets: collections.abc.Sequence[SlotOffset] = [], spacing_m: typing.SupportsFloat | typing.SupportsIndex = 1.5, angle_rad: typing.SupportsFloat | typing.SupportsIndex = 0.5235987755982988) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1498,7 +1508,7 @@ class FormationShape:
     @property
     def angle_rad(self) -> float:
         """
-        The V only: phi of eq (5), (6) (rad)
+        the V only: phi of eq (5), (6) (rad); finite
         """
     @angle_rad.setter
     def angle_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1514,7 +1524,7 @@ class FormationShape:
     @property
     def spacing_m(self) -> float:
         """
-        Distance between neighbouring robots (m); the V: d of eq (5), (6); > 0
+        distance between neighbouring robots; the V: d of eq (5), (6) (m); > 0
         """
     @spacing_m.setter
     def spacing_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1656,14 +1666,14 @@ class ControllerConfig:
     """
     Everything one robot's controller needs, with its capacities.
     """
-    detour: DetourParams
-    drive: DiffDriveParams
-    pursuit: PurePursuitParams
-    tracker: SlotTrackerParams
-    vo: VoParams
+    @staticmethod
+    def fields() -> list:
+        """
+        The field table: one dict per field (name, kind, unit, check, max, file_limit, doc, choices), in declaration order.
+        """
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, drive: DiffDriveParams = ..., pursuit: PurePursuitParams = ..., tracker: SlotTrackerParams = ..., vo: VoParams = ..., detour: DetourParams = ..., avoidance: bool = True, max_neighbours: typing.SupportsInt | typing.SupportsIndex = 10, max_statics: typing.SupportsInt | typing.SupportsIndex = 16, max_polygon_vertices: typing.SupportsInt | typing.SupportsIndex = 16, leader_slowdown: LeaderSlowdownParams = ..., speed_spread: typing.SupportsFloat | typing.SupportsIndex = 0.0, symmetry_seed: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, *, drive: DiffDriveParams = ..., pursuit: PurePursuitParams = ..., tracker: SlotTrackerParams = ..., vo: VoParams = ..., detour: DetourParams = ..., leader_slowdown: LeaderSlowdownParams = ..., radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, avoidance: bool = True, speed_spread: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_neighbours: typing.SupportsInt | typing.SupportsIndex = 10, max_statics: typing.SupportsInt | typing.SupportsIndex = 16, max_polygon_vertices: typing.SupportsInt | typing.SupportsIndex = 16, symmetry_seed: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -1680,15 +1690,31 @@ class ControllerConfig:
     @property
     def avoidance(self) -> bool:
         """
-        False: the preferred command goes to the wheels unfiltered
+        false: preferred commands go straight to the wheels (no VO, no detour)
         """
     @avoidance.setter
     def avoidance(self, arg0: bool) -> None:
         ...
     @property
+    def detour(self) -> DetourParams:
+        """
+        DetourParams: steering round a blocking obstacle
+        """
+    @detour.setter
+    def detour(self, arg0: DetourParams) -> None:
+        ...
+    @property
+    def drive(self) -> DiffDriveParams:
+        """
+        DiffDriveParams: geometry and limits of the drive
+        """
+    @drive.setter
+    def drive(self, arg0: DiffDriveParams) -> None:
+        ...
+    @property
     def leader_slowdown(self) -> LeaderSlowdownParams:
         """
-        Path followers that lead: slow down while the followers lag (off by default)
+        A path follower that leads: slow down while its followers lag (off by default)
         """
     @leader_slowdown.setter
     def leader_slowdown(self, arg0: LeaderSlowdownParams) -> None:
@@ -1696,7 +1722,7 @@ class ControllerConfig:
     @property
     def max_neighbours(self) -> int:
         """
-        Moving discs used per call; beyond it the nearest are kept; >= 1
+        moving discs used per call; beyond it the nearest are kept; >= 1
         """
     @max_neighbours.setter
     def max_neighbours(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1704,7 +1730,7 @@ class ControllerConfig:
     @property
     def max_polygon_vertices(self) -> int:
         """
-        Larger polygons become their enclosing circle when statics are truncated; >= 3
+        larger polygons become their enclosing circle when statics are truncated; >= 3
         """
     @max_polygon_vertices.setter
     def max_polygon_vertices(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1712,15 +1738,23 @@ class ControllerConfig:
     @property
     def max_statics(self) -> int:
         """
-        Static obstacles used per call; beyond it the nearest are kept; >= 1
+        static obstacles used per call; beyond it the nearest are kept; >= 1
         """
     @max_statics.setter
     def max_statics(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def pursuit(self) -> PurePursuitParams:
+        """
+        PurePursuitParams of a path follower
+        """
+    @pursuit.setter
+    def pursuit(self, arg0: PurePursuitParams) -> None:
+        ...
+    @property
     def radius_m(self) -> float:
         """
-        Footprint radius (m); > 0
+        footprint radius (m); > 0
         """
     @radius_m.setter
     def radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1728,7 +1762,7 @@ class ControllerConfig:
     @property
     def speed_spread(self) -> float:
         """
-        Seeded symmetry breaking: the preferred command is scaled by 1 - speed_spread * u, u in [0, 1) drawn once from symmetry_seed; in [0, 0.5], 0 = off
+        seeded symmetry breaking: the preferred command (v and w) is scaled by a factor drawn once from [1 - speed_spread, 1] (seed: the world's symmetry_seed and the robot's name), so that robots started in perfect symmetry (a Circle swap) do not all meet at once and freeze; 0 = off; >= 0, <= 0.5
         """
     @speed_spread.setter
     def speed_spread(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1736,10 +1770,26 @@ class ControllerConfig:
     @property
     def symmetry_seed(self) -> int:
         """
-        Seed of that draw: give every robot its own
+        seed of the speed_spread draw: give every robot its own; >= 0
         """
     @symmetry_seed.setter
     def symmetry_seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tracker(self) -> SlotTrackerParams:
+        """
+        SlotTrackerParams of a follower
+        """
+    @tracker.setter
+    def tracker(self, arg0: SlotTrackerParams) -> None:
+        ...
+    @property
+    def vo(self) -> VoParams:
+        """
+        VoParams of the planner
+        """
+    @vo.setter
+    def vo(self, arg0: VoParams) -> None:
         ...
 class ControlFlag:
     """
@@ -2109,12 +2159,16 @@ class HumanConfig:
     """
     A walking human, a disc, moving by its `model`: constant (at `velocity` for ever), waypoints (from `start` through `waypoints` at speed_mps, stopping at the last one or starting over when `loop`), or social_force (towards its waypoints at the desired speed speed_mps, or with the desired velocity `velocity` without waypoints, pushed away from other humans, static obstacles and, when notices_robots, robots; see SocialForceParams).
     """
-    loop: bool
     model: HumanModel
     name: str
+    @staticmethod
+    def fields() -> list:
+        """
+        The field table: one dict per field (name, kind, unit, check, max, file_limit, doc, choices), in declaration order.
+        """
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, name: str = '', radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ..., velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ..., waypoints: typing.Any = (), speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, loop: bool = False, model: HumanModel = HumanModel.constant, notices_robots: bool = True, social: SocialForceParams = ...) -> None:
+    def __init__(self, *, name: str = '', start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ..., velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ..., waypoints: typing.Any = (), model: HumanModel = HumanModel.constant, social: SocialForceParams = ..., radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, loop: bool = False, notices_robots: bool = True) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -2125,9 +2179,17 @@ class HumanConfig:
         Raises ConfigError naming `prefix.field` when a value is out of range.
         """
     @property
+    def loop(self) -> bool:
+        """
+        start over at the first waypoint after the last
+        """
+    @loop.setter
+    def loop(self, arg0: bool) -> None:
+        ...
+    @property
     def notices_robots(self) -> bool:
         """
-        social_force: robots push this human away too
+        social_force only: robots push this human away too (false: it walks as if they were not there)
         """
     @notices_robots.setter
     def notices_robots(self, arg0: bool) -> None:
@@ -2135,7 +2197,7 @@ class HumanConfig:
     @property
     def radius_m(self) -> float:
         """
-        m; > 0
+        disc radius (m); > 0
         """
     @radius_m.setter
     def radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2151,7 +2213,7 @@ class HumanConfig:
     @property
     def speed_mps(self) -> float:
         """
-        m/s; >= 0: waypoints, or the social-force desired speed
+        walking speed (with heading_deg or waypoints); social_force: the desired speed (m/s); >= 0
         """
     @speed_mps.setter
     def speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2480,16 +2542,16 @@ class RobotConfig:
     """
     A robot that follows its own path (Pure Pursuit) or holds a slot of a named leader.
     """
-    detour: DetourParams
-    drive: DiffDriveParams
     name: str
-    pursuit: PurePursuitParams
     start: Pose2
-    tracker: SlotTrackerParams
-    vo: VoParams
+    @staticmethod
+    def fields() -> list:
+        """
+        The field table: one dict per field (name, kind, unit, check, max, file_limit, doc, choices), in declaration order.
+        """
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, name: str = '', radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, start: Pose2 = ..., drive: DiffDriveParams = ..., path: typing.Any = (), leader: str = '', slot: SlotOffset = ..., pursuit: PurePursuitParams = ..., tracker: SlotTrackerParams = ..., vo: VoParams = ..., detour: DetourParams = ..., avoidance: bool = True, leader_slowdown: LeaderSlowdownParams = ..., speed_spread: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def __init__(self, *, name: str = '', start: Pose2 = ..., path: typing.Any = (), leader: str = '', slot: SlotOffset = ..., drive: DiffDriveParams = ..., pursuit: PurePursuitParams = ..., tracker: SlotTrackerParams = ..., vo: VoParams = ..., detour: DetourParams = ..., leader_slowdown: LeaderSlowdownParams = ..., radius_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, avoidance: bool = True, speed_spread: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -2504,10 +2566,26 @@ class RobotConfig:
     @property
     def avoidance(self) -> bool:
         """
-        False: the preferred command goes to the wheels unfiltered, and detours are off too
+        false: preferred commands go straight to the wheels (no VO, no detour)
         """
     @avoidance.setter
     def avoidance(self, arg0: bool) -> None:
+        ...
+    @property
+    def detour(self) -> DetourParams:
+        """
+        DetourParams: steering round a blocking obstacle
+        """
+    @detour.setter
+    def detour(self, arg0: DetourParams) -> None:
+        ...
+    @property
+    def drive(self) -> DiffDriveParams:
+        """
+        DiffDriveParams: geometry and limits of the drive
+        """
+    @drive.setter
+    def drive(self, arg0: DiffDriveParams) -> None:
         ...
     @property
     def leader(self) -> str:
@@ -2534,9 +2612,17 @@ class RobotConfig:
     def path(self, arg1: typing.Any) -> None:
         ...
     @property
+    def pursuit(self) -> PurePursuitParams:
+        """
+        PurePursuitParams of a path follower
+        """
+    @pursuit.setter
+    def pursuit(self, arg0: PurePursuitParams) -> None:
+        ...
+    @property
     def radius_m(self) -> float:
         """
-        Footprint radius (m); > 0
+        footprint radius (m); > 0
         """
     @radius_m.setter
     def radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2552,10 +2638,26 @@ class RobotConfig:
     @property
     def speed_spread(self) -> float:
         """
-        Seeded symmetry breaking: the preferred command is scaled by a factor drawn once from [1 - speed_spread, 1] (seed: WorldConfig.symmetry_seed and the name); in [0, 0.5], 0 = off
+        seeded symmetry breaking: the preferred command (v and w) is scaled by a factor drawn once from [1 - speed_spread, 1] (seed: the world's symmetry_seed and the robot's name), so that robots started in perfect symmetry (a Circle swap) do not all meet at once and freeze; 0 = off; >= 0, <= 0.5
         """
     @speed_spread.setter
     def speed_spread(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tracker(self) -> SlotTrackerParams:
+        """
+        SlotTrackerParams of a follower
+        """
+    @tracker.setter
+    def tracker(self, arg0: SlotTrackerParams) -> None:
+        ...
+    @property
+    def vo(self) -> VoParams:
+        """
+        VoParams of the planner
+        """
+    @vo.setter
+    def vo(self, arg0: VoParams) -> None:
         ...
 class RobotRole:
     """
@@ -2674,9 +2776,14 @@ class WorldConfig:
     """
     A world of robots, humans and static obstacles. The lists are copies: assign a whole list to change one.
     """
+    @staticmethod
+    def fields() -> list:
+        """
+        The field table: one dict per field (name, kind, unit, check, max, file_limit, doc, choices), in declaration order.
+        """
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, dt_s: typing.SupportsFloat | typing.SupportsIndex = 0.1, time_limit_s: typing.SupportsFloat | typing.SupportsIndex = 120.0, linger_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_neighbours: typing.SupportsInt | typing.SupportsIndex = 10, check_collisions: bool = True, record: bool = True, clearance_range_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, robots: collections.abc.Sequence[RobotConfig] = [], humans: collections.abc.Sequence[HumanConfig] = [], statics: collections.abc.Sequence[StaticObstacle] = []) -> None:
+    def __init__(self, *, robots: collections.abc.Sequence[RobotConfig] = [], humans: collections.abc.Sequence[HumanConfig] = [], statics: collections.abc.Sequence[StaticObstacle] = [], formations: collections.abc.Sequence[FormationConfig] = [], sensing: SensingParams = ..., dt_s: typing.SupportsFloat | typing.SupportsIndex = 0.1, time_limit_s: typing.SupportsFloat | typing.SupportsIndex = 120.0, linger_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_neighbours: typing.SupportsInt | typing.SupportsIndex = 10, check_collisions: bool = True, record: bool = True, clearance_range_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, moving_threshold_mps: typing.SupportsFloat | typing.SupportsIndex = 0.05, stall_window_s: typing.SupportsFloat | typing.SupportsIndex = 5.0, stall_distance_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, threads: typing.SupportsInt | typing.SupportsIndex = 1, symmetry_seed: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -2689,7 +2796,7 @@ class WorldConfig:
     @property
     def check_collisions(self) -> bool:
         """
-        Count contacts with the FCL world every step
+        count contacts with the FCL world every step
         """
     @check_collisions.setter
     def check_collisions(self, arg0: bool) -> None:
@@ -2697,7 +2804,7 @@ class WorldConfig:
     @property
     def clearance_range_m(self) -> float:
         """
-        Clearance is measured up to this distance (m); > 0
+        clearance is measured up to this distance (m); > 0
         """
     @clearance_range_m.setter
     def clearance_range_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2705,7 +2812,7 @@ class WorldConfig:
     @property
     def dt_s(self) -> float:
         """
-        Control and integration period (s); > 0
+        control and integration period (s); > 0
         """
     @dt_s.setter
     def dt_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2729,7 +2836,7 @@ class WorldConfig:
     @property
     def linger_s(self) -> float:
         """
-        After every path follower has reached its goal the run goes on this long (s); >= 0
+        the run goes on this long after every path follower arrived (s); >= 0
         """
     @linger_s.setter
     def linger_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2737,7 +2844,7 @@ class WorldConfig:
     @property
     def max_neighbours(self) -> int:
         """
-        Moving discs given to each robot's planner, nearest first; >= 1
+        moving discs given to each planner, nearest first; >= 1
         """
     @max_neighbours.setter
     def max_neighbours(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -2745,7 +2852,7 @@ class WorldConfig:
     @property
     def moving_threshold_mps(self) -> float:
         """
-        A robot faster than this (m/s) when a contact begins is at fault, slower it is passive; >= 0
+        a robot faster than this when a contact begins is at fault, slower it is passive (m/s); >= 0
         """
     @moving_threshold_mps.setter
     def moving_threshold_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2753,7 +2860,7 @@ class WorldConfig:
     @property
     def record(self) -> bool:
         """
-        Keep the time series
+        keep the time series (off for large benchmarks)
         """
     @record.setter
     def record(self, arg0: bool) -> None:
@@ -2777,7 +2884,7 @@ class WorldConfig:
     @property
     def stall_distance_m(self) -> float:
         """
-        m; > 0
+        see stall_window_s (m); > 0
         """
     @stall_distance_m.setter
     def stall_distance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2785,7 +2892,7 @@ class WorldConfig:
     @property
     def stall_window_s(self) -> float:
         """
-        A robot not at its goal that moves less than stall_distance_m in this time (s) is stalled; > 0
+        a robot not at its goal that moves less than stall_distance_m in this time is stalled (s); > 0
         """
     @stall_window_s.setter
     def stall_window_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2801,7 +2908,7 @@ class WorldConfig:
     @property
     def symmetry_seed(self) -> int:
         """
-        Seed of the robots' symmetry breaking (RobotConfig.speed_spread)
+        seed of the robots' symmetry breaking (`speed_spread`): robot `name` draws from SplitMix64 of the seed and the FNV-1a hash of its name; >= 0
         """
     @symmetry_seed.setter
     def symmetry_seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -2809,7 +2916,7 @@ class WorldConfig:
     @property
     def threads(self) -> int:
         """
-        Threads for the robots' controllers in a step (1: the caller only, 0: one per core; at most one per 64 robots); the results do not depend on it
+        threads for the robots' controllers (0: one per core, at most one per 64 robots); the results do not depend on it; >= 0
         """
     @threads.setter
     def threads(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -2817,7 +2924,7 @@ class WorldConfig:
     @property
     def time_limit_s(self) -> float:
         """
-        The run stops here at the latest (s); > 0
+        the run stops here at the latest (s); > 0
         """
     @time_limit_s.setter
     def time_limit_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:

@@ -56,7 +56,7 @@ class Field:
     kind: str  # float, int, bool, str, angle (degrees in the file, radians in the core), choice
     unit: str
     doc: str
-    check: str = ""  # positive, non_negative, positive_or_inf, non_positive, at_least_1, at_least_2, unit_interval
+    check: str = ""  # positive, non_negative, positive_or_inf, non_positive, at_least_1, at_least_2, at_least_3, unit_interval
     attr: Optional[str] = None  # attribute of the C++ struct, when it differs from key
     default: Any = None  # for keys without a C++ default
     choices: Any = None  # kind choice: the core's enum; the file holds one of its names
@@ -91,7 +91,7 @@ class Section:
     fields: tuple[Field, ...] = field(default_factory=tuple)
 
     def default(self, f: Field) -> Any:
-        if self.factory is None:
+        if self.factory is None or f.kind == "str":  # a name: required, or empty, as its Field says
             return f.default
         value = getattr(self.factory(), f.target)
         if f.kind == "angle":
@@ -101,15 +101,18 @@ class Section:
         return value
 
 
-def core_fields(struct: Any) -> tuple[Field, ...]:
+def core_fields(struct: Any, omit: tuple[str, ...] = ()) -> tuple[Field, ...]:
     """The keys of a section that is a parameter struct of the core: its field table.
 
     Each struct declares its fields once, in C++ (``fields()`` next to the struct; see
     vofleet/fields.hpp): name, unit, check, upper bound, the file's plausible bound and doc. A
-    field in radians (``..._rad``) is given in degrees in the files (``..._deg``).
+    field in radians (``..._rad``) is given in degrees in the files (``..._deg``). `omit` names
+    fields that are not keys of the file (switches of the command line).
     """
     out = []
     for d in struct.fields():
+        if d["name"] in omit:
+            continue
         key, kind, unit, attr = d["name"], d["kind"], d["unit"], None
         if unit == "rad" and key.endswith("_rad"):
             key, kind, unit, attr = key[: -len("_rad")] + "_deg", "angle", "deg", d["name"]
@@ -147,47 +150,7 @@ VO = Section(
     "vo",
     "The sampling Velocity Obstacle planner (eq 12).",
     _core.VoParams,
-    (
-        Field("horizon_s", "float", "s", "truncation time tau of the cones of moving discs", "positive"),
-        Field("static_horizon_s", "float", "s", "truncation time of the cones of static obstacles", "positive"),
-        Field("safety_margin_m", "float", "m", "added to the sum of radii of robot and obstacle", "non_negative",
-              limit=RADIUS_MAX_M),
-        Field("linear_samples", "int", "-", "number of v values sampled across the window", "at_least_2",
-              limit=200),
-        Field("angular_samples", "int", "-", "number of w values sampled across the window", "at_least_2",
-              limit=200),
-        Field("weight_command", "float", "-", "penalty weight of the distance to the preferred (v, w)", "non_negative"),
-        Field("weight_heading", "float", "-", "penalty weight of the deviation from the target direction", "non_negative"),
-        Field("weight_keep_right", "float", "-", "penalty weight of driving left of the target direction", "non_negative"),
-        Field("weight_slowdown", "float", "-", "penalty weight of the speed lost against the preferred command",
-              "non_negative"),
-        Field("arc_segments", "int", "-", "straight pieces a sample's arc is checked as (1 = classic VO)", "at_least_1",
-              limit=32),
-        Field("arc_inflation", "bool", "-", "inflate each piece's cone by its arc-to-chord deviation"),
-        Field("neighbour_range_m", "float", "m", "obstacles farther than this are ignored", "positive"),
-        Field("passive_safety", "bool", "-",
-              "stop when the no-admissible fallback would touch sooner than stopping takes"),
-        Field("neighbours_may_stop", "bool", "-",
-              "a command must also keep out of contact during the control period with every moving disc "
-              "held where it is now, as if it stopped at once (a robot braking ahead, a person stopping)"),
-        Field("reciprocity", "choice", "-",
-              "other robots are avoided as velocity obstacles that do not react (vo), as reciprocal ones "
-              "taking half of the avoidance (rvo), or as hybrid reciprocal ones (hrvo, Snape et al. 2011); "
-              "humans are always vo", choices=_core.Reciprocity),
-        Field("weight_slot", "float", "-",
-              "followers: penalty weight of the distance between where a sample is at slot_lookahead_s and "
-              "where the slot will be then (predicted from the leader's (v, w)), per v_max * slot_lookahead_s "
-              "metres; 0 = off", "non_negative"),
-        Field("slot_lookahead_s", "float", "s", "look-ahead time of weight_slot's term; <= horizon_s", "positive"),
-        Field("position_sigma_m", "float", "m",
-              "sensing uncertainty the planner is told: sigma of each coordinate of a moving disc's perceived "
-              "position (see `sensing`)", "non_negative"),
-        Field("velocity_sigma_mps", "float", "m/s", "the same for its perceived velocity", "non_negative"),
-        Field("uncertainty_k", "float", "-",
-              "every moving disc's margin grows by uncertainty_k * (position_sigma_m + velocity_sigma_mps * "
-              "horizon_s / 2): k sigmas of the position error at the middle of the horizon; static obstacles "
-              "are not inflated", "non_negative", limit=100.0),
-    ),
+    core_fields(_core.VoParams),
 )
 
 DETOUR = Section(
@@ -211,36 +174,16 @@ ROBOT_SECTIONS = (DRIVE, PURSUIT, TRACKER, VO, DETOUR, LEADER_SLOWDOWN)
 ROBOT = Section(
     "robots[]",
     "A robot: a path follower (`path`) or a follower of a leader (`leader` and `slot`).",
-    None,
-    (
-        Field("name", "str", "-", "unique name (ROS namespace, legend)"),
-        Field("radius_m", "float", "m", "footprint radius", "positive", default=_core.RobotConfig().radius_m,
-              limit=RADIUS_MAX_M),
-        Field("avoidance", "bool", "-", "false: preferred commands go straight to the wheels", default=True),
-        Field("speed_spread", "float", "-",
-              "seeded symmetry breaking: the preferred command (v and w) is scaled by a factor drawn once from "
-              "[1 - speed_spread, 1] (seed: `symmetry_seed` and the robot's name), so that robots started in "
-              "perfect symmetry (a Circle swap) do not all meet at once and freeze; at most 0.5, 0 = off",
-              "non_negative", default=0.0, limit=0.5),
-    ),
+    _core.RobotConfig,
+    (Field("name", "str", "-", "unique name (ROS namespace, legend)"),) + core_fields(_core.RobotConfig),
 )
 
 HUMAN = Section(
     "humans[]",
     "A walking human (a disc): at a constant velocity, along waypoints at a speed, or by the social force "
     "(`model`).",
-    None,
-    (
-        Field("name", "str", "-", "name (legend)", default=""),
-        Field("radius_m", "float", "m", "disc radius", "positive", default=_core.HumanConfig().radius_m,
-              limit=RADIUS_MAX_M),
-        Field("speed_mps", "float", "m/s",
-              "walking speed (with heading_deg or waypoints); social_force: the desired speed", "non_negative",
-              default=0.0),
-        Field("loop", "bool", "-", "start over at the first waypoint after the last", default=False),
-        Field("notices_robots", "bool", "-", "social_force only: robots push this human away too (false: it walks "
-              "as if they were not there)", default=_core.HumanConfig().notices_robots),
-    ),
+    _core.HumanConfig,
+    (Field("name", "str", "-", "name (legend)", default=""),) + core_fields(_core.HumanConfig),
 )
 
 SOCIAL = Section(
@@ -264,10 +207,7 @@ SHAPE = Section(
     "from the outside in), `diamond` (squares of side spacing_m turned 45 deg chained behind the leader: "
     "right, left, tail) or `offsets` (`offsets: [[forward_m, left_m], ...]`, one per follower).",
     _core.FormationShape,
-    (
-        Field("spacing_m", "float", "m", "distance between neighbouring robots; the V: d of eq (5), (6)", "positive"),
-        Field("angle_deg", "angle", "deg", "the V only: phi of eq (5), (6)", attr="angle_rad"),
-    ),
+    core_fields(_core.FormationShape),
 )
 
 RESHAPE = Section(
@@ -287,25 +227,8 @@ WORLD = Section(
     "(top level)",
     "The scene and the run.",
     _core.WorldConfig,
-    (
-        Field("dt_s", "float", "s", "control and integration period", "positive", limit=10.0),
-        Field("time_limit_s", "float", "s", "the run stops here at the latest", "positive"),
-        Field("linger_s", "float", "s", "the run goes on this long after every path follower arrived", "non_negative"),
-        Field("max_neighbours", "int", "-", "moving discs given to each planner, nearest first", "at_least_1",
-              limit=1000),
-        Field("clearance_range_m", "float", "m", "clearance is measured up to this distance", "positive"),
-        Field("moving_threshold_mps", "float", "m/s",
-              "a robot faster than this when a contact begins is at fault, slower it is passive", "non_negative"),
-        Field("stall_window_s", "float", "s",
-              "a robot not at its goal that moves less than stall_distance_m in this time is stalled", "positive"),
-        Field("stall_distance_m", "float", "m", "see stall_window_s", "positive"),
-        Field("threads", "int", "-",
-              "threads for the robots' controllers (0: one per core, at most one per 64 robots); "
-              "the results do not depend on it", "non_negative", limit=256),
-        Field("symmetry_seed", "int", "-",
-              "seed of the robots' symmetry breaking (`speed_spread`): robot `name` draws from SplitMix64 of the "
-              "seed and the FNV-1a hash of its name", "non_negative"),
-    ),
+    # Whether contacts are counted and the series kept is the command's to say, not the file's.
+    core_fields(_core.WorldConfig, omit=("check_collisions", "record")),
 )
 
 SENSING = Section(
@@ -412,7 +335,8 @@ def interval_text(check: str, bound: float) -> str:
         return f"in [-{hi}, 0]"
     if check == "unit_interval":
         return f"in [0, {_number_text(min(bound, 1.0))}]"
-    low = {"positive": "(0", "non_negative": "[0", "at_least_1": "[1", "at_least_2": "[2"}.get(check, f"[-{hi}")
+    lows = {"positive": "(0", "non_negative": "[0", "at_least_1": "[1", "at_least_2": "[2", "at_least_3": "[3"}
+    low = lows.get(check, f"[-{hi}")
     return f"in {low}, {hi}]"
 
 
@@ -439,6 +363,7 @@ def check_number(x: float, check: str, bound: float) -> Optional[str]:
         "non_positive": (not x <= 0, "must be <= 0"),
         "at_least_1": (not x >= 1, "must be >= 1"),
         "at_least_2": (not x >= 2, "must be >= 2"),
+        "at_least_3": (not x >= 3, "must be >= 3"),
         "unit_interval": (not 0 <= x <= 1, "must be in [0, 1]"),
     }.get(check)
     if failed and failed[0]:

@@ -2,6 +2,8 @@
 #include <limits>
 
 #include "bind_common.hpp"
+#include "bind_fields.hpp"
+#include "control/bind_robot_params.hpp"
 #include "vofleet/controller.hpp"
 #include "vofleet/seed.hpp"
 
@@ -14,67 +16,23 @@ void init_controller(py::module_& m) {
         "SplitMix64 of seed + (stream + 1) * golden gamma: the seed of stream `stream` of `seed` "
         "(robot i's sensing noise is stream i).");
 
-  const ControllerConfig c0{};
   py::class_<ControllerConfig> config(m, "ControllerConfig",
                                       "Everything one robot's controller needs, with its capacities.");
+  def_robot_params_parts(config);
+  def_fields_with_parts(
+      config,
+      +[](const DiffDriveParams& drive, const PurePursuitParams& pursuit, const SlotTrackerParams& tracker,
+          const VoParams& vo, const DetourParams& detour, const LeaderSlowdownParams& leader_slowdown) {
+        ControllerConfig c;
+        set_robot_params(c, drive, pursuit, tracker, vo, detour, leader_slowdown);
+        return c;
+      },
+      robot_params_args());
   config
-      .def(py::init([](double radius_m, const DiffDriveParams& drive, const PurePursuitParams& pursuit,
-                       const SlotTrackerParams& tracker, const VoParams& vo, const DetourParams& detour,
-                       bool avoidance, std::size_t max_neighbours, std::size_t max_statics,
-                       std::size_t max_polygon_vertices, const LeaderSlowdownParams& leader_slowdown,
-                       double speed_spread, std::uint64_t symmetry_seed) {
-             ControllerConfig c;
-             c.radius_m = radius_m;
-             c.drive = drive;
-             c.pursuit = pursuit;
-             c.tracker = tracker;
-             c.vo = vo;
-             c.detour = detour;
-             c.avoidance = avoidance;
-             c.max_neighbours = max_neighbours;
-             c.max_statics = max_statics;
-             c.max_polygon_vertices = max_polygon_vertices;
-             c.leader_slowdown = leader_slowdown;
-             c.speed_spread = speed_spread;
-             c.symmetry_seed = symmetry_seed;
-             return c;
-           }),
-           py::arg("radius_m") = c0.radius_m, py::arg_v("drive", c0.drive, "DiffDriveParams()"),
-           py::arg_v("pursuit", c0.pursuit, "PurePursuitParams()"),
-           py::arg_v("tracker", c0.tracker, "SlotTrackerParams()"), py::arg_v("vo", c0.vo, "VoParams()"),
-           py::arg_v("detour", c0.detour, "DetourParams()"), py::arg("avoidance") = c0.avoidance,
-           py::arg("max_neighbours") = c0.max_neighbours, py::arg("max_statics") = c0.max_statics,
-           py::arg("max_polygon_vertices") = c0.max_polygon_vertices,
-           py::arg_v("leader_slowdown", c0.leader_slowdown, "LeaderSlowdownParams()"),
-           py::arg("speed_spread") = c0.speed_spread, py::arg("symmetry_seed") = c0.symmetry_seed)
-      .def_readwrite("radius_m", &ControllerConfig::radius_m, "Footprint radius (m); > 0")
-      .def_readwrite("drive", &ControllerConfig::drive)
-      .def_readwrite("pursuit", &ControllerConfig::pursuit)
-      .def_readwrite("tracker", &ControllerConfig::tracker)
-      .def_readwrite("vo", &ControllerConfig::vo)
-      .def_readwrite("detour", &ControllerConfig::detour)
-      .def_readwrite("avoidance", &ControllerConfig::avoidance,
-                     "False: the preferred command goes to the wheels unfiltered")
-      .def_readwrite("max_neighbours", &ControllerConfig::max_neighbours,
-                     "Moving discs used per call; beyond it the nearest are kept; >= 1")
-      .def_readwrite("max_statics", &ControllerConfig::max_statics,
-                     "Static obstacles used per call; beyond it the nearest are kept; >= 1")
-      .def_readwrite("max_polygon_vertices", &ControllerConfig::max_polygon_vertices,
-                     "Larger polygons become their enclosing circle when statics are truncated; >= 3")
-      .def_readwrite("leader_slowdown", &ControllerConfig::leader_slowdown,
-                     "Path followers that lead: slow down while the followers lag (off by default)")
-      .def_readwrite("speed_spread", &ControllerConfig::speed_spread,
-                     "Seeded symmetry breaking: the preferred command is scaled by 1 - speed_spread * u, "
-                     "u in [0, 1) drawn once from symmetry_seed; in [0, 0.5], 0 = off")
-      .def_readwrite("symmetry_seed", &ControllerConfig::symmetry_seed,
-                     "Seed of that draw: give every robot its own")
       .def("symmetry_scale", &ControllerConfig::symmetry_scale,
            "1 - speed_spread * u: the factor of the preferred command")
       .def("validate", &ControllerConfig::validate, py::arg("prefix") = "controller",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
-  add_struct_protocols(config, {"radius_m", "drive", "pursuit", "tracker", "vo", "detour", "avoidance",
-                                "max_neighbours", "max_statics", "max_polygon_vertices", "leader_slowdown",
-                                "speed_spread", "symmetry_seed"});
 
   py::enum_<ControlFlag>(m, "ControlFlag", py::arithmetic(), "Bits of ControlOutput.flags.")
       .value("neighbours_truncated", ControlFlag::neighbours_truncated)

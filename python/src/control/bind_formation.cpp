@@ -22,30 +22,22 @@ void init_formation(py::module_& m) {
       .value("diamond", ShapeKind::diamond, "diamonds of four chained behind the leader")
       .value("offsets", ShapeKind::offsets, "explicit offsets, one per follower");
 
-  const FormationShape s0{};
   py::class_<FormationShape> shape(m, "FormationShape", "One shape of a formation (leader's frame, m).");
-  shape
-      .def(py::init([](ShapeKind kind, double spacing_m, double angle_rad, std::vector<SlotOffset> offsets) {
-             FormationShape s;
-             s.kind = kind;
-             s.spacing_m = spacing_m;
-             s.angle_rad = angle_rad;
-             s.offsets = std::move(offsets);
-             return s;
-           }),
-           py::arg("kind") = s0.kind, py::arg("spacing_m") = s0.spacing_m,
-           py::arg("angle_rad") = s0.angle_rad,
-           py::arg_v("offsets", std::vector<SlotOffset>{}, "[]"))
-      .def_readwrite("kind", &FormationShape::kind)
-      .def_readwrite("spacing_m", &FormationShape::spacing_m,
-                     "Distance between neighbouring robots (m); the V: d of eq (5), (6); > 0")
-      .def_readwrite("angle_rad", &FormationShape::angle_rad, "The V only: phi of eq (5), (6) (rad)")
+  shape.def_readwrite("kind", &FormationShape::kind)
       .def_property(
           "offsets", [](const FormationShape& s) { return s.offsets; },
           [](FormationShape& s, std::vector<SlotOffset> v) { s.offsets = std::move(v); },
-          "`offsets` only: one SlotOffset per follower (a list of copies)")
-      .def("validate", &FormationShape::validate, py::arg("prefix") = "shape");
-  add_struct_protocols(shape, {"kind", "spacing_m", "angle_rad", "offsets"});
+          "`offsets` only: one SlotOffset per follower (a list of copies)");
+  def_fields_with_parts(
+      shape,
+      +[](ShapeKind kind, std::vector<SlotOffset> offsets) {
+        FormationShape s;
+        s.kind = kind;
+        s.offsets = std::move(offsets);
+        return s;
+      },
+      std::make_tuple(py::arg("kind") = FormationShape{}.kind, py::arg_v("offsets", std::vector<SlotOffset>{}, "[]")));
+  shape.def("validate", &FormationShape::validate, py::arg("prefix") = "shape");
 
   m.def("line_formation", &line_formation, py::arg("followers"), py::arg("spacing_m"),
         "Line abreast: follower k beside the leader, right for even k, left for odd k, "

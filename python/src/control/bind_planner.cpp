@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "bind_common.hpp"
+#include "bind_fields.hpp"
 #include "vofleet/vo_planner.hpp"
 
 namespace vofleet_py {
@@ -18,117 +19,13 @@ void init_planner(py::module_& m) {
       .value("hrvo", Reciprocity::hrvo,
              "Hybrid (Snape et al. 2011): the RVO on the side already passed on, the VO on the other");
 
-  const VoParams vo0{};
   py::class_<VoParams> vo(m, "VoParams", "Every knob of the VO planner, with its unit and default.");
-  vo.def(py::init([](double horizon_s, double static_horizon_s, double safety_margin_m,
-                     int linear_samples, int angular_samples, double weight_command,
-                     double weight_heading, int arc_segments, bool arc_inflation,
-                     double neighbour_range_m, double weight_keep_right, double weight_slowdown,
-                     bool passive_safety, Reciprocity reciprocity, double weight_slot,
-                     double slot_lookahead_s, double position_sigma_m, double velocity_sigma_mps,
-                     double uncertainty_k, bool neighbours_may_stop) {
-           VoParams p;
-           p.horizon_s = horizon_s;
-           p.static_horizon_s = static_horizon_s;
-           p.safety_margin_m = safety_margin_m;
-           p.linear_samples = linear_samples;
-           p.angular_samples = angular_samples;
-           p.weight_command = weight_command;
-           p.weight_heading = weight_heading;
-           p.arc_segments = arc_segments;
-           p.arc_inflation = arc_inflation;
-           p.neighbour_range_m = neighbour_range_m;
-           p.weight_keep_right = weight_keep_right;
-           p.weight_slowdown = weight_slowdown;
-           p.passive_safety = passive_safety;
-           p.reciprocity = reciprocity;
-           p.weight_slot = weight_slot;
-           p.slot_lookahead_s = slot_lookahead_s;
-           p.position_sigma_m = position_sigma_m;
-           p.velocity_sigma_mps = velocity_sigma_mps;
-           p.uncertainty_k = uncertainty_k;
-           p.neighbours_may_stop = neighbours_may_stop;
-           return p;
-         }),
-         py::arg("horizon_s") = vo0.horizon_s, py::arg("static_horizon_s") = vo0.static_horizon_s,
-         py::arg("safety_margin_m") = vo0.safety_margin_m,
-         py::arg("linear_samples") = vo0.linear_samples,
-         py::arg("angular_samples") = vo0.angular_samples,
-         py::arg("weight_command") = vo0.weight_command,
-         py::arg("weight_heading") = vo0.weight_heading,
-         py::arg("arc_segments") = vo0.arc_segments,
-         py::arg("arc_inflation") = vo0.arc_inflation,
-         py::arg("neighbour_range_m") = vo0.neighbour_range_m,
-         py::arg("weight_keep_right") = vo0.weight_keep_right,
-         py::arg("weight_slowdown") = vo0.weight_slowdown,
-         py::arg("passive_safety") = vo0.passive_safety,
-         py::arg("reciprocity") = vo0.reciprocity, py::arg("weight_slot") = vo0.weight_slot,
-         py::arg("slot_lookahead_s") = vo0.slot_lookahead_s,
-         py::arg("position_sigma_m") = vo0.position_sigma_m,
-         py::arg("velocity_sigma_mps") = vo0.velocity_sigma_mps,
-         py::arg("uncertainty_k") = vo0.uncertainty_k,
-         py::arg("neighbours_may_stop") = vo0.neighbours_may_stop)
-      .def_readwrite("horizon_s", &VoParams::horizon_s,
-                     "tau: cones of moving discs are truncated at this time (s); > 0")
-      .def_readwrite("static_horizon_s", &VoParams::static_horizon_s,
-                     "Truncation time for static obstacles (s); > 0")
-      .def_readwrite("safety_margin_m", &VoParams::safety_margin_m,
-                     "Added to the sum of radii of the robot and each obstacle (m); >= 0")
-      .def_readwrite("linear_samples", &VoParams::linear_samples,
-                     "Values of v sampled from v_min to v_max (or across the dynamic window); >= 2")
-      .def_readwrite("angular_samples", &VoParams::angular_samples,
-                     "Values of w sampled from -w_max to w_max; >= 2")
-      .def_readwrite("weight_command", &VoParams::weight_command,
-                     "Weight of |(dv / v_span, dw / w_span)| in the penalty; >= 0")
-      .def_readwrite("weight_heading", &VoParams::weight_heading,
-                     "Weight of (1 - cos e) / 2, e the angle between a sample's chord and the "
-                     "target direction; >= 0")
-      .def_readwrite("arc_segments", &VoParams::arc_segments,
-                     "A sample's arc is checked as this many chords in sequence (1 = the classic "
-                     "VO of one chord over the horizon); >= 1, <= 16")
-      .def_readwrite("arc_inflation", &VoParams::arc_inflation,
-                     "Inflate each piece's cone by the largest distance between its sub-arc and "
-                     "the chord point, so an admissible rollout keeps the margin")
-      .def_readwrite("neighbour_range_m", &VoParams::neighbour_range_m,
-                     "Obstacles farther than this are ignored (m); > 0")
-      .def_readwrite("weight_keep_right", &VoParams::weight_keep_right,
-                     "Weight of max(0, sin e): a sample driving left of the target direction pays, "
-                     "so robots meeting head on pass left to left; >= 0")
-      .def_readwrite("weight_slowdown", &VoParams::weight_slowdown,
-                     "Weight of max(0, |u_pref| - |u|) / v_max: going round beats creeping to a "
-                     "standstill; >= 0")
-      .def_readwrite("passive_safety", &VoParams::passive_safety,
-                     "When the no-admissible fallback's sample touches (no margin) sooner than the "
-                     "robot can stop, command the stop (status braking): at rest when contact comes")
-      .def_readwrite("neighbours_may_stop", &VoParams::neighbours_may_stop,
-                     "A command must also keep out of contact during the control period with every "
-                     "moving disc held where it is now, as if it stopped at once")
-      .def_readwrite("reciprocity", &VoParams::reciprocity,
-                     "How other robots (discs flagged reciprocating) are avoided: vo, rvo or hrvo; "
-                     "humans are always plain velocity obstacles")
-      .def_readwrite("weight_slot", &VoParams::weight_slot,
-                     "Weight of |x(slot_lookahead_s) - slot| / (v_max * slot_lookahead_s): of the "
-                     "avoiding samples a follower prefers those that stay near its slot; >= 0, 0 = off")
-      .def_readwrite("slot_lookahead_s", &VoParams::slot_lookahead_s,
-                     "Look-ahead time of the slot term (s); > 0, <= horizon_s")
-      .def_readwrite("position_sigma_m", &VoParams::position_sigma_m,
-                     "Told sigma of each coordinate of a moving disc's perceived position (m); >= 0")
-      .def_readwrite("velocity_sigma_mps", &VoParams::velocity_sigma_mps,
-                     "Told sigma of each coordinate of its perceived velocity (m/s); >= 0")
-      .def_readwrite("uncertainty_k", &VoParams::uncertainty_k,
-                     "Every moving disc's margin grows by k (position_sigma_m + velocity_sigma_mps "
-                     "horizon_s / 2); >= 0")
-      .def("uncertainty_inflation_m", &VoParams::uncertainty_inflation_m,
-           "k * (position_sigma_m + velocity_sigma_mps * horizon_s / 2) (m).")
+  def_fields(vo);
+  vo.def("uncertainty_inflation_m", &VoParams::uncertainty_inflation_m,
+         "k * (position_sigma_m + velocity_sigma_mps * horizon_s / 2) (m).")
       .def("validate", &VoParams::validate, py::arg("prefix") = "vo",
            "Raises ConfigError naming `prefix.field` when a value is out of range.")
       .def("grid_samples", &VoParams::grid_samples, "linear_samples * angular_samples.");
-  add_struct_protocols(vo, {"horizon_s", "static_horizon_s", "safety_margin_m", "linear_samples",
-                            "angular_samples", "weight_command", "weight_heading",
-                            "arc_segments", "arc_inflation", "neighbour_range_m",
-                            "weight_keep_right", "weight_slowdown", "passive_safety",
-                            "reciprocity", "weight_slot", "slot_lookahead_s", "position_sigma_m",
-                            "velocity_sigma_mps", "uncertainty_k", "neighbours_may_stop"});
 
   const MovingDisc disc0{};
   py::class_<MovingDisc> disc(m, "MovingDisc",

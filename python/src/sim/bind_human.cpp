@@ -30,7 +30,6 @@ void init_human(py::module_& m) {
       .def("validate", &SocialForceParams::validate, py::arg("prefix") = "social",
            "Raises ConfigError naming `prefix.field` when a value is out of range.");
 
-  const HumanConfig h0{};
   py::class_<HumanConfig> config(
       m, "HumanConfig",
       "A walking human, a disc, moving by its `model`: constant (at `velocity` for ever), "
@@ -38,50 +37,36 @@ void init_human(py::module_& m) {
       "starting over when `loop`), or social_force (towards its waypoints at the desired speed "
       "speed_mps, or with the desired velocity `velocity` without waypoints, pushed away from "
       "other humans, static obstacles and, when notices_robots, robots; see SocialForceParams).");
-  config
-      .def(py::init([](std::string name, double radius_m, const Vec2& start, const Vec2& velocity,
-                       const py::handle& waypoints, double speed_mps, bool loop, HumanModel model,
-                       bool notices_robots, const SocialForceParams& social) {
-             HumanConfig h;
-             h.name = std::move(name);
-             h.radius_m = radius_m;
-             h.start = start;
-             h.velocity = velocity;
-             h.waypoints = points_from_python(waypoints, "HumanConfig.waypoints");
-             h.speed_mps = speed_mps;
-             h.loop = loop;
-             h.model = model;
-             h.notices_robots = notices_robots;
-             h.social = social;
-             return h;
-           }),
-           py::arg("name") = h0.name, py::arg("radius_m") = h0.radius_m,
-           py::arg("start") = h0.start, py::arg("velocity") = h0.velocity,
-           py::arg_v("waypoints", py::tuple(), "()"), py::arg("speed_mps") = h0.speed_mps,
-           py::arg("loop") = h0.loop, py::arg("model") = h0.model,
-           py::arg("notices_robots") = h0.notices_robots, py::arg("social") = h0.social)
-      .def_readwrite("name", &HumanConfig::name)
-      .def_readwrite("radius_m", &HumanConfig::radius_m, "m; > 0")
+  config.def_readwrite("name", &HumanConfig::name)
       .def_readwrite("start", &HumanConfig::start, "m")
-      .def_readwrite("velocity", &HumanConfig::velocity,
-                     "m/s: constant, or social_force without waypoints")
+      .def_readwrite("velocity", &HumanConfig::velocity, "m/s: constant, or social_force without waypoints")
       .def_property(
           "waypoints", [](const HumanConfig& h) { return points_to_array(h.waypoints, false); },
           [](HumanConfig& h, const py::handle& points) {
             h.waypoints = points_from_python(points, "HumanConfig.waypoints");
           },
           "(N, 2) waypoints (m), a read-only copy; assign to change")
-      .def_readwrite("speed_mps", &HumanConfig::speed_mps,
-                     "m/s; >= 0: waypoints, or the social-force desired speed")
-      .def_readwrite("loop", &HumanConfig::loop)
       .def_readwrite("model", &HumanConfig::model)
-      .def_readwrite("notices_robots", &HumanConfig::notices_robots,
-                     "social_force: robots push this human away too")
-      .def_readwrite("social", &HumanConfig::social, "SocialForceParams, used by social_force")
-      .def("validate", &HumanConfig::validate, py::arg("prefix") = "human",
-           "Raises ConfigError naming `prefix.field` when a value is out of range.");
-  add_struct_protocols(config, {"name", "radius_m", "start", "velocity", "waypoints", "speed_mps",
-                                "loop", "model", "notices_robots", "social"});
+      .def_readwrite("social", &HumanConfig::social, "SocialForceParams, used by social_force");
+  const HumanConfig h0{};
+  def_fields_with_parts(
+      config,
+      +[](std::string name, const Vec2& start, const Vec2& velocity, const py::handle& waypoints, HumanModel model,
+          const SocialForceParams& social) {
+        HumanConfig h;
+        h.name = std::move(name);
+        h.start = start;
+        h.velocity = velocity;
+        h.waypoints = points_from_python(waypoints, "HumanConfig.waypoints");
+        h.model = model;
+        h.social = social;
+        return h;
+      },
+      std::make_tuple(py::arg("name") = h0.name, py::arg("start") = h0.start, py::arg("velocity") = h0.velocity,
+                      py::arg_v("waypoints", py::tuple(), "()"), py::arg("model") = h0.model,
+                      py::arg_v("social", h0.social, "SocialForceParams()")));
+  config.def("validate", &HumanConfig::validate, py::arg("prefix") = "human",
+             "Raises ConfigError naming `prefix.field` when a value is out of range.");
 
   py::class_<Human>(m, "Human", "The state of a human as it walks.")
       .def(py::init<HumanConfig>(), py::arg("config"), "Raises ConfigError on a bad config.")
