@@ -27,8 +27,11 @@ if(GTest_FOUND)
     test_formation.cpp
     test_geometry.cpp
     test_pure_pursuit.cpp
+    test_vo_cones.cpp
     test_vo_fallback.cpp
-    test_vo_planner.cpp)
+    test_vo_params.cpp
+    test_vo_planner.cpp
+    test_vo_planner_search.cpp)
   list(TRANSFORM VOFLEET_CONTROL_TEST_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpp/)
   add_executable(vofleet_control_tests ${VOFLEET_CONTROL_TEST_SOURCES}
     ${CMAKE_CURRENT_SOURCE_DIR}/cpp/allocation_counter.cpp)
