@@ -24,6 +24,7 @@ if(GTest_FOUND)
     test_controller.cpp
     test_detour.cpp
     test_diff_drive.cpp
+    test_fields.cpp
     test_formation.cpp
     test_geometry.cpp
     test_pure_pursuit.cpp
