@@ -8,8 +8,11 @@ PY=${1:-.venv/bin/python}
 BUILD=${SANITIZE_BUILD:-build/sanitize}
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 # VOFLEET_REQUIRE_TEST_TOOLS: without GoogleTest the configure fails instead of leaving out the
-# C++ tests this script exists to run.
+# C++ tests this script exists to run. -O1 -g1 (what the sanitizers' documentation advises, with
+# line tables for the reports' stacks): the binding's template-heavy files compile in about
+# half the time of -O2 -g, which is most of this script's time.
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$flags" \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
   -DVOFLEET_REQUIRE_TEST_TOOLS=ON \
   -DVOFLEET_BUILD_PYTHON=ON "-DPython_EXECUTABLE=$($PY -c 'import sys; print(sys.executable)')" \
   "-Dpybind11_DIR=$($PY -m pybind11 --cmakedir)" > "$BUILD.configure.log"
