@@ -5,6 +5,7 @@
 
 #include "bind_common.hpp"
 #include "vofleet/error.hpp"
+#include "vofleet/fields.hpp"
 
 #ifndef VOFLEET_VERSION_STRING
 #error "VOFLEET_VERSION_STRING must be defined by the build (CMakeLists.txt)"
@@ -17,6 +18,7 @@ PYBIND11_MODULE(_core, m) {
       "vofleet core: leader-follower formation control of differential-drive robots with a "
       "sampling Velocity Obstacle planner in (v, w). SI units throughout (m, s, rad).";
   m.attr("__version__") = VOFLEET_VERSION_STRING;
+  m.attr("radius_file_limit_m") = vofleet::radius_file_limit_m;
 
   // ConfigError is a ValueError whose message names the field and the value, e.g.
   // "robots[1].leader: must name a robot of this world, got \"ghost\""; the field alone is

@@ -31,8 +31,9 @@ UNIT_LIMITS: dict[str, float] = {
     "1/m": 1e3,
     "-": 1e6,         # weights and factors
 }
-#: Radii (robots, humans, circular obstacles, the safety margin): below 100 m.
-RADIUS_MAX_M = 100.0
+#: Radii (robots, humans, circular obstacles, wheels), the safety margin and clearances: at most this
+#: (m), the file limit the core declares for those fields.
+RADIUS_MAX_M = _core.radius_file_limit_m
 #: Coordinates (starts, paths, waypoints, centres, vertices, slot offsets): within +-1e4 m.
 COORDINATE_MAX_M = UNIT_LIMITS["m"]
 #: Speeds given as vectors (a human's velocity): each component within +-100 m/s.

@@ -1,5 +1,4 @@
 // The per-robot controller (controller.hpp): what firmware and the ROS nodes call each cycle.
-#include <limits>
 
 #include "bind_common.hpp"
 #include "bind_fields.hpp"

@@ -59,7 +59,7 @@ struct RobotParams {
   static constexpr auto fields() {
     using P = RobotParams;
     return std::make_tuple(
-        field("radius_m", &P::radius_m, "m", Check::positive, "footprint radius").with_file_limit(100.0),
+        field("radius_m", &P::radius_m, "m", Check::positive, "footprint radius").with_file_limit(radius_file_limit_m),
         field("avoidance", &P::avoidance, "-", Check::none,
               "false: preferred commands go straight to the wheels (no VO, no detour)"),
         field("speed_spread", &P::speed_spread, "-", Check::non_negative,

@@ -30,7 +30,7 @@ struct DetourParams {
         field("extra_clearance_m", &P::extra_clearance_m, "m", Check::non_negative,
               "the straight line to the target is blocked when it passes closer than the robot's radius plus "
               "the planner's safety margin plus this to a static obstacle")
-            .with_file_limit(100.0),
+            .with_file_limit(radius_file_limit_m),
         field("min_distance_m", &P::min_distance_m, "m", Check::positive,
               "the detour point is never closer than this to the robot, so the turn stays smooth"),
         // Two robots that stopped nose to nose (every safe command worse than waiting) then go

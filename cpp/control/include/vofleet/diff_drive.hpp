@@ -33,10 +33,10 @@ struct DiffDriveParams {
     using P = DiffDriveParams;
     return std::make_tuple(
         field("wheel_radius_m", &P::wheel_radius_m, "m", Check::positive, "wheel radius R of eq (1), (2)")
-            .with_file_limit(100.0),
+            .with_file_limit(radius_file_limit_m),
         field("track_width_m", &P::track_width_m, "m", Check::positive,
               "track width L of eq (1), (2), the paper's 'wheelbase'")
-            .with_file_limit(100.0),
+            .with_file_limit(radius_file_limit_m),
         field("v_max_mps", &P::v_max_mps, "m/s", Check::positive, "largest forward speed"),
         field("v_min_mps", &P::v_min_mps, "m/s", Check::non_positive,
               "most negative speed (reverse); 0 = never reverses"),

@@ -27,6 +27,10 @@
 
 namespace vofleet {
 
+/// The largest radius, margin or robot dimension a scenario file may give (m): the `file_limit`
+/// of those fields (python/vofleet/schema.py's RADIUS_MAX_M is this value).
+inline constexpr double radius_file_limit_m = 100.0;
+
 /// Which values a parameter takes (the lower end of its range; Field::max gives an upper one).
 enum class Check {
   none,             ///< no constraint (a switch, an enumeration)

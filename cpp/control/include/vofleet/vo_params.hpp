@@ -119,7 +119,7 @@ struct VoParams {
               "truncation time of the cones of static obstacles"),
         field("safety_margin_m", &P::safety_margin_m, "m", Check::non_negative,
               "added to the sum of radii of robot and obstacle")
-            .with_file_limit(100.0),
+            .with_file_limit(radius_file_limit_m),
         // linear_samples * angular_samples <= 1e6 is checked by validate().
         field("linear_samples", &P::linear_samples, "-", Check::at_least_2,
               "number of v values sampled across the window")

@@ -119,7 +119,7 @@ struct HumanConfig {
   static constexpr auto fields() {
     using P = HumanConfig;
     return std::make_tuple(
-        field("radius_m", &P::radius_m, "m", Check::positive, "disc radius").with_file_limit(100.0),
+        field("radius_m", &P::radius_m, "m", Check::positive, "disc radius").with_file_limit(radius_file_limit_m),
         field("speed_mps", &P::speed_mps, "m/s", Check::non_negative,
               "walking speed (with heading_deg or waypoints); social_force: the desired speed"),
         field("loop", &P::loop, "-", Check::none, "start over at the first waypoint after the last"),
