@@ -11,6 +11,7 @@
 //   detour STANDING_SPEED_MPS             (DetourParams::standing_speed_mps of the robots after it)
 //   robot X Y THETA GOAL_X GOAL_Y RADIUS V_MAX W_MAX
 //   human X Y VX VY RADIUS
+//   box CENTER_X CENTER_Y LENGTH WIDTH YAW   (a static wall, StaticObstacle::make_box)
 // Prints one JSON object on stdout: the medians over the repeats of the cost per robot-step of
 // the whole step (Simulation::step in a plain C++ loop, nothing else timed in that run) and of
 // the planner alone (a second run, below), and what the run did (steps, completed, each
@@ -119,6 +120,10 @@ vofleet::WorldConfig read_scene(const std::string& path) {
       r.speed_spread = speed_spread;
       r.detour = detour;
       config.robots.push_back(r);
+    } else if (key == "box") {
+      double cx = 0.0, cy = 0.0, length = 0.0, width = 0.0, yaw = 0.0;
+      ok = static_cast<bool>(words >> cx >> cy >> length >> width >> yaw);
+      if (ok) config.statics.push_back(vofleet::StaticObstacle::make_box({cx, cy}, length, width, yaw));
     } else if (key == "human") {
       vofleet::HumanConfig h;
       ok = static_cast<bool>(words >> h.start.x() >> h.start.y() >> h.velocity.x() >> h.velocity.y() >>

@@ -404,16 +404,23 @@ def build_parser() -> argparse.ArgumentParser:
     schema.add_argument("--out", metavar="FILE", help="write it to FILE instead")
     schema.set_defaults(func=_cmd_schema)
 
+    from .bench import scenes as bench_scenes
+
     bench = sub.add_parser("bench", help="time vofleet beside ORCA, HRVO and a NumPy VO; write BENCHMARKS.md",
                            formatter_class=argparse.ArgumentDefaultsHelpFormatter,
-                           description="Runs the Circle swap, RVO2's sparse Circle and a random crossing crowd "
-                                       "with humans for vofleet (planner alone and whole step), pyrvo's ORCA, "
+                           description="Runs the Circle swap, RVO2's sparse Circle, a random crossing crowd "
+                                       "with humans and the dense scene families (groups swapping in 2 and 4 "
+                                       "directions, flows crossing at 90 and 45 degrees, counter-flow in a "
+                                       "corridor, both ways through a doorway, a shuffled grid) for vofleet (planner alone and whole step), pyrvo's ORCA, "
                                        "navground's ORCA and HRVO (pip install vofleet[bench]) and a NumPy "
                                        "sampling VO; prints and writes the cost per agent-step (us), steps to "
                                        "completion, minimum distance and overlaps (FCL). Timings are measured, "
                                        "never asserted.")
-    bench.add_argument("--scenes", default="circle,circle-rvo,crowd", help="comma-separated: circle, circle-rvo, crowd")
-    bench.add_argument("--sizes", default="10,100,1000,10000", help="robots N of the dense Circle, comma-separated")
+    bench.add_argument("--scenes", default=",".join(bench_scenes.SCENES),
+                       help="comma-separated: " + ", ".join(bench_scenes.SCENES))
+    bench.add_argument("--sizes", default="10,100,1000,10000",
+                       help="robots N of the Circle and the families (rounded to whole groups; families up to "
+                            f"{bench_scenes.FAMILY_MAX_N}), comma-separated")
     bench.add_argument("--reciprocity", default="vo",
                        help="vofleet's vo.reciprocity modes to run each scene with, comma-separated: vo, rvo, "
                             "hrvo (peers run once, on the first)")
@@ -423,7 +430,7 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--repeats", type=int, default=3, help="timed repeats of each run (median)")
     bench.add_argument("--budget-s", type=float, default=120.0,
                        help="wall-time budget of one run (s): a run still going then is cut short (trunc)")
-    bench.add_argument("--seed", type=int, default=1, help="seed of the crowd scene")
+    bench.add_argument("--seed", type=int, default=1, help="seed of the crowd and shuffle scenes")
     bench.add_argument("--cpp-bench", metavar="EXE", help="benchmarks/vofleet_bench (default: build/bench/...)")
     bench.add_argument("--build-cpp", action="store_true",
                        help="build benchmarks/vofleet_bench from this checkout into build/bench (cmake, Release; "

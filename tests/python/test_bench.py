@@ -21,7 +21,7 @@ REQUIRED = {"scene", "n", "impl", "arrived", "us_per_agent_step", "steps", "comp
 def test_bench_smoke_run_writes_report_json_and_plot(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     md, js, png = tmp_path / "BENCHMARKS.md", tmp_path / "bench.json", tmp_path / "plot.png"
     impls = "vofleet-planner,vofleet-step,pyrvo-orca,navground-orca,navground-hrvo,numpy"
-    code = main(["bench", "--scenes", "circle,crowd", "--sizes", "4", "--crowd-n", "4", "--repeats", "1",
+    code = main(["bench", "--scenes", "circle,crowd,doorway", "--sizes", "4", "--crowd-n", "4", "--repeats", "1",
                  "--budget-s", "20", "--impls", impls, "--out-md", str(md), "--json", str(js), "--plot", str(png)])
     out = capsys.readouterr()
     assert code == 0, out.err
@@ -37,9 +37,10 @@ def test_bench_smoke_run_writes_report_json_and_plot(tmp_path: Path, capsys: pyt
         assert r["steps"] > 0
     for r in rows:
         if r["impl"] == "vofleet-step":
-            assert r["overlaps"] == 0, r  # four robots on a circle of 4 m swap without contact
+            assert r["overlaps"] == 0, r  # four robots swap on a circle of 4 m or through a door
             assert r["overlaps_at_fault"] == 0, r
-            assert r["completed"], r
+            # (through the door not all four get home in time yet: issue "Planner")
+            assert r["completed"] or r["scene"] == "doorway", r
         if r.get("driver") == "python-run":
             assert r["binding_us_per_call"] > 0 and math.isfinite(r["binding_us_per_call"]), r
     text = md.read_text()
@@ -107,11 +108,14 @@ def test_bad_bench_arguments_exit_2(capsys: pytest.CaptureFixture) -> None:
     assert "orca9000" in capsys.readouterr().err
 
 
-def test_the_cpp_smoke_scene_is_the_one_bench_writes(tmp_path: Path) -> None:
-    """benchmarks/smoke_circle4.txt (the C++ bench's smoke test, ctest) is circle n=4 as written now."""
-    checked_in = Path(__file__).resolve().parents[2] / "benchmarks" / "smoke_circle4.txt"
-    written = bench.write_scene_file(bench.circle_scene(4), tmp_path / "scene.txt")
-    assert checked_in.read_text() == written.read_text(), "regenerate with bench.write_scene_file(circle_scene(4), ...)"
+@pytest.mark.parametrize("name", ["circle", "doorway"])
+def test_the_cpp_smoke_scene_is_the_one_bench_writes(tmp_path: Path, name: str) -> None:
+    """benchmarks/smoke_NAME4.txt (the C++ bench's smoke tests, ctest) are the scenes of 4 robots
+    as written now."""
+    checked_in = Path(__file__).resolve().parents[2] / "benchmarks" / f"smoke_{name}4.txt"
+    scene = bench.circle_scene(4) if name == "circle" else bench.family_scene(name, 4)
+    written = bench.write_scene_file(scene, tmp_path / "scene.txt")
+    assert checked_in.read_text() == written.read_text(), f"regenerate with bench.write_scene_file(... {name} 4 ...)"
 
 
 def test_report_breaks_the_planner_down_by_status() -> None:

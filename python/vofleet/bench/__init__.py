@@ -9,6 +9,14 @@ a scene file):
   neighbour distance 15 m), at dt = 0.1 s.
 - ``crowd``: N robots cross a square between random starts and goals (seeded) while humans walk
   straight across it at constant velocity, not avoiding anyone.
+- the dense families (:mod:`vofleet.bench.families`, sized like the Circle, up to 1000 robots):
+  ``swap2`` and ``swap4`` (square blocks swapping places through each other from 2 and 4
+  directions), ``cross90`` and ``cross45`` (two blocks whose paths cross), ``corridor``
+  (counter-flow between walls 4 m apart), ``doorway`` (both ways through a door 2.2 m wide) and
+  ``shuffle`` (a packed grid in which every robot drives to another cell).
+
+Every scene runs with vofleet's defaults but for what a scene sets (radius, speeds, 400 samples,
+10 neighbours, the Pure Pursuit look-ahead) and its seeded symmetry breaking (speed_spread 0.05).
 
 Implementations (rows of the table, column ``impl``):
 
@@ -45,10 +53,13 @@ from .main import IMPLS, available_peers, main_bench, parse_list, run_benchmark
 from .numpy_vo import NumpyVo
 from .report import machine_description, markdown, overlaps_cell, plot_cost, write_outputs
 from .runners import Outcome, binding_cost_us, run_navground, run_numpy, run_pyrvo, run_vofleet_python
-from .scenes import (ARRIVAL_FACTOR, GOAL_TOLERANCE_M, SCENES, SPEED_SPREAD, STANDING_SPEED_MPS, Scene, circle_scene,
-                     crowd_scene, dataclass_row, rvo_circle_scene, scenes_for, world_config, write_scene_file)
+from .families import FAMILIES, family_scene
+from .scenes import (ARRIVAL_FACTOR, FAMILY_MAX_N, GOAL_TOLERANCE_M, SCENES, SPEED_SPREAD, STANDING_SPEED_MPS, Scene,
+                     circle_scene, crowd_scene, dataclass_row, rvo_circle_scene, scenes_for, static_obstacles,
+                     world_config, write_scene_file)
 
-__all__ = ["Scene", "circle_scene", "rvo_circle_scene", "crowd_scene", "run_benchmark", "IMPLS",
+__all__ = ["Scene", "circle_scene", "rvo_circle_scene", "crowd_scene", "family_scene", "FAMILIES", "run_benchmark",
+           "IMPLS", "FAMILY_MAX_N", "static_obstacles",
            # and the other public names of its modules, vofleet.bench.NAME as when bench was one module
            "SCENES", "GOAL_TOLERANCE_M", "ARRIVAL_FACTOR", "SPEED_SPREAD", "STANDING_SPEED_MPS", "world_config",
            "write_scene_file", "scenes_for", "dataclass_row", "Outcome", "run_vofleet_python", "binding_cost_us",

@@ -87,9 +87,9 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
              "moved (`at fault`, once per moving robot in the contact). vofleet runs with its seeded "
              f"symmetry breaking (`speed_spread` {SPEED_SPREAD:g}, `symmetry_seed` 0: each robot's preferred "
              "command scaled by a factor drawn once from "
-             f"[{1 - SPEED_SPREAD:g}, 1]); free flight is measured without it. Its detour goes round "
-             f"robots slower than {STANDING_SPEED_MPS:g} m/s (`detour.standing_speed_mps`; the default, "
-             "0.05, is for formations).", "",
+             f"[{1 - SPEED_SPREAD:g}, 1]); free flight is measured without it. Every other parameter "
+             "of vofleet is its default but for what the scene sets (radius, speeds, 400 samples, 10 "
+             f"neighbours; `detour.standing_speed_mps` {STANDING_SPEED_MPS:g}, the default).", "",
              "| scene | n | impl | driver | µs/agent-step | ratio | arrived | in time | steps | completed | "
              "min dist (m) | sum radii (m) | overlaps | note |",
              "| --- | ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | --- |"]

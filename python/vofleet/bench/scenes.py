@@ -1,4 +1,5 @@
-"""The scenes of `vofleet bench`, defined once: the dense Circle, RVO2's Circle and a crowd.
+"""The scenes of `vofleet bench`, defined once: the dense Circle, RVO2's Circle, a crowd (and
+the dense families of :mod:`.families`).
 
 A :class:`Scene` holds the starts, goals and every parameter the implementations share; each
 implementation builds its own world from it (vofleet's with :func:`world_config`, the C++
@@ -17,11 +18,14 @@ import numpy as np
 
 from .. import _core
 
-__all__ = ["SCENES", "GOAL_TOLERANCE_M", "ARRIVAL_FACTOR", "SPEED_SPREAD", "STANDING_SPEED_MPS", "Scene",
-           "circle_scene", "rvo_circle_scene", "crowd_scene", "world_config", "float_text", "write_scene_file",
-           "scenes_for", "dataclass_row"]
+__all__ = ["SCENES", "FAMILY_MAX_N", "GOAL_TOLERANCE_M", "ARRIVAL_FACTOR", "SPEED_SPREAD", "STANDING_SPEED_MPS",
+           "Scene", "circle_scene", "rvo_circle_scene", "crowd_scene", "world_config", "static_obstacles",
+           "box_corners", "float_text", "write_scene_file", "scenes_for", "dataclass_row"]
 
-SCENES = ("circle", "circle-rvo", "crowd")
+#: The scenes by name: these three and the families of :mod:`.families` (sized like the Circle).
+SCENES = ("circle", "circle-rvo", "crowd", "swap2", "swap4", "cross90", "cross45", "corridor", "doorway", "shuffle")
+#: The largest size of a family scene: --sizes beyond it make the Circle only.
+FAMILY_MAX_N = 1000
 #: Goal tolerance of every implementation (m): the robots' Pure Pursuit default.
 GOAL_TOLERANCE_M = 0.1
 #: A robot "arrives in time" within this many times its free-flight steps (the issue's bound).
@@ -29,12 +33,8 @@ ARRIVAL_FACTOR = 6.0
 #: vofleet's symmetry breaking in every scene: preferred commands scaled by a factor drawn once
 #: per robot from [0.95, 1] (RobotConfig.speed_spread).
 SPEED_SPREAD = 0.05
-#: vofleet's detour goes round robots slower than this (m/s) and groups of them too close to pass
-#: between (detour.standing_speed_mps; the default, 0.05, is for formations). In dense crowds the
-#: robots at the edge of a jam creep rather than stand, and 0.1 counts more of them: in the crowd
-#: scene 0.05 takes 699 steps with 19 contacts (people walking into robots), 0.1 532 steps with 5;
-#: the Circle comes home with both (README, "Dense crowds").
-STANDING_SPEED_MPS = 0.1
+#: vofleet's detour goes round robots slower than this (m/s): the default a user gets.
+STANDING_SPEED_MPS = _core.DetourParams().standing_speed_mps
 
 
 @dataclass
@@ -52,6 +52,8 @@ class Scene:
     human_starts: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     human_velocities: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     human_radius_m: float = 0.3
+    # Static walls, one a row: centre x, centre y (m), length along the yaw, width (m), yaw (rad).
+    obstacles: np.ndarray = field(default_factory=lambda: np.zeros((0, 5)))
     linear_samples: int = 16  # S = 16 * 25 = 400 (v, w) samples
     angular_samples: int = 25
     horizon_s: float = 3.0
@@ -205,9 +207,23 @@ def world_config(scene: Scene, check_collisions: bool = True, avoidance: bool = 
                                                    start=scene.human_starts[k], velocity=scene.human_velocities[k]))
     world = _core.WorldConfig(dt_s=scene.dt, time_limit_s=time_limit_s or scene.time_limit_s(),
                               max_neighbours=scene.max_neighbours, check_collisions=check_collisions,
-                              record=False, robots=robots, humans=human_configs)
+                              record=False, robots=robots, humans=human_configs, statics=static_obstacles(scene))
     world.symmetry_seed = scene.symmetry_seed
     return world
+
+
+def static_obstacles(scene: Scene) -> list:
+    """The scene's walls as vofleet StaticObstacles (boxes)."""
+    return [_core.StaticObstacle.box((float(cx), float(cy)), float(length), float(width), float(yaw))
+            for cx, cy, length, width, yaw in scene.obstacles]
+
+
+def box_corners(box: Sequence[float]) -> np.ndarray:
+    """The four corners of a wall row (centre x, centre y, length, width, yaw), counter-clockwise."""
+    cx, cy, length, width, yaw = (float(c) for c in box)
+    c, s = math.cos(yaw), math.sin(yaw)
+    local = np.array([[0.5, 0.5], [-0.5, 0.5], [-0.5, -0.5], [0.5, -0.5]]) * [length, width]
+    return np.column_stack([cx + c * local[:, 0] - s * local[:, 1], cy + s * local[:, 0] + c * local[:, 1]])
 
 
 def float_text(*values: Any) -> str:
@@ -229,6 +245,8 @@ def write_scene_file(scene: Scene, path: Path, check_collisions: bool = True) ->
         lines.append(f"robot {float_text(x, y, theta, gx, gy, scene.radius_m, scene.v_max_mps, scene.w_max_radps)}")
     for (x, y), (vx, vy) in zip(scene.human_starts, scene.human_velocities):
         lines.append(f"human {float_text(x, y, vx, vy, scene.human_radius_m)}")
+    for box in scene.obstacles:
+        lines.append(f"box {float_text(*box)}")
     path.write_text("\n".join(lines) + "\n")
     return path
 
@@ -251,6 +269,10 @@ def _scenes_by_name(names: Sequence[str], sizes: Sequence[int], crowd_n: int, se
             scenes.append(rvo_circle_scene())
         elif name == "crowd":
             scenes.append(crowd_scene(crowd_n, seed=seed))
+        elif name in SCENES:
+            from .families import family_scene  # (families builds on Scene)
+
+            scenes += [family_scene(name, n, seed) for n in sizes if n <= FAMILY_MAX_N]
         else:
             raise ValueError(f"unknown scene {name!r} (scenes: {', '.join(SCENES)})")
     return scenes
