@@ -12,8 +12,10 @@ built). The families:
   the middle;
 - ``cross90``, ``cross45``: two square blocks whose paths cross at 90 or 45 degrees, both
   reaching the crossing at the same time;
-- ``corridor``: two groups, three abreast, swap ends of a corridor 4 m wide between walls;
-- ``doorway``: two groups, two abreast, pass each other through a door 2.2 m wide in a wall;
+- ``corridor``: two groups, three abreast, drive through each other in a corridor 4 m wide
+  between walls, each to beyond where the other started;
+- ``doorway``: two groups, two abreast, pass each other through a door 2.2 m wide in a wall,
+  each to beyond where the other started;
 - ``shuffle``: robots on a square grid each drive to another cell of it (a seeded permutation
   in which no robot keeps its cell): every robot crosses a packed crowd that moves too.
 
@@ -115,27 +117,30 @@ def _box(x0: float, x1: float, y0: float, y1: float) -> list:
     return [0.5 * (x0 + x1), 0.5 * (y0 + y1), x1 - x0, y1 - y0, 0.0]
 
 
-def _facing_groups(n: int, abreast: int, lane_y: np.ndarray, front_x: float) -> tuple:
-    """Two groups of `abreast` robots a row (rows SPACING_M apart), fronts at -front_x and
-    front_x, each bound for the other's side in the same order (its front row to the far end):
-    the starts, the goals and the rows a group has."""
-    rows = max(1, int(math.ceil(n / (2 * abreast))))
+def _facing_groups(n: int, lane_y: np.ndarray, front_x: float) -> tuple:
+    """Two groups of len(lane_y) robots a row (rows SPACING_M apart, in lanes at lane_y), fronts
+    at -front_x and front_x, each bound for beyond the other (its front row to the far end, its
+    last row _GAP_M / 2 past the other group's last row): the starts, the goals and how far out
+    the goals reach."""
+    rows = max(1, int(math.ceil(n / (2 * len(lane_y)))))
     depth = np.arange(rows) * SPACING_M
-    shift = 2.0 * front_x + (rows - 1) * SPACING_M
+    back = front_x + (rows - 1) * SPACING_M  # the last row's distance from the middle
+    shift = front_x + back + 0.5 * _GAP_M + (rows - 1) * SPACING_M
     starts, goals = [], []
     for sign in (-1.0, 1.0):  # the left group drives +x, the right one -x
         xs = sign * (front_x + depth)
         block = np.array([(x, y) for x in xs for y in lane_y])
         starts.append(block)
         goals.append(block + np.array([-sign * shift, 0.0]))
-    return np.concatenate(starts), np.concatenate(goals), rows
+    return np.concatenate(starts), np.concatenate(goals), shift + front_x
 
 
 def corridor_scene(n: int, seed: int = 0) -> Scene:
-    """Counter-flow: the groups start inside a corridor 4 m wide, 2 m apart, and swap ends."""
-    width, abreast = 4.0, 3
-    starts, goals, rows = _facing_groups(n, abreast, np.array([-1.0, 0.0, 1.0]), 1.0)
-    half = 1.0 + (rows - 1) * SPACING_M + 2.0  # 2 m of corridor behind each group's last row
+    """Counter-flow: the groups, three abreast, start inside a corridor 4 m wide, 2 m apart, and
+    drive through each other to beyond where the other started."""
+    width = 4.0
+    starts, goals, reach = _facing_groups(n, np.array([-1.0, 0.0, 1.0]), 1.0)
+    half = reach + 0.5 * _GAP_M  # walls 2 m beyond the farthest goal
     walls = [_box(-half, half, 0.5 * width, 0.5 * width + _WALL_M),
              _box(-half, half, -0.5 * width - _WALL_M, -0.5 * width)]
     return _scene("corridor", starts, goals, np.asarray(walls))
@@ -144,8 +149,8 @@ def corridor_scene(n: int, seed: int = 0) -> Scene:
 def doorway_scene(n: int, seed: int = 0) -> Scene:
     """Both ways through one door: a wall across x = 0 with a door 2.2 m wide, each group two
     abreast (0.55 m either side of the door's middle) starting 2 m before it."""
-    door, abreast = 2.2, 2
-    starts, goals, rows = _facing_groups(n, abreast, np.array([-0.55, 0.55]), 2.0)
+    door = 2.2
+    starts, goals, _ = _facing_groups(n, np.array([-0.55, 0.55]), 2.0)
     extent = 0.5 * door + 10.0  # going round the wall is never shorter than through the door
     walls = [_box(-0.5 * _WALL_M, 0.5 * _WALL_M, 0.5 * door, extent),
              _box(-0.5 * _WALL_M, 0.5 * _WALL_M, -extent, -0.5 * door)]
