@@ -6,9 +6,8 @@ vofleet_warnings(vofleet_bench)
 
 # Smoke runs, so that the executable cannot rot: four robots swap on a circle without contact,
 # every replayed planner call gives the command the step executed, and the calls are tallied by
-# status; and four pass each other through a door in a wall (the scene file's walls) without
-# contact, every replayed call (walls included) as executed (not all get through in time yet:
-# issue "Planner"). (Timings are printed, never checked. The scenes are the ones `vofleet bench` writes
+# status; and four pass each other through a door in a wall (the scene file's walls) the same
+# way. (Timings are printed, never checked. The scenes are the ones `vofleet bench` writes
 # for circle and doorway n=4; tests/python/test_bench.py keeps them the same.)
 if(VOFLEET_BUILD_TESTS)
   add_test(NAME vofleet_bench_smoke
@@ -18,5 +17,5 @@ if(VOFLEET_BUILD_TESTS)
   add_test(NAME vofleet_bench_smoke_walls
            COMMAND vofleet_bench ${CMAKE_CURRENT_SOURCE_DIR}/smoke_doorway4.txt --repeats 1)
   set_tests_properties(vofleet_bench_smoke_walls PROPERTIES PASS_REGULAR_EXPRESSION
-    "\"overlaps\": 0,.*\"replay_mismatches\": 0,")
+    "\"completed\": true, \"arrived\": 4,.*\"overlaps\": 0,.*\"replay_mismatches\": 0,")
 endif()

@@ -39,8 +39,7 @@ def test_bench_smoke_run_writes_report_json_and_plot(tmp_path: Path, capsys: pyt
         if r["impl"] == "vofleet-step":
             assert r["overlaps"] == 0, r  # four robots swap on a circle of 4 m or through a door
             assert r["overlaps_at_fault"] == 0, r
-            # (through the door not all four get home in time yet: issue "Planner")
-            assert r["completed"] or r["scene"] == "doorway", r
+            assert r["completed"], r
         if r.get("driver") == "python-run":
             assert r["binding_us_per_call"] > 0 and math.isfinite(r["binding_us_per_call"]), r
     text = md.read_text()
