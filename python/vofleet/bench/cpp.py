@@ -18,6 +18,7 @@ from typing import Optional
 
 import numpy as np
 
+from .runners import last_arrival
 from .scenes import ARRIVAL_FACTOR, Scene, write_scene_file
 
 __all__ = ["find_cpp_bench", "checkout_root", "newer_sources", "build_cpp_bench", "run_vofleet_cpp"]
@@ -82,6 +83,7 @@ def run_vofleet_cpp(scene: Scene, exe: Path, budget_s: float, repeats: int) -> l
     arrival = np.asarray(out["arrival_steps"], dtype=float)
     in_time = int(((arrival >= 0) & (arrival <= ARRIVAL_FACTOR * scene.free_flight())).sum())
     common = {"arrived": out["arrived"], "arrived_in_time": in_time, "steps": out["steps"],
+              "last_arrival_steps": last_arrival(arrival),
               "completed": out["completed"], "sum_radii": scene.sum_radii_m, "min_distance": out["min_distance"],
               "overlaps": out["overlaps"], "overlaps_robot_robot": out["overlaps_robot_robot"],
               "overlaps_robot_human": out["overlaps_robot_human"], "overlaps_at_fault": out.get("overlaps_at_fault"),

@@ -22,12 +22,19 @@ from .. import _core
 from .numpy_vo import NumpyVo, nearest
 from .scenes import ARRIVAL_FACTOR, GOAL_TOLERANCE_M, Scene, box_corners, float_text, static_obstacles, world_config
 
-__all__ = ["Outcome", "TimedRun", "Timing", "time_repeats", "run_vofleet_python", "binding_cost_us", "run_pyrvo",
+__all__ = ["last_arrival", "Outcome", "TimedRun", "Timing", "time_repeats", "run_vofleet_python", "binding_cost_us", "run_pyrvo",
            "run_navground", "run_numpy"]
 
 
 # --------------------------------------------------------------------------------------------
 # Ground truth and outcomes, the same for every implementation
+
+
+def last_arrival(arrival_steps: np.ndarray) -> Optional[int]:
+    """The step of the last robot home of those that arrived (negative: not arrived); None when
+    none did."""
+    arrived = np.asarray(arrival_steps)[np.asarray(arrival_steps) >= 0]
+    return int(arrived.max()) if arrived.size else None
 
 
 class Outcome:
@@ -54,6 +61,7 @@ class Outcome:
         arrived = self.arrival_step >= 0
         in_time = arrived & (self.arrival_step <= ARRIVAL_FACTOR * ff)
         row = {"arrived": int(arrived.sum()), "arrived_in_time": int(in_time.sum()), "steps": int(self.steps),
+               "last_arrival_steps": last_arrival(self.arrival_step),
                "completed": bool(arrived.all()), "sum_radii": self.scene.sum_radii_m,
                "min_distance": None, "overlaps": None}
         if self.world is not None:
@@ -223,14 +231,16 @@ def _vofleet_outcome(scene: Scene, sim: Any, steps: int) -> dict:
     metrics = sim.metrics()
     ff = scene.free_flight()
     arrived = in_time = 0
+    arrival = np.full(scene.n, -1)
     for i, robot in enumerate(metrics.robots):
         t = robot.time_to_target_s
         if t is not None:
             arrived += 1
-            in_time += int(round(t / scene.dt) <= ARRIVAL_FACTOR * ff[i])
+            arrival[i] = round(t / scene.dt)
+            in_time += int(arrival[i] <= ARRIVAL_FACTOR * ff[i])
     clearance = metrics.min_clearance_m
     oscillation = [r.w_sign_changes_per_min for r in metrics.robots]
-    return {"arrived": arrived, "arrived_in_time": in_time, "steps": int(steps),
+    return {"arrived": arrived, "arrived_in_time": in_time, "steps": int(steps), "last_arrival_steps": last_arrival(arrival),
             "completed": bool(metrics.completed), "sum_radii": scene.sum_radii_m,
             "w_sign_changes_per_min": statistics.mean(oscillation) if oscillation else None,
             "min_distance": clearance + scene.sum_radii_m if math.isfinite(clearance) else None,
