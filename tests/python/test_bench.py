@@ -45,6 +45,7 @@ def test_bench_smoke_run_writes_report_json_and_plot(tmp_path: Path, capsys: pyt
     text = md.read_text()
     assert "| per call (µs) | share |" in text
     assert "| scene | n | impl |" in text and "nproc" in text and "vofleet bench" in text
+    assert "## Every scene at a glance" in text and "| doorway | 4 |" in text
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
