@@ -81,8 +81,9 @@ def _summary(rows: Sequence[dict]) -> list:
     def cell(r: Optional[dict]) -> str:
         if r is None or r.get("arrived") is None:
             return "-"
+        cut = f", cut by the time budget at step {r['steps']}" if r.get("truncated") else ""
         return (f"{r['arrived']}/{r['n']} ({r['arrived_in_time']} in time), last {_fmt(r.get('last_arrival_steps'))}, "
-                f"{_fmt(r.get('overlaps'))} overlaps")
+                f"{_fmt(r.get('overlaps'))} overlaps{cut}")
     table: dict = {}
     for r in rows:
         if r.get("impl") in _SUMMARY_IMPLS and r.get("driver") in ("cpp", "python-step", None):
@@ -96,7 +97,8 @@ def _summary(rows: Sequence[dict]) -> list:
     lines = ["", "## Every scene at a glance", "",
              "Each implementation's robots home of n (within 6x free flight: in time), the step of the last "
              "one home and its contact episodes (FCL); `cost` is vofleet's planner over pyrvo's ORCA per "
-             "agent-step; `last / ORCA` is vofleet's last arrival over ORCA's (both completed runs).", "",
+             "agent-step; `last / ORCA` is vofleet's last arrival over ORCA's (both completed runs). A run cut "
+             "by the time budget (`--budget-s`) says so: its robots not home may still have been on their way.", "",
              "| scene | n | vofleet | pyrvo ORCA | navground ORCA | navground HRVO | cost | last / ORCA |",
              "| --- | ---: | --- | --- | --- | --- | ---: | ---: |"]
     for (scene, n), slot in table.items():
