@@ -1,0 +1,178 @@
+// What acceleration limits cost the controller: Controller::update() on one seeded scene, run
+// once without limits and once with them, in the same process, timed call by call.
+//
+//   vofleet_accel_bench [--seed S] [--cycles N] [--repeats R] [--linear-accel A] [--angular-accel B]
+//
+// The scene: one robot (v_max 1 m/s, w_max 2 rad/s, 16 x 25 samples, dt 0.1 s) drives a long
+// zigzag path through a 20 m x 12 m yard among 15 walkers (0.3 to 1 m/s, bouncing off the yard's
+// edges, never reacting to it) and 7 static obstacles (circles and boxes), every one of them
+// given to the controller on every call. The walkers and obstacles come from the seed; the robot
+// moves by the commands it returns, so the two runs see the same yard but not the same calls.
+// Each repeat runs both drives, the one without limits first; the mean is over every call of
+// every repeat, the worst the largest single call. Prints one line per drive and their ratio.
+// Timings are measured and printed, never checked.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vofleet/controller.hpp"
+
+namespace {
+
+using namespace vofleet;
+using Clock = std::chrono::steady_clock;
+
+struct Options {
+  unsigned seed = 1;
+  int cycles = 3000;
+  int repeats = 3;
+  double linear_accel = 0.8;   // m/s^2
+  double angular_accel = 2.0;  // rad/s^2
+};
+
+struct Yard {
+  std::vector<MovingDisc> walkers;
+  std::vector<StaticObstacle> statics;
+};
+
+constexpr double kXLo = -12.0, kXHi = 28.0, kYLo = -12.0, kYHi = 18.0;
+
+Yard make_yard(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> x(kXLo + 1.0, kXHi - 1.0), y(kYLo + 1.0, kYHi - 1.0), unit(0.0, 1.0);
+  Yard yard;
+  for (int k = 0; k < 15; ++k) {
+    const double heading = 2.0 * M_PI * unit(rng), speed = 0.3 + 0.7 * unit(rng);
+    yard.walkers.push_back({{x(rng), y(rng)}, {speed * std::cos(heading), speed * std::sin(heading)}, 0.3, k, false});
+  }
+  for (int k = 0; k < 7; ++k) {
+    Vec2 c(x(rng), y(rng));
+    while (c.norm() < 2.0) c = Vec2(x(rng), y(rng));  // not on the robot's start
+    if (k % 2 == 0) {
+      yard.statics.push_back(StaticObstacle::make_circle(c, 0.2 + 0.3 * unit(rng)));
+    } else {
+      yard.statics.push_back(StaticObstacle::make_box(c, 0.4 + 0.8 * unit(rng), 0.3 + 0.5 * unit(rng), M_PI * unit(rng)));
+    }
+  }
+  return yard;
+}
+
+std::vector<Vec2> zigzag() {
+  std::vector<Vec2> path;
+  for (int lap = 0; lap < 20; ++lap) {
+    path.emplace_back(0.0, 0.0);
+    path.emplace_back(16.0, 0.0);
+    path.emplace_back(16.0, 6.0);
+    path.emplace_back(0.0, 6.0);
+  }
+  return path;
+}
+
+struct Tally {
+  long calls = 0;
+  double total_us = 0.0, worst_us = 0.0;
+  long samples = 0;
+  long by_status[5] = {0, 0, 0, 0, 0};
+};
+
+void run(const Options& o, bool limited, Tally& tally) {
+  ControllerConfig config;
+  config.drive.v_max_mps = 1.0;
+  config.drive.w_max_radps = 2.0;
+  if (limited) {
+    config.drive.accel_max_mps2 = o.linear_accel;
+    config.drive.angular_accel_max_radps2 = o.angular_accel;
+  }
+  config.vo.linear_samples = 16;
+  config.vo.angular_samples = 25;
+  config.max_neighbours = 15;
+  config.max_statics = 16;
+  Controller controller = Controller::path_follower(config, zigzag());
+  Yard yard = make_yard(o.seed);
+  const double dt = 0.1;
+  Pose2 pose{0.0, 0.0, 0.0};
+  Twist velocity;
+  for (int cycle = 0; cycle < o.cycles; ++cycle) {
+    Perception in;
+    in.pose = pose;
+    in.velocity = velocity;
+    in.neighbours = yard.walkers.data();
+    in.neighbour_count = yard.walkers.size();
+    in.statics = yard.statics.data();
+    in.static_count = yard.statics.size();
+    in.dt_s = dt;
+    const auto start = Clock::now();
+    const ControlOutput out = controller.update(in);
+    const double us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+    tally.total_us += us;
+    tally.worst_us = std::max(tally.worst_us, us);
+    ++tally.calls;
+    tally.samples += out.samples_evaluated;
+    ++tally.by_status[static_cast<int>(out.plan)];
+    velocity = out.command;
+    pose = integrate(pose, velocity, dt);
+    for (MovingDisc& w : yard.walkers) {
+      w.position += w.velocity * dt;
+      if (w.position.x() < kXLo || w.position.x() > kXHi) w.velocity.x() = -w.velocity.x();
+      if (w.position.y() < kYLo || w.position.y() > kYHi) w.velocity.y() = -w.velocity.y();
+    }
+  }
+}
+
+void print(const char* name, const Tally& t) {
+  std::printf("%-22s calls %ld  mean %7.2f us  worst %8.1f us  samples/call %6.1f  free %ld avoiding %ld "
+              "no_admissible %ld braking %ld\n",
+              name, t.calls, t.total_us / static_cast<double>(t.calls), t.worst_us,
+              static_cast<double>(t.samples) / static_cast<double>(t.calls), t.by_status[0], t.by_status[1],
+              t.by_status[2], t.by_status[4]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (arg == "--seed" && has_value) {
+      o.seed = static_cast<unsigned>(std::strtoul(argv[++i], nullptr, 10));
+    } else if (arg == "--cycles" && has_value) {
+      o.cycles = std::atoi(argv[++i]);
+    } else if (arg == "--repeats" && has_value) {
+      o.repeats = std::atoi(argv[++i]);
+    } else if (arg == "--linear-accel" && has_value) {
+      o.linear_accel = std::atof(argv[++i]);
+    } else if (arg == "--angular-accel" && has_value) {
+      o.angular_accel = std::atof(argv[++i]);
+    } else {
+      std::fprintf(stderr,
+                   "usage: %s [--seed S] [--cycles N] [--repeats R] [--linear-accel A] [--angular-accel B]\n",
+                   argv[0]);
+      return 2;
+    }
+  }
+  if (o.cycles < 1 || o.repeats < 1) return 2;
+  Tally unlimited, limited;
+  for (int r = 0; r < o.repeats; ++r) {
+    run(o, false, unlimited);
+    run(o, true, limited);
+  }
+  std::printf("seed %u, %d cycles x %d repeats, 15 walkers, 7 statics, 16 x 25 samples, dt 0.1 s\n", o.seed,
+              o.cycles, o.repeats);
+  print("without limits", unlimited);
+  char name[64];
+  std::snprintf(name, sizeof name, "with %.2g m/s2, %.2g rad/s2", o.linear_accel, o.angular_accel);
+  print(name, limited);
+  const double ratio = (limited.total_us / static_cast<double>(limited.calls)) /
+                       (unlimited.total_us / static_cast<double>(unlimited.calls));
+  std::printf("ratio of the means (with / without): %.2f; of the worst: %.2f\n", ratio,
+              limited.worst_us / unlimited.worst_us);
+  return 0;
+}
