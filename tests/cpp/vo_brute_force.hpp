@@ -83,17 +83,47 @@ inline Twist clamped_to(const Twist& t, const SampleWindow& w) {
   return {std::clamp(t.v, w.v_lo, w.v_hi), std::clamp(t.w, w.w_lo, w.w_hi)};
 }
 
+// With acceleration limits, the values of one axis of the lattice (vo_planner.hpp): where the
+// window (2 a dt wide) is narrower than the range [lo, hi], the multiples of its own step
+// 2 a dt / (samples - 1) inside the range (none within a billionth of a step of its ends) and
+// the two ends; else the grid's `samples` values from end to end.
+inline std::vector<double> lattice_values(double lo, double hi, double accel, double dt, int samples) {
+  std::vector<double> values;
+  const double width = 2.0 * accel * dt;
+  if (!(width < hi - lo)) {
+    for (int i = 0; i < samples; ++i) values.push_back(i + 1 == samples ? hi : std::min(hi, lo + (hi - lo) * i / (samples - 1)));
+    return values;
+  }
+  const double step = width / (samples - 1);
+  values.push_back(lo);
+  for (long long k = static_cast<long long>(std::floor(lo / step)) - 1; static_cast<double>(k) * step < hi + step; ++k) {
+    const double x = static_cast<double>(k) * step;
+    if (x > lo + 1e-9 * step && x < hi - 1e-9 * step) values.push_back(x);
+  }
+  values.push_back(hi);
+  return values;
+}
+
 // Every sample the planner evaluates and may return (VoParams::linear_samples): the grid over
 // the window, its corners scaled back into the wheel limits (those the window then holds no such
-// command of are not used), the stop, the preferred command and the turn on the spot until the
-// robot faces its target at mid-horizon.
+// command of are not used), or with acceleration limits the lattice's commands within the window
+// and the wheel limits; the stop, the preferred command and the turn on the spot until the robot
+// faces its target at mid-horizon.
 inline std::vector<Twist> every_sample(const PlannerCall& s) {
   const SampleWindow win = window_of(s);
   const DiffDriveParams& d = s.drive;
   auto usable = [&](const Twist& t) { return fastest_wheel(t, d) <= d.wheel_speed_max_radps * (1.0 + 1e-12); };
   std::vector<Twist> samples;
   const int nv = s.vo.linear_samples, nw = s.vo.angular_samples;
-  for (int i = 0; i < nv; ++i) {
+  if (d.has_acceleration_limits()) {
+    for (double v : lattice_values(d.v_min_mps, d.v_max_mps, d.accel_max_mps2, s.dt, nv)) {
+      for (double w : lattice_values(-d.w_max_radps, d.w_max_radps, d.angular_accel_max_radps2, s.dt, nw)) {
+        const Twist t{v, w};
+        if (t.v >= win.v_lo && t.v <= win.v_hi && t.w >= win.w_lo && t.w <= win.w_hi && usable(t)) samples.push_back(t);
+      }
+    }
+  }
+  for (int i = 0; i < nv && !d.has_acceleration_limits(); ++i) {
     for (int j = 0; j < nw; ++j) {
       const Twist g{win.v_lo + (win.v_hi - win.v_lo) * i / (nv - 1), win.w_lo + (win.w_hi - win.w_lo) * j / (nw - 1)};
       const Twist t = clamped_to(scaled_into_limits(g, d), win);

@@ -15,7 +15,7 @@ using vo_internal::rotate;
 
 bool VoPlanner::clear_within_period(std::size_t index, const NearDisc& d, double extra_m) const {
   const Vec2 P(d.now_x, d.now_y);
-  const PeriodMotion& period = period_[index];
+  const PeriodMotion period = sample_period(index);
   const Vec2 U(period.vx, period.vy);
   const double reach = d.contact_real + period.inflation_m + extra_m;
   const double limit = std::min(P.squaredNorm() - 1e-12, reach * reach);
@@ -33,7 +33,8 @@ bool VoPlanner::clear_within_period(std::size_t index, const NearDisc& d, double
 // in penalty order are mostly rejected by the same disc. The answer does not depend on the order.
 bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
   const std::size_t m = pieces_per_sample_;
-  const Piece* pieces = sample_pieces(index);
+  Piece scratch[16];  // (arc_segments <= 16)
+  const Piece* pieces = sample_pieces(index, scratch);
   const SampleMotion& motion = sample_motion(index);
   const double inflation = motion.inflation_m;
   const bool may_stop = params_.neighbours_may_stop;
@@ -65,7 +66,8 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
 
 bool VoPlanner::statics_admissible(std::size_t index, const Pose2& pose) const {
   const std::size_t m = pieces_per_sample_;
-  const Piece* pieces = sample_static_pieces(index);
+  Piece scratch[16];
+  const Piece* pieces = sample_static_pieces(index, scratch);
   const double inflation = sample_static_inflation(index);
   const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
   const Vec2 p = pose.position();

@@ -34,28 +34,56 @@ void VoPlanner::fill_penalties(const PlannerRobot& robot, const Vec2& target, co
   // - going round rather than slowing: a sample slower than the preferred command pays for the
   //   speed it loses, so that a robot does not slow down just to push a conflict beyond the
   //   horizon (the truncated cone's way into a standstill).
-  // (The grid's samples and this call's two, from their two sets, into one array.)
-  auto penalties = [&](const SampleSet& set, auto&& into) {
-    into = (params_.weight_command * ((set.chord_vx - pvx).square() + (set.chord_vy - pvy).square()).sqrt()) *
+  // (The grid's samples and this call's two, from their two sets, into one array: samples
+  // [from, from + count) of `set` into `into`.)
+  auto penalties = [&](const SampleSet& set, Eigen::Index from, auto&& into) {
+    const Eigen::Index count = into.size();
+    const auto dir_x = set.dir_x.segment(from, count), dir_y = set.dir_y.segment(from, count);
+    into = (params_.weight_command * ((set.chord_vx.segment(from, count) - pvx).square() +
+                                      (set.chord_vy.segment(from, count) - pvy).square())
+                                         .sqrt()) *
                speed_scale +
-           weight_heading * (0.5 * (1.0 - (set.dir_x * local.x() + set.dir_y * local.y()))) +
-           weight_keep_right * (local.x() * set.dir_y - local.y() * set.dir_x).max(0.0) +
-           (params_.weight_slowdown * speed_scale) * (pref_speed - set.chord_speed).max(0.0);
+           weight_heading * (0.5 * (1.0 - (dir_x * local.x() + dir_y * local.y()))) +
+           weight_keep_right * (local.x() * dir_y - local.y() * dir_x).max(0.0) +
+           (params_.weight_slowdown * speed_scale) * (pref_speed - set.chord_speed.segment(from, count)).max(0.0);
   };
+  // With acceleration limits the lattice's samples come first, a row at a time: the same terms
+  // on their column's unit motion times the row's v (vo_grid.cpp).
+  const auto lattice = static_cast<Eigen::Index>(lattice_count_), cols = static_cast<Eigen::Index>(cols_);
+  for (std::size_t r = 0; lattice > 0 && r < rows_; ++r) {
+    const double v = rect_v_[r], speed = std::abs(v);
+    const int d = v > 0.0 ? 0 : v < 0.0 ? 1 : 2;
+    const auto dir_x = rect_dir_[d][0].head(cols), dir_y = rect_dir_[d][1].head(cols);
+    penalty_.segment(static_cast<Eigen::Index>(r) * cols, cols) =
+        (params_.weight_command *
+         ((v * rect_cvx_.head(cols) - pvx).square() + (v * rect_cvy_.head(cols) - pvy).square()).sqrt()) *
+            speed_scale +
+        weight_heading * (0.5 * (1.0 - (dir_x * local.x() + dir_y * local.y()))) +
+        weight_keep_right * (local.x() * dir_y - local.y() * dir_x).max(0.0) +
+        (params_.weight_slowdown * speed_scale) * (pref_speed - speed * rect_cs_.head(cols)).max(0.0);
+  }
   const auto grid_size = static_cast<Eigen::Index>(grid_count_);
-  penalties(grid(), penalty_.head(grid_size));
-  penalties(extra_, penalty_.tail(2));
+  penalties(grid(), lattice, penalty_.segment(lattice, grid_size - lattice));
+  penalties(extra_, 0, penalty_.segment(grid_size, 2));
   // Formation-aware avoidance: the distance from where the sample is at slot_lookahead_s to
   // where the slot will be then, in units of the farthest the robot drives in that time.
   if (slot_ahead != nullptr && params_.weight_slot > 0.0) {
     const Vec2 slot = rotate(*slot_ahead - p, c, -sn);  // robot frame
     const double reach_scale = speed_scale / params_.slot_lookahead_s;
-    auto slot_term = [&](const SampleSet& set, auto&& into) {
-      into += (params_.weight_slot * reach_scale) *
-             ((set.ahead_x - slot.x()).square() + (set.ahead_y - slot.y()).square()).sqrt();
+    auto slot_term = [&](const SampleSet& set, Eigen::Index from, auto&& into) {
+      const Eigen::Index count = into.size();
+      into += (params_.weight_slot * reach_scale) * ((set.ahead_x.segment(from, count) - slot.x()).square() +
+                                                     (set.ahead_y.segment(from, count) - slot.y()).square())
+                                                        .sqrt();
     };
-    slot_term(grid(), penalty_.head(grid_size));
-    slot_term(extra_, penalty_.tail(2));
+    for (std::size_t r = 0; lattice > 0 && r < rows_; ++r) {
+      const double v = rect_v_[r];
+      penalty_.segment(static_cast<Eigen::Index>(r) * cols, cols) +=
+          (params_.weight_slot * reach_scale) *
+          ((v * rect_ahx_.head(cols) - slot.x()).square() + (v * rect_ahy_.head(cols) - slot.y()).square()).sqrt();
+    }
+    slot_term(grid(), lattice, penalty_.segment(lattice, grid_size - lattice));
+    slot_term(extra_, 0, penalty_.segment(grid_size, 2));
   }
 }
 
@@ -66,11 +94,13 @@ void VoPlanner::order_by_penalty() {
   // The range over every sample (the preferred and unusable ones too: only monotony matters).
   // The preferred and unusable samples go to one more bucket, past the last, that the search
   // never reaches: the passes below then have no branch.
-  const double lo = penalty_.minCoeff(), hi = penalty_.maxCoeff();
+  // (With acceleration limits this call's samples are fewer than the arrays hold.)
+  const auto n = static_cast<Eigen::Index>(sample_count_);
+  const double lo = penalty_.head(n).minCoeff(), hi = penalty_.head(n).maxCoeff();
   const int buckets = bucket_count_;
   const double scale = hi > lo ? static_cast<double>(buckets) / (hi - lo) : 0.0;
   // (Raw pointers: the passes over every sample are a large share of a call that avoids.)
-  bucket_of_ = ((penalty_ - lo) * scale).min(static_cast<double>(buckets - 1)).cast<int>();
+  bucket_of_.head(n) = ((penalty_.head(n) - lo) * scale).min(static_cast<double>(buckets - 1)).cast<int>();
   int* bucket_of = bucket_of_.data();
   int* start = bucket_start_.data();
   std::fill(bucket_start_.begin(), bucket_start_.end(), 0);

@@ -37,7 +37,8 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
                                      std::size_t* first_disc) const {
   const std::size_t m = pieces_per_sample_;
   double first = params_.horizon_s;
-  const Piece* pieces = sample_pieces(index);
+  Piece scratch[16], static_scratch[16];  // (arc_segments <= 16)
+  const Piece* pieces = sample_pieces(index, scratch);
   const double inflation = sample_motion(index).inflation_m;
   const std::size_t count = near_moving_.size();
   const std::size_t from = first_disc != nullptr && *first_disc < count ? *first_disc : 0;
@@ -70,7 +71,7 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
     }
   }
   if (near_statics_.empty()) return std::max(0.0, first);
-  const Piece* spieces = sample_static_pieces(index);
+  const Piece* spieces = sample_static_pieces(index, static_scratch);
   const double static_inflation = sample_static_inflation(index);
   const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
   const Vec2 p = pose.position();
@@ -116,7 +117,8 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
 
 double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, double until_s) const {
   const std::size_t m = pieces_per_sample_;
-  const Piece* pieces = sample_pieces(index);
+  Piece scratch[16], static_scratch[16];  // (arc_segments <= 16)
+  const Piece* pieces = sample_pieces(index, scratch);
   const double inflation = sample_motion(index).inflation_m;
   double least = inf;
   for (std::size_t j = 0; j < near_moving_.size(); ++j) {
@@ -132,7 +134,7 @@ double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, doub
     }
   }
   if (near_statics_.empty()) return least;
-  const Piece* spieces = sample_static_pieces(index);
+  const Piece* spieces = sample_static_pieces(index, static_scratch);
   const double static_inflation = sample_static_inflation(index);
   const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
   const Vec2 p = pose.position();

@@ -73,12 +73,35 @@ VoPlanner::VoPlanner(VoParams params, DiffDriveParams drive)
   bucket_start_.resize(static_cast<std::size_t>(bucket_count_) + 2);  // and the one never searched
   // Without acceleration limits the window never moves: planners of the same parameters share
   // one grid (read only), so that a fleet's planners keep one copy in the cache, not one each.
-  // With them every planner keeps its own, rebuilt whenever its window moves.
-  const VelocityWindow window = dynamic_window({}, 0.0, drive_);
-  if (drive_.has_acceleration_limits()) {
-    own_grid_.resize(grid_count_, pieces_per_sample_);
-    build_grid(window);
+  // With them each call's samples are those of the lattice within its window (vo_grid.cpp):
+  // every buffer that takes them is sized here, for the most a window holds, and the lattice's
+  // axes are set at the first call, which gives the control period.
+  lattice_ = drive_.has_acceleration_limits();
+  if (lattice_) {
+    const std::size_t m = pieces_per_sample_;
+    own_grid_.resize(grid_count_, m);
+    own_grid_.lane_n = grid_count_;
+    own_grid_.lanes.assign(4 * m * grid_count_, 0.0);
+    own_grid_.inflation_lane.assign(grid_count_, 0.0);
+    own_grid_.travel_lane.assign(grid_count_, 0.0);
+    stop_pieces_.resize(m);
+    stop_static_pieces_.resize(m);
+    const auto rows = static_cast<std::size_t>(params_.linear_samples);
+    const auto cols = static_cast<std::size_t>(params_.angular_samples);
+    // Three windows' worth of columns (see vo_grid.cpp).
+    columns_.assign(3 * cols, Column{});
+    column_pieces_.resize(3 * cols * m);
+    column_static_pieces_.resize(3 * cols * m);
+    rect_slot_.assign(cols, 0);
+    rect_v_.assign(rows, 0.0);
+    for (Eigen::ArrayXd* a : {&rect_cvx_, &rect_cvy_, &rect_cs_, &rect_ahx_, &rect_ahy_, &rect_dir_[0][0],
+                              &rect_dir_[0][1], &rect_dir_[1][0], &rect_dir_[1][1], &rect_dir_[2][0], &rect_dir_[2][1]}) {
+      *a = Eigen::ArrayXd::Zero(static_cast<Eigen::Index>(cols));
+    }
+    for (std::vector<double>* a : {&rect_w_, &rect_inflation_, &rect_static_inflation_}) a->assign(cols, 0.0);
+    rect_pieces_.assign(4 * m * cols, 0.0);
   } else {
+    const VelocityWindow window = dynamic_window({}, 0.0, drive_);
     grid_ = shared_grid(window);
     grid_window_ = window;
     grid_valid_ = true;
@@ -128,8 +151,9 @@ PlanResult VoPlanner::plan(const PlannerRobot& robot, const Twist& preferred, co
     last_evaluated_ = out.samples_evaluated;
     return out;
   }
-  // Samples: the preferred one's heading (for the penalty), and the turn on the spot towards
-  // the target.
+  // Samples: with acceleration limits, the lattice's within the window; the preferred one's
+  // heading (for the penalty), and the turn on the spot towards the target.
+  prepare_grid();
   fill_heading(extra_, 0);
   add_align_sample(robot, target, window, period_tests);
   // Penalty: of every sample at once.

@@ -108,18 +108,78 @@ void VoPlanner::fill_heading(SampleSet& set, std::size_t index) const {
 // Over a control period h the arc deviates from the chord point moving with it by at most
 // |v| h |w h| / 8 while |w h| <= 1 rad (the sagitta's leading term, which bounds it there), and
 // never by more than |v| h (both points stay within |v| min(s, h - s) of the chord's ends).
-void VoPlanner::fill_period(std::size_t index) {
-  const Twist& twist = sample_twist(index);
-  PeriodMotion& period = period_[index];
-  if (!(period_s_ > 0.0)) {
-    period = PeriodMotion{};
-    return;
-  }
+void VoPlanner::fill_period(std::size_t index) { period_[index] = period_of(sample_twist(index)); }
+
+VoPlanner::PeriodMotion VoPlanner::period_of(const Twist& twist) const {
+  PeriodMotion period;
+  if (!(period_s_ > 0.0)) return period;
   const Vec2 chord = arc_displacement(twist, period_s_);
   period.vx = chord.x() / period_s_;
   period.vy = chord.y() / period_s_;
   const double length = std::abs(twist.v) * period_s_, turn = std::abs(twist.w) * period_s_;
   period.inflation_m = turn <= 1.0 ? 0.125 * length * turn : length;
+  return period;
+}
+
+// A lattice column: the motion of (1, w). Every quantity of an arc of (v, w) is v times this
+// one's (its pieces, chords, the position ahead: the arc is v t (sin(w t), 1 - cos(w t)) /
+// (w t)) or |v| times it (the deviations from the chords, the distance travelled), so that a
+// lattice sample costs its column's sines once and then products only (vo_grid.cpp).
+void VoPlanner::fill_column(Column& column, Piece* pieces, Piece* static_pieces, double w) const {
+  const Twist unit{1.0, w};
+  column.w = w;
+  fill_pieces(pieces, column.inflation_m, unit, params_.horizon_s);
+  fill_pieces(static_pieces, column.static_inflation_m, unit, params_.static_horizon_s);
+  // As fill_heading(): the direction it drives is its chord's, or on the spot (v = 0, or a chord
+  // of no length) its heading at mid-horizon; driving backwards the chord turns round.
+  const Vec2 chord = arc_displacement(unit, params_.horizon_s);
+  const double len = chord.norm();
+  const double mid = 0.5 * w * params_.horizon_s;
+  const Vec2 on_spot(std::cos(mid), std::sin(mid));
+  const Vec2 forward = len > 1e-12 ? Vec2(chord / len) : on_spot;
+  const Vec2 backward = len > 1e-12 ? Vec2(-chord / len) : on_spot;
+  for (int d = 0; d < 3; ++d) {
+    const Vec2& dir = d == 0 ? forward : d == 1 ? backward : on_spot;
+    column.dir[d][0] = dir.x();
+    column.dir[d][1] = dir.y();
+  }
+  column.chord_vx = chord.x() / params_.horizon_s;
+  column.chord_vy = chord.y() / params_.horizon_s;
+  column.chord_speed = len / params_.horizon_s;
+  // The slot term is the only reader of the position ahead.
+  const Vec2 ahead = params_.weight_slot > 0.0 ? arc_displacement(unit, params_.slot_lookahead_s) : Vec2(0.0, 0.0);
+  column.ahead_x = ahead.x();
+  column.ahead_y = ahead.y();
+  column.period = period_of(unit);
+}
+
+// Lattice sample i of this call (row i / cols_, column i % cols_): its pieces as prepare_grid()
+// wrote them into the lanes (the same bits the vectorised passes read), its static pieces and
+// its period motion its column's times its row's v.
+const VoPlanner::Piece* VoPlanner::lattice_pieces(std::size_t i, Piece* scratch) const {
+  const SampleSet& g = own_grid_;
+  const std::size_t n = g.lane_n;
+  for (std::size_t k = 0; k < pieces_per_sample_; ++k) {
+    const double* f = &g.lanes[4 * k * n + i];
+    scratch[k] = Piece{f[0], f[n], f[2 * n], f[3 * n]};
+  }
+  return scratch;
+}
+
+const VoPlanner::Piece* VoPlanner::lattice_static_pieces(std::size_t i, Piece* scratch) const {
+  const std::size_t m = pieces_per_sample_;
+  const double v = rect_v_[i / cols_];
+  const Piece* unit = &column_static_pieces_[rect_slot_[i % cols_] * m];
+  for (std::size_t k = 0; k < m; ++k) {
+    scratch[k] = Piece{v * unit[k].start_x, v * unit[k].start_y, v * unit[k].vel_x, v * unit[k].vel_y};
+  }
+  return scratch;
+}
+
+VoPlanner::PeriodMotion VoPlanner::lattice_period(std::size_t i) const {
+  const double v = rect_v_[i / cols_];
+  const PeriodMotion& unit = columns_[rect_slot_[i % cols_]].period;
+  return PeriodMotion{v * unit.vx, v * unit.vy, std::abs(v) * unit.inflation_m};
 }
 
 Twist VoPlanner::preferred_sample(const PlannerRobot& robot, const Twist& preferred, const VelocityWindow& window,

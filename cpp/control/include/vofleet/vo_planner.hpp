@@ -64,11 +64,15 @@ struct PlanResult {
 ///
 /// The planner owns its buffers: after construction a call to `plan` allocates only when it is
 /// given more moving discs, or has more static obstacles in range, than an earlier call (or
-/// reserve()) made room for. Its grid of samples is
-/// read only and shared by every planner of the same sampling parameters and drive (a fleet's
-/// planners keep one copy in the cache, not one each), except with acceleration limits, where
-/// each planner keeps its own, rebuilt as its window moves. Planners may be copied and used
-/// from different threads (one thread per planner).
+/// reserve()) made room for. Without acceleration limits its grid of samples is read only and
+/// shared by every planner of the same sampling parameters and drive (a fleet's planners keep
+/// one copy in the cache, not one each). With them the window moves at every call, and the
+/// samples are those of a fixed lattice over the whole command range, at the window's own
+/// steps, that lie within this call's window and the wheel limits: nothing is rebuilt as the
+/// window moves (see vo_grid.cpp). Each planner keeps the lattice's columns it has met, at unit
+/// speed, in a cache of its own sized at construction, so that a new control period costs a
+/// refill and never an allocation. Planners may be copied and used from different threads (one
+/// thread per planner).
 class VoPlanner {
  public:
   /// Throws ConfigError when a parameter is out of range.
@@ -181,6 +185,34 @@ class VoPlanner {
     }
     void resize(std::size_t n, std::size_t pieces_per_sample);
   };
+  // With acceleration limits (vo_grid.cpp): one axis of the lattice. Where the window is
+  // narrower than the range (2 a dt < range) its values are the multiples of the window's own
+  // step, 2 a dt / (samples - 1), strictly inside the range, and the range's two ends; where it
+  // is not, they are the grid's: `samples` values from one end to the other.
+  struct LatticeAxis {
+    double lo = 0.0, hi = 0.0;  // the range
+    double step = 0.0;          // 0: the grid's values
+    long long first = 0, last = -1;  // the multiples k * step inside the range: k in [first, last]
+    long long samples = 2;
+    /// Over [lo, hi] for a window half_width either side of the current command (+inf: no
+    /// limit), `samples` values across a whole window.
+    static LatticeAxis over(double lo, double hi, double half_width, int samples);
+    long long size() const { return step > 0.0 ? last - first + 3 : samples; }
+    double value(long long j) const;
+    /// The values within [a, b]: from j0, count of them.
+    void select(double a, double b, long long& j0, long long& count) const;
+  };
+  // One column of the lattice (one w), at v = 1: every lattice sample is its column's row v
+  // times this (see fill_column()).
+  struct Column {
+    long long key = -1;  // its index on the lattice's w axis (-1: empty slot)
+    double w = 0.0;
+    double inflation_m = 0.0, static_inflation_m = 0.0;  // times |v|
+    double chord_vx = 0.0, chord_vy = 0.0, chord_speed = 0.0, ahead_x = 0.0, ahead_y = 0.0;
+    // The direction it drives over the horizon for v > 0, v < 0 and v = 0 (x, y).
+    double dir[3][2] = {{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
+    PeriodMotion period;  // times v (inflation_m times |v|)
+  };
   // The samples (vo_samples.cpp), and the grid of them with its cache (vo_grid.cpp).
   void fill_sample(SampleSet& set, std::size_t index, const Twist& twist, bool with_static_pieces) const;
   // fill_sample's two parts: what the cone tests read, and what the penalty reads.
@@ -191,20 +223,40 @@ class VoPlanner {
   /// distance between the arc and the chord point moving with it. Recomputed for every sample
   /// when the control period changes.
   void fill_period(std::size_t index);
+  PeriodMotion period_of(const Twist& twist) const;
   void fill_grid(SampleSet& set, const VelocityWindow& window) const;
   std::shared_ptr<const SampleSet> shared_grid(const VelocityWindow& window) const;
   void build_grid(const VelocityWindow& window);
-  // Sample i of this planner: the grid's for i < grid_count_, else this call's (extra_).
+  // The lattice (vo_grid.cpp, vo_samples.cpp): its axes for a control period, the column of
+  // lattice index j in the planner's cache (filled if it is not there), one column's unit
+  // data, and this call's samples as the grid reads them (after the free test: a call whose
+  // preferred command is free needs none of it).
+  void set_lattice_axes(double dt_s);
+  std::size_t cached_column(long long j);
+  void fill_column(Column& column, Piece* pieces, Piece* static_pieces, double w) const;
+  void prepare_grid();
+  bool within_wheel_limits(const Twist& t) const;
+  // Sample i of this planner: the grid's for i < grid_count_, else this call's (extra_). With
+  // acceleration limits the first lattice_count_ are the lattice's, whose pieces are read from
+  // the lanes and whose static pieces and period motion are their column's times v.
   const SampleSet& grid() const { return grid_ ? *grid_ : own_grid_; }
   const SampleSet& set_of(std::size_t i) const { return i < grid_count_ ? grid() : extra_; }
   std::size_t in_set(std::size_t i) const { return i < grid_count_ ? i : i - grid_count_; }
   const Twist& sample_twist(std::size_t i) const { return set_of(i).twist[in_set(i)]; }
   const SampleMotion& sample_motion(std::size_t i) const { return set_of(i).motion[in_set(i)]; }
-  const Piece* sample_pieces(std::size_t i) const { return &set_of(i).pieces[in_set(i) * pieces_per_sample_]; }
-  const Piece* sample_static_pieces(std::size_t i) const {
-    return &set_of(i).static_pieces[in_set(i) * pieces_per_sample_];
+  /// Its pieces: stored, or (lattice samples) copied into `scratch` (pieces_per_sample_ long).
+  const Piece* sample_pieces(std::size_t i, Piece* scratch) const {
+    return i < lattice_count_ ? lattice_pieces(i, scratch) : &set_of(i).pieces[in_set(i) * pieces_per_sample_];
+  }
+  const Piece* sample_static_pieces(std::size_t i, Piece* scratch) const {
+    return i < lattice_count_ ? lattice_static_pieces(i, scratch)
+                              : &set_of(i).static_pieces[in_set(i) * pieces_per_sample_];
   }
   double sample_static_inflation(std::size_t i) const { return set_of(i).static_inflation[in_set(i)]; }
+  PeriodMotion sample_period(std::size_t i) const { return i < lattice_count_ ? lattice_period(i) : period_[i]; }
+  const Piece* lattice_pieces(std::size_t i, Piece* scratch) const;
+  const Piece* lattice_static_pieces(std::size_t i, Piece* scratch) const;
+  PeriodMotion lattice_period(std::size_t i) const;
   // The test of one sample against this call's obstacles (vo_admissible.cpp).
   bool admissible(std::size_t index, const Pose2& pose);
   bool statics_admissible(std::size_t index, const Pose2& pose) const;
@@ -236,7 +288,8 @@ class VoPlanner {
 
   // The steps of plan(), in the order it takes them (each in the file named).
   /// Window (vo_grid.cpp): the samples' period motion for dt_s, the window of commands reachable
-  /// within dt_s, and the grid over it (rebuilt only when the window moved).
+  /// within dt_s, and the grid over it (without acceleration limits it never moves; with them,
+  /// the lattice's rows and columns within it, their samples made by prepare_grid()).
   VelocityWindow update_window(const PlannerRobot& robot, double dt_s);
   /// Samples (vo_samples.cpp): the preferred command within the window, as sample pref_index()
   /// (its motion: its heading only once it is not free).
@@ -288,7 +341,8 @@ class VoPlanner {
   std::size_t grid_count_ = 0;         // linear_samples * angular_samples, then stop
   double piece_s_ = 0.0, static_piece_s_ = 0.0;
   std::shared_ptr<const SampleSet> grid_;  // shared by planners of the same grid, or null:
-  SampleSet own_grid_;                 // this planner's own (acceleration limits)
+  SampleSet own_grid_;                 // this planner's own (acceleration limits): this call's
+                                       // lattice samples, then the stop
   SampleSet extra_;                    // this call's preferred and align samples
   std::vector<PeriodMotion> period_;   // per sample
   Eigen::ArrayXd penalty_;
@@ -301,6 +355,26 @@ class VoPlanner {
   double period_s_ = 0.0;              // the control period the samples' period data are for
   VelocityWindow grid_window_{};       // the window the grid was built for
   bool grid_valid_ = false;
+  // The lattice (acceleration limits only; vo_grid.cpp).
+  bool lattice_ = false;
+  LatticeAxis v_axis_, w_axis_;
+  long long row0_ = 0, col0_ = 0;      // this call's first row and column within the window
+  std::size_t rows_ = 0, cols_ = 0;    // and how many: lattice_count_ = rows_ * cols_
+  std::size_t lattice_count_ = 0;      // 0 without acceleration limits
+  bool grid_prepared_ = false;         // prepare_grid() done for this call
+  std::vector<Column> columns_;        // the cache: lattice column j in slot j % size
+  std::vector<Piece> column_pieces_, column_static_pieces_;  // pieces_per_sample_ per slot
+  std::vector<std::size_t> rect_slot_;  // per column of this call, its slot
+  std::vector<double> rect_v_;         // per row of this call, its v
+  // This call's columns as arrays, for the penalty pass: chord velocity and speed, the three
+  // directions, the position at slot_lookahead_s.
+  Eigen::ArrayXd rect_cvx_, rect_cvy_, rect_cs_, rect_dir_[3][2], rect_ahx_, rect_ahy_;
+  // And what prepare_grid() scales by each row's v: w, the inflations, the pieces as lanes
+  // ([(4 k + f) cols_ + c], as SampleSet::lanes).
+  std::vector<double> rect_w_, rect_inflation_, rect_static_inflation_, rect_pieces_;
+  Column stop_column_;                 // the stop command's column (any w), made again when it moves
+  std::vector<Piece> stop_pieces_, stop_static_pieces_;
+  bool stop_valid_ = false;
   // Best-first order, built lazily: samples scattered into penalty buckets (monotone in the
   // penalty), each bucket sorted by (penalty, index) only when the search reaches it.
   std::vector<int> order_;             // sorted samples so far, best first
