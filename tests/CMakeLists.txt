@@ -30,6 +30,7 @@ if(GTest_FOUND)
     test_pure_pursuit.cpp
     test_vo_cones.cpp
     test_vo_fallback.cpp
+    test_vo_lattice.cpp
     test_vo_params.cpp
     test_vo_planner.cpp
     test_vo_planner_search.cpp)
