@@ -6,10 +6,12 @@
 // The scene: one robot (v_max 1 m/s, w_max 2 rad/s, 16 x 25 samples, dt 0.1 s) drives a long
 // zigzag path through a 20 m x 12 m yard among 15 walkers (0.3 to 1 m/s, bouncing off the yard's
 // edges, never reacting to it) and 7 static obstacles (circles and boxes), every one of them
-// given to the controller on every call. The walkers and obstacles come from the seed; the robot
-// moves by the commands it returns, so the two runs see the same yard but not the same calls.
-// Each repeat runs both drives, the one without limits first; the mean is over every call of
-// every repeat, the worst the largest single call. Prints one line per drive and their ratio.
+// given to the controller on every call. The walkers and obstacles come from the seed.
+// Two measures, each over `repeats` runs: the same calls (at every cycle both controllers get
+// the same perception, timed in turns; the limited one's command moves the robot, since only it
+// is executable under the limits), and own runs (each drive moves its own robot through the
+// yard, the one without limits first). The mean is over every call of every repeat, the worst
+// the largest single call; by status, the mean cost and samples tested of a call.
 // Timings are measured and printed, never checked.
 #include <algorithm>
 #include <chrono>
@@ -80,9 +82,11 @@ struct Tally {
   double total_us = 0.0, worst_us = 0.0;
   long samples = 0;
   long by_status[5] = {0, 0, 0, 0, 0};
+  double us_by_status[5] = {0, 0, 0, 0, 0};
+  long samples_by_status[5] = {0, 0, 0, 0, 0};
 };
 
-void run(const Options& o, bool limited, Tally& tally) {
+ControllerConfig config_of(const Options& o, bool limited) {
   ControllerConfig config;
   config.drive.v_max_mps = 1.0;
   config.drive.w_max_radps = 2.0;
@@ -94,7 +98,33 @@ void run(const Options& o, bool limited, Tally& tally) {
   config.vo.angular_samples = 25;
   config.max_neighbours = 15;
   config.max_statics = 16;
-  Controller controller = Controller::path_follower(config, zigzag());
+  return config;
+}
+
+void add(Tally& tally, double us, const ControlOutput& out) {
+  tally.total_us += us;
+  tally.worst_us = std::max(tally.worst_us, us);
+  ++tally.calls;
+  tally.samples += out.samples_evaluated;
+  const int status = static_cast<int>(out.plan);
+  ++tally.by_status[status];
+  tally.us_by_status[status] += us;
+  tally.samples_by_status[status] += out.samples_evaluated;
+}
+
+double timed_update(Controller& controller, const Perception& in, ControlOutput& out) {
+  const auto start = Clock::now();
+  out = controller.update(in);
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+}
+
+// One run of the yard. With `same_calls`, both controllers are given the same perception at
+// every cycle (the limited one drives, since only its commands are executable under the limits)
+// and are timed in turns, in alternating order; else the robot of `separate` drives alone.
+void run(const Options& o, bool same_calls, bool separate_limited, Tally& unlimited, Tally& limited) {
+  const std::vector<Vec2> path = zigzag();
+  Controller free_drive = Controller::path_follower(config_of(o, false), path);
+  Controller limited_drive = Controller::path_follower(config_of(o, true), path);
   Yard yard = make_yard(o.seed);
   const double dt = 0.1;
   Pose2 pose{0.0, 0.0, 0.0};
@@ -108,15 +138,23 @@ void run(const Options& o, bool limited, Tally& tally) {
     in.statics = yard.statics.data();
     in.static_count = yard.statics.size();
     in.dt_s = dt;
-    const auto start = Clock::now();
-    const ControlOutput out = controller.update(in);
-    const double us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
-    tally.total_us += us;
-    tally.worst_us = std::max(tally.worst_us, us);
-    ++tally.calls;
-    tally.samples += out.samples_evaluated;
-    ++tally.by_status[static_cast<int>(out.plan)];
-    velocity = out.command;
+    ControlOutput free_out, limited_out;
+    if (same_calls) {
+      if (cycle % 2 == 0) {
+        add(unlimited, timed_update(free_drive, in, free_out), free_out);
+        add(limited, timed_update(limited_drive, in, limited_out), limited_out);
+      } else {
+        add(limited, timed_update(limited_drive, in, limited_out), limited_out);
+        add(unlimited, timed_update(free_drive, in, free_out), free_out);
+      }
+      velocity = limited_out.command;
+    } else if (separate_limited) {
+      add(limited, timed_update(limited_drive, in, limited_out), limited_out);
+      velocity = limited_out.command;
+    } else {
+      add(unlimited, timed_update(free_drive, in, free_out), free_out);
+      velocity = free_out.command;
+    }
     pose = integrate(pose, velocity, dt);
     for (MovingDisc& w : yard.walkers) {
       w.position += w.velocity * dt;
@@ -132,6 +170,15 @@ void print(const char* name, const Tally& t) {
               name, t.calls, t.total_us / static_cast<double>(t.calls), t.worst_us,
               static_cast<double>(t.samples) / static_cast<double>(t.calls), t.by_status[0], t.by_status[1],
               t.by_status[2], t.by_status[4]);
+  // Where it goes: the mean cost and samples tested of a call of each status.
+  std::printf("  by status (mean us, samples):");
+  const char* names[5] = {"free", "avoiding", "no_admissible", "invalid", "braking"};
+  for (int k = 0; k < 5; ++k) {
+    if (t.by_status[k] == 0) continue;
+    const auto calls = static_cast<double>(t.by_status[k]);
+    std::printf("  %s %.2f, %.1f", names[k], t.us_by_status[k] / calls, static_cast<double>(t.samples_by_status[k]) / calls);
+  }
+  std::printf("\n");
 }
 
 }  // namespace
@@ -159,20 +206,30 @@ int main(int argc, char** argv) {
     }
   }
   if (o.cycles < 1 || o.repeats < 1) return 2;
-  Tally unlimited, limited;
-  for (int r = 0; r < o.repeats; ++r) {
-    run(o, false, unlimited);
-    run(o, true, limited);
-  }
   std::printf("seed %u, %d cycles x %d repeats, 15 walkers, 7 statics, 16 x 25 samples, dt 0.1 s\n", o.seed,
               o.cycles, o.repeats);
-  print("without limits", unlimited);
   char name[64];
   std::snprintf(name, sizeof name, "with %.2g m/s2, %.2g rad/s2", o.linear_accel, o.angular_accel);
-  print(name, limited);
-  const double ratio = (limited.total_us / static_cast<double>(limited.calls)) /
-                       (unlimited.total_us / static_cast<double>(unlimited.calls));
-  std::printf("ratio of the means (with / without): %.2f; of the worst: %.2f\n", ratio,
-              limited.worst_us / unlimited.worst_us);
+  auto report = [&](const char* what, const Tally& unlimited, const Tally& limited) {
+    std::printf("%s\n", what);
+    print("without limits", unlimited);
+    print(name, limited);
+    const double ratio = (limited.total_us / static_cast<double>(limited.calls)) /
+                         (unlimited.total_us / static_cast<double>(unlimited.calls));
+    std::printf("ratio of the means (with / without): %.2f; of the worst: %.2f\n", ratio,
+                limited.worst_us / unlimited.worst_us);
+  };
+  // The same calls: the cost of the limits on identical inputs.
+  Tally same_unlimited, same_limited;
+  for (int r = 0; r < o.repeats; ++r) run(o, true, false, same_unlimited, same_limited);
+  report("same calls (both controllers given each cycle's perception; the limited one drives):", same_unlimited,
+         same_limited);
+  // Each drive on its own: the same yard, each robot going its own way.
+  Tally own_unlimited, own_limited;
+  for (int r = 0; r < o.repeats; ++r) {
+    run(o, false, false, own_unlimited, own_limited);
+    run(o, false, true, own_unlimited, own_limited);
+  }
+  report("own runs (each drive moves its robot):", own_unlimited, own_limited);
   return 0;
 }
