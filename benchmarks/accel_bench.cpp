@@ -2,9 +2,11 @@
 // once without limits and once with them, in the same process, timed call by call.
 //
 //   vofleet_accel_bench [--seed S] [--cycles N] [--repeats R] [--linear-accel A] [--angular-accel B]
+//                       [--margin M]
 //
 // The scene: one robot (v_max 1 m/s, w_max 2 rad/s, 16 x 25 samples, dt 0.1 s) drives a long
-// zigzag path through a 20 m x 12 m yard among 15 walkers (0.3 to 1 m/s, bouncing off the yard's
+// zigzag path (16 m x 6 m) through a yard that reaches --margin (12 m) beyond it on every side
+// (40 m x 30 m), among 15 walkers (0.3 to 1 m/s, bouncing off the yard's
 // edges, never reacting to it) and 7 static obstacles (circles and boxes), every one of them
 // given to the controller on every call. The walkers and obstacles come from the seed.
 // Two measures, each over `repeats` runs: the same calls (at every cycle both controllers get
@@ -37,6 +39,7 @@ struct Options {
   int repeats = 3;
   double linear_accel = 0.8;   // m/s^2
   double angular_accel = 2.0;  // rad/s^2
+  double margin = 12.0;        // m of yard beyond the path on every side
 };
 
 struct Yard {
@@ -44,11 +47,15 @@ struct Yard {
   std::vector<StaticObstacle> statics;
 };
 
-constexpr double kXLo = -12.0, kXHi = 28.0, kYLo = -12.0, kYHi = 18.0;
+// The yard round the path (x 0 to 16 m, y 0 to 6 m), `margin` beyond it on every side.
+struct Bounds {
+  double x_lo, x_hi, y_lo, y_hi;
+};
+Bounds bounds_of(double margin) { return {-margin, 16.0 + margin, -margin, 6.0 + margin}; }
 
-Yard make_yard(unsigned seed) {
+Yard make_yard(unsigned seed, const Bounds& b) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> x(kXLo + 1.0, kXHi - 1.0), y(kYLo + 1.0, kYHi - 1.0), unit(0.0, 1.0);
+  std::uniform_real_distribution<double> x(b.x_lo + 1.0, b.x_hi - 1.0), y(b.y_lo + 1.0, b.y_hi - 1.0), unit(0.0, 1.0);
   Yard yard;
   for (int k = 0; k < 15; ++k) {
     const double heading = 2.0 * M_PI * unit(rng), speed = 0.3 + 0.7 * unit(rng);
@@ -125,7 +132,8 @@ void run(const Options& o, bool same_calls, bool separate_limited, Tally& unlimi
   const std::vector<Vec2> path = zigzag();
   Controller free_drive = Controller::path_follower(config_of(o, false), path);
   Controller limited_drive = Controller::path_follower(config_of(o, true), path);
-  Yard yard = make_yard(o.seed);
+  const Bounds b = bounds_of(o.margin);
+  Yard yard = make_yard(o.seed, b);
   const double dt = 0.1;
   Pose2 pose{0.0, 0.0, 0.0};
   Twist velocity;
@@ -158,8 +166,8 @@ void run(const Options& o, bool same_calls, bool separate_limited, Tally& unlimi
     pose = integrate(pose, velocity, dt);
     for (MovingDisc& w : yard.walkers) {
       w.position += w.velocity * dt;
-      if (w.position.x() < kXLo || w.position.x() > kXHi) w.velocity.x() = -w.velocity.x();
-      if (w.position.y() < kYLo || w.position.y() > kYHi) w.velocity.y() = -w.velocity.y();
+      if (w.position.x() < b.x_lo || w.position.x() > b.x_hi) w.velocity.x() = -w.velocity.x();
+      if (w.position.y() < b.y_lo || w.position.y() > b.y_hi) w.velocity.y() = -w.velocity.y();
     }
   }
 }
@@ -198,16 +206,18 @@ int main(int argc, char** argv) {
       o.linear_accel = std::atof(argv[++i]);
     } else if (arg == "--angular-accel" && has_value) {
       o.angular_accel = std::atof(argv[++i]);
+    } else if (arg == "--margin" && has_value) {
+      o.margin = std::atof(argv[++i]);
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--seed S] [--cycles N] [--repeats R] [--linear-accel A] [--angular-accel B]\n",
+                   "usage: %s [--seed S] [--cycles N] [--repeats R] [--linear-accel A] [--angular-accel B] [--margin M]\n",
                    argv[0]);
       return 2;
     }
   }
   if (o.cycles < 1 || o.repeats < 1) return 2;
-  std::printf("seed %u, %d cycles x %d repeats, 15 walkers, 7 statics, 16 x 25 samples, dt 0.1 s\n", o.seed,
-              o.cycles, o.repeats);
+  std::printf("seed %u, %d cycles x %d repeats, 15 walkers, 7 statics, yard margin %.3g m, 16 x 25 samples, dt 0.1 s\n",
+              o.seed, o.cycles, o.repeats, o.margin);
   char name[64];
   std::snprintf(name, sizeof name, "with %.2g m/s2, %.2g rad/s2", o.linear_accel, o.angular_accel);
   auto report = [&](const char* what, const Tally& unlimited, const Tally& limited) {
