@@ -155,7 +155,7 @@ void expect_no_allocation(const char* what, const SceneRun& run) {
 
 TEST(ControllerRealTime, UpdateAllocatesNothingWithAccelerationLimits) {
   VOFLEET_REQUIRE_ALLOCATION_COUNTING();
-  ControllerConfig cfg = small_config();  // 1 m/s^2, 2 rad/s^2: the planner's own grid moves
+  ControllerConfig cfg = small_config();  // 1 m/s^2, 2 rad/s^2: the planner's window moves on its lattice
   cfg.vo.weight_slot = 1.0;  // formation-aware avoidance on, so that its paths are counted too
   cfg.leader_slowdown.gain_per_m = 1.0;
   expect_no_allocation("with acceleration limits", run_moving_scene(cfg));

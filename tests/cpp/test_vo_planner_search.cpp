@@ -265,8 +265,8 @@ TEST(VoPlannerHistory, TheAnswerDoesNotDependOnTheLastCall) {
   EXPECT_GT(none_after_long, 10) << after_long;
 }
 
-// With acceleration limits each planner keeps its own grid, rebuilt as its window moves: a copy
-// that plans from another speed leaves the original's grid alone.
+// With acceleration limits each planner keeps its own samples of the lattice and its own cache
+// of columns: a copy that plans from another speed leaves the original's alone.
 TEST(VoPlannerSharedGrid, ACopyWithAccelerationLimitsHasItsOwnGrid) {
   DiffDriveParams drive;
   drive.accel_max_mps2 = 0.5;

@@ -29,10 +29,11 @@ struct VoParams {
   double static_horizon_s = 2.0;
   /// Added to the sum of radii of the robot and each obstacle (m); >= 0.
   double safety_margin_m = 0.1;
-  /// Grid of samples: linear_samples values of v from v_min to v_max (or across the dynamic
-  /// window) times angular_samples values of w from -w_max to w_max. Both >= 2. The
-  /// preferred command, the stop command and a turn on the spot towards the target are always
-  /// evaluated too.
+  /// Grid of samples: linear_samples values of v from v_min to v_max times angular_samples
+  /// values of w from -w_max to w_max; with acceleration limits, the commands within the
+  /// dynamic window of a lattice whose steps are the window's width / (samples - 1) (at most
+  /// as many: vo_planner.hpp). Both >= 2. The preferred command, the stop command and a turn
+  /// on the spot towards the target are always evaluated too.
   int linear_samples = 11;
   int angular_samples = 21;
   /// Penalty = weight_command * |u - u_pref| / v_max + weight_heading * (1 - cos e) / 2

@@ -338,7 +338,8 @@ class VoPlanner {
   DiffDriveParams drive_;
   std::size_t pieces_per_sample_ = 1;
   std::size_t sample_count_ = 0;       // grid_count_ + 2: the preferred and align samples
-  std::size_t grid_count_ = 0;         // linear_samples * angular_samples, then stop
+  std::size_t grid_count_ = 0;         // linear_samples * angular_samples, then stop (with
+                                       // acceleration limits: this call's lattice_count_ + 1)
   double piece_s_ = 0.0, static_piece_s_ = 0.0;
   std::shared_ptr<const SampleSet> grid_;  // shared by planners of the same grid, or null:
   SampleSet own_grid_;                 // this planner's own (acceleration limits): this call's
