@@ -120,8 +120,8 @@ VelocityWindow VoPlanner::update_window(const PlannerRobot& robot, double dt_s) 
 // ------------------------------------------------------------------------- the lattice
 //
 // With acceleration limits the window [current -/+ a dt] moves at every call. Rebuilding a
-// grid over it cost ~20 sines a sample at every call (the limited drive took 80 times the
-// unlimited one's time per call). Instead the samples are a fixed lattice over the whole
+// grid over it cost ~20 sines a sample at every call (in benchmarks/accel_bench.cpp the limited
+// controller took 60 to 100 times the unlimited one's time per call). Instead the samples are a fixed lattice over the whole
 // command range whose steps are the window's own, 2 a dt / (samples - 1) on each axis,
 // anchored at 0 (so that stopping, driving straight and turning on the spot are on it, and
 // w is mirror-symmetric) and closed by the range's ends (full speed, the sharpest turn). The
@@ -134,7 +134,7 @@ VelocityWindow VoPlanner::update_window(const PlannerRobot& robot, double dt_s) 
 //
 // Every lattice sample is its column's motion at v = 1 scaled by its row's v: an arc's pieces,
 // chord, position ahead and period chord are v times those at unit speed, and its deviations
-// from them |v| times. So a planner keeps, per column (one w), that unit motion, ~350 bytes at
+// from them |v| times. So a planner keeps, per column (one w), that unit motion, 336 bytes at
 // three pieces (Column, its pieces and static pieces), and nothing per lattice point: its
 // cache of 3 * angular_samples columns, filled as the window first reaches them, holds the
 // columns of three windows side by side, and a turn rate that wanders within them costs no
