@@ -62,6 +62,7 @@ VOFLEET_SIMD_CLONES void grid_pass(bool now, std::size_t n, double px, double py
 // The first test of admissible() for disc j (its cone over the horizon) on every grid sample
 // at once, in the same arithmetic: hit_[i] is 1 when the disc's cone alone rules sample i out.
 void VoPlanner::cone_filter(std::size_t j) {
+  lattice_lanes();  // (with acceleration limits, this call's samples into the lanes)
   const SampleSet& g = grid();
   const std::size_t n = grid_count_;
   const NearDisc d = near_moving_[j];  // (a copy: the stores below cannot change it)
@@ -85,6 +86,7 @@ void VoPlanner::cone_filter(std::size_t j) {
 // contact time's square root can undo; a sample that only grazes the disc is left to
 // time_to_collision. Division- and root-free like cone_filter, and vectorised the same way.
 void VoPlanner::contact_filter(std::size_t j, double until_s) {
+  lattice_lanes();
   const SampleSet& g = grid();
   const std::size_t n = grid_count_;
   const NearDisc d = near_moving_[j];  // (a copy: the stores below cannot change it)

@@ -138,9 +138,9 @@ VelocityWindow VoPlanner::update_window(const PlannerRobot& robot, double dt_s) 
 // three pieces (Column, its pieces and static pieces), and nothing per lattice point: its
 // cache of 3 * angular_samples columns, filled as the window first reaches them, holds the
 // columns of three windows side by side, and a turn rate that wanders within them costs no
-// sine. A call that avoids then writes its samples' pieces into the lanes the vectorised
-// passes and the tests of one sample both read (one product each, no sine), so both see the
-// same bits.
+// sine. A call that avoids then makes its samples from their columns, one product each and no
+// sine: the tests of one sample scale their pieces as they test them, and a vectorised pass has
+// the same products written into its lanes first, so both see the same bits.
 
 double VoPlanner::LatticeAxis::value(long long j) const {
   if (step == 0.0) {
@@ -194,7 +194,6 @@ void VoPlanner::prepare_grid() {
   grid_prepared_ = true;
   const std::size_t m = pieces_per_sample_, cols = cols_, rows = rows_;
   SampleSet& g = own_grid_;
-  const std::size_t n = g.lane_n;
   // This call's columns (from the cache) and rows, as arrays.
   for (std::size_t c = 0; c < cols; ++c) {
     const std::size_t slot = cached_column(col0_ + static_cast<long long>(c));
@@ -222,26 +221,28 @@ void VoPlanner::prepare_grid() {
     }
   }
   for (std::size_t r = 0; r < rows; ++r) rect_v_[r] = v_axis_.value(row0_ + static_cast<long long>(r));
-  // The samples, row after row: what the search and the vectorised passes read.
+  // The samples, row after row: what the search reads. (Raw pointers and one array a loop:
+  // with the stores of a char among them GCC reloaded every vector's data pointer for every
+  // sample.) Their pieces go into the lanes only for a vectorised pass (lattice_lanes()).
   const bool wheel_limited = std::isfinite(drive_.wheel_speed_max_radps);
+  Twist* twist = g.twist.data();
+  SampleMotion* motion = g.motion.data();
+  double* static_inflation = g.static_inflation.data();
+  const double* w_of = rect_w_.data();
+  const double* inflation_of = rect_inflation_.data();
+  const double* static_inflation_of = rect_static_inflation_.data();
   for (std::size_t r = 0; r < rows; ++r) {
     const double v = rect_v_[r], speed = std::abs(v), travel = speed * params_.horizon_s;
     const std::size_t at = r * cols;
-    for (std::size_t c = 0; c < cols; ++c) {
-      const std::size_t i = at + c;
-      g.twist[i] = Twist{v, rect_w_[c]};
-      g.usable[i] = !wheel_limited || within_wheel_limits(g.twist[i]);
-      const double inflation = speed * rect_inflation_[c];
-      g.motion[i] = SampleMotion{inflation, travel};
-      g.static_inflation[i] = speed * rect_static_inflation_[c];
-      g.inflation_lane[i] = inflation;
-      g.travel_lane[i] = travel;
-    }
-    for (std::size_t f = 0; f < 4 * m; ++f) {
-      const double* from = &rect_pieces_[f * cols];
-      double* to = &g.lanes[f * n + at];
-      for (std::size_t c = 0; c < cols; ++c) to[c] = v * from[c];
-    }
+    for (std::size_t c = 0; c < cols; ++c) twist[at + c] = Twist{v, w_of[c]};
+    for (std::size_t c = 0; c < cols; ++c) motion[at + c] = SampleMotion{speed * inflation_of[c], travel};
+    for (std::size_t c = 0; c < cols; ++c) static_inflation[at + c] = speed * static_inflation_of[c];
+  }
+  char* usable = g.usable.data();
+  if (wheel_limited) {
+    for (std::size_t i = 0; i < lattice_count_; ++i) usable[i] = within_wheel_limits(twist[i]);
+  } else {
+    std::fill(usable, usable + lattice_count_, char{1});
   }
   // The stop command after them: like a lattice sample, its column's motion (made again only
   // when its w moved: it is 0 unless the robot turns faster than the window reaches) times v.
@@ -267,19 +268,46 @@ void VoPlanner::prepare_grid() {
   g.ahead_y[e] = v * col.ahead_y;
   g.motion[s] = SampleMotion{speed * col.inflation_m, speed * params_.horizon_s};
   g.static_inflation[s] = speed * col.static_inflation_m;
-  g.inflation_lane[s] = g.motion[s].inflation_m;
-  g.travel_lane[s] = g.motion[s].travel_m;
   auto scaled = [v](const Piece& p) { return Piece{v * p.start_x, v * p.start_y, v * p.vel_x, v * p.vel_y}; };
   for (std::size_t k = 0; k < m; ++k) {
-    const Piece pc = scaled(stop_pieces_[k]);
-    g.pieces[s * m + k] = pc;
+    g.pieces[s * m + k] = scaled(stop_pieces_[k]);
     g.static_pieces[s * m + k] = scaled(stop_static_pieces_[k]);
-    g.lanes[(4 * k + 0) * n + s] = pc.start_x;
-    g.lanes[(4 * k + 1) * n + s] = pc.start_y;
-    g.lanes[(4 * k + 2) * n + s] = pc.vel_x;
-    g.lanes[(4 * k + 3) * n + s] = pc.vel_y;
   }
   period_[s] = PeriodMotion{v * col.period.vx, v * col.period.vy, speed * col.period.inflation_m};
+  lanes_ready_ = false;
+}
+
+// The lanes of this call's samples, for a vectorised pass (cone_filter, contact_filter): the
+// same products as lattice_pieces() and SampleMotion, so the pass and the tests of one sample see
+// the same bits. Made only when a pass runs: writing them took half of prepare_grid()'s time,
+// and most calls that avoid need no pass.
+void VoPlanner::lattice_lanes() {
+  if (!lattice_ || lanes_ready_) return;
+  lanes_ready_ = true;
+  SampleSet& g = own_grid_;
+  const std::size_t m = pieces_per_sample_, n = g.lane_n, cols = cols_, s = lattice_count_;
+  double* lanes = g.lanes.data();
+  const double* pieces_of = rect_pieces_.data();
+  for (std::size_t r = 0; r < rows_; ++r) {
+    const double v = rect_v_[r];
+    const std::size_t at = r * cols;
+    for (std::size_t f = 0; f < 4 * m; ++f) {
+      const double* from = pieces_of + f * cols;
+      double* to = lanes + f * n + at;
+      for (std::size_t c = 0; c < cols; ++c) to[c] = v * from[c];
+    }
+  }
+  for (std::size_t i = 0; i <= s; ++i) {
+    g.inflation_lane[i] = g.motion[i].inflation_m;
+    g.travel_lane[i] = g.motion[i].travel_m;
+  }
+  for (std::size_t k = 0; k < m; ++k) {
+    const Piece& pc = g.pieces[s * m + k];
+    lanes[(4 * k + 0) * n + s] = pc.start_x;
+    lanes[(4 * k + 1) * n + s] = pc.start_y;
+    lanes[(4 * k + 2) * n + s] = pc.vel_x;
+    lanes[(4 * k + 3) * n + s] = pc.vel_y;
+  }
 }
 
 bool VoPlanner::within_wheel_limits(const Twist& t) const {

@@ -153,15 +153,16 @@ void VoPlanner::fill_column(Column& column, Piece* pieces, Piece* static_pieces,
   column.period = period_of(unit);
 }
 
-// Lattice sample i of this call (row i / cols_, column i % cols_): its pieces as prepare_grid()
-// wrote them into the lanes (the same bits the vectorised passes read), its static pieces and
-// its period motion its column's times its row's v.
-const VoPlanner::Piece* VoPlanner::lattice_pieces(std::size_t i, Piece* scratch) const {
-  const SampleSet& g = own_grid_;
-  const std::size_t n = g.lane_n;
-  for (std::size_t k = 0; k < pieces_per_sample_; ++k) {
-    const double* f = &g.lanes[4 * k * n + i];
-    scratch[k] = Piece{f[0], f[n], f[2 * n], f[3 * n]};
+// Lattice sample i of this call (row i / cols_, column i % cols_): its pieces, static pieces and
+// period motion, its column's times its row's v. Not inlined: its products reach the tests
+// through memory, as the lanes' reach the vectorised passes (lattice_lanes()), so that a compiler
+// that contracts a product and a sum into one rounding (FMA) cannot part the two by a bit.
+__attribute__((noinline)) const VoPlanner::Piece* VoPlanner::lattice_pieces(std::size_t i, Piece* scratch) const {
+  const std::size_t m = pieces_per_sample_;
+  const double v = rect_v_[i / cols_];
+  const Piece* unit = &column_pieces_[rect_slot_[i % cols_] * m];
+  for (std::size_t k = 0; k < m; ++k) {
+    scratch[k] = Piece{v * unit[k].start_x, v * unit[k].start_y, v * unit[k].vel_x, v * unit[k].vel_y};
   }
   return scratch;
 }

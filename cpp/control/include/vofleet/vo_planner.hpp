@@ -235,10 +235,11 @@ class VoPlanner {
   std::size_t cached_column(long long j);
   void fill_column(Column& column, Piece* pieces, Piece* static_pieces, double w) const;
   void prepare_grid();
+  void lattice_lanes();
   bool within_wheel_limits(const Twist& t) const;
   // Sample i of this planner: the grid's for i < grid_count_, else this call's (extra_). With
-  // acceleration limits the first lattice_count_ are the lattice's, whose pieces are read from
-  // the lanes and whose static pieces and period motion are their column's times v.
+  // acceleration limits the first lattice_count_ are the lattice's, whose pieces, static pieces
+  // and period motion are their column's times v.
   const SampleSet& grid() const { return grid_ ? *grid_ : own_grid_; }
   const SampleSet& set_of(std::size_t i) const { return i < grid_count_ ? grid() : extra_; }
   std::size_t in_set(std::size_t i) const { return i < grid_count_ ? i : i - grid_count_; }
@@ -363,6 +364,7 @@ class VoPlanner {
   std::size_t rows_ = 0, cols_ = 0;    // and how many: lattice_count_ = rows_ * cols_
   std::size_t lattice_count_ = 0;      // 0 without acceleration limits
   bool grid_prepared_ = false;         // prepare_grid() done for this call
+  bool lanes_ready_ = false;           // lattice_lanes() done for this call
   std::vector<Column> columns_;        // the cache: lattice column j in slot j % size
   std::vector<Piece> column_pieces_, column_static_pieces_;  // pieces_per_sample_ per slot
   std::vector<std::size_t> rect_slot_;  // per column of this call, its slot
