@@ -121,9 +121,9 @@ VelocityWindow VoPlanner::update_window(const PlannerRobot& robot, double dt_s) 
 //
 // With acceleration limits the window [current -/+ a dt] moves at every call. Rebuilding a
 // grid over it cost ~20 sines a sample at every call (in benchmarks/accel_bench.cpp the limited
-// controller took 30 to 100 times the unlimited one's time per call). Instead the samples are a fixed lattice over the whole
-// command range whose steps are the window's own, 2 a dt / (samples - 1) on each axis,
-// anchored at 0 (so that stopping, driving straight and turning on the spot are on it, and
+// controller took 30 to 100 times the unlimited one's time per call). Instead the samples are a
+// fixed lattice over the whole command range whose steps are the window's own,
+// 2 a dt / (samples - 1) on each axis, anchored at 0 (so that stopping, driving straight and turning on the spot are on it, and
 // w is mirror-symmetric) and closed by the range's ends (full speed, the sharpest turn). The
 // call's samples are the lattice's rows and columns within its window: at most `samples` of
 // each (a closed interval 2 a dt wide holds at most `samples` multiples of the step, and one
