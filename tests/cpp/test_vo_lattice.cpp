@@ -27,6 +27,7 @@ using vofleet_test::kPi;
 using vofleet_test::PlannerCall;
 using vofleet_test::random_params;
 using vofleet_test::random_robot;
+using vofleet_test::add_crowd;
 using vofleet_test::same_result;
 using vofleet_test::Scene;
 using vofleet_test::window_of;
@@ -83,22 +84,6 @@ void executable_preferred(std::mt19937& rng, Scene& s) {
   }
 }
 
-// A crowd close round the robot, from loose to pressed.
-void crowd(std::mt19937& rng, Scene& s) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const int discs = 3 + static_cast<int>(rng() % 10);
-  for (int i = 0; i < discs; ++i) {
-    MovingDisc d;
-    d.radius_m = 0.2 + 0.2 * unit(rng);
-    const double need = s.robot.radius_m + d.radius_m + s.vo.safety_margin_m;
-    const double bearing = 2.0 * kPi * unit(rng);
-    d.position = s.robot.pose.position() + (need + 0.02 + 1.5 * unit(rng)) * Vec2{std::cos(bearing), std::sin(bearing)};
-    const double heading = 2.0 * kPi * unit(rng);
-    d.velocity = unit(rng) * Vec2{std::cos(heading), std::sin(heading)};
-    s.moving.push_back(d);
-  }
-}
-
 bool is_one_of(const Twist& t, const std::vector<Twist>& samples) {
   return std::any_of(samples.begin(), samples.end(), [&](const Twist& u) { return u.v == t.v && u.w == t.w; });
 }
@@ -128,7 +113,7 @@ TEST(VoPlannerLattice, CommandsAreLatticeSamplesWithinTheWindowAndTheWheelLimits
       Scene s = base;
       random_robot(rng, s);
       edge_current(rng, s);
-      if (k % 2 == 0) crowd(rng, s);  // (else random_robot's obstacles alone)
+      if (k % 2 == 0) add_crowd(rng, s);  // (else random_robot's obstacles alone)
       executable_preferred(rng, s);
       const PlanResult r = planner.plan(s.robot, s.preferred, s.target, s.moving, s.statics, s.dt);
       SCOPED_TRACE("block " + std::to_string(block) + " call " + std::to_string(k) + ": " + describe(s) + " current " +
@@ -219,7 +204,7 @@ TEST(VoPlannerLattice, TheAnswerDoesNotDependOnTheLastCallNorOnTheLastPeriod) {
       random_robot(rng, s);
       edge_current(rng, s);
       s.dt = periods[(block + k / 5) % 5];  // the period changes every fifth call
-      if (k % 2 == 0) crowd(rng, s);  // (else random_robot's obstacles alone)
+      if (k % 2 == 0) add_crowd(rng, s);  // (else random_robot's obstacles alone)
       executable_preferred(rng, s);
       VoPlanner fresh(s.vo, s.drive);
       const PlanResult expected = fresh.plan(s.robot, s.preferred, s.target, s.moving, s.statics, s.dt);
@@ -252,7 +237,7 @@ TEST(VoPlannerLattice, NoCallAllocatesNotEvenWhenThePeriodChanges) {
     random_robot(rng, s);
     edge_current(rng, s);
     s.dt = k < 300 ? 0.1 : (k % 3 == 0 ? 0.01 : 0.05);
-    if (k % 3 == 0) crowd(rng, s);  // (else random_robot's obstacles alone)
+    if (k % 3 == 0) add_crowd(rng, s);  // (else random_robot's obstacles alone)
     executable_preferred(rng, s);
     scenes.push_back(s);
   }

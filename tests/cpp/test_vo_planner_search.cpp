@@ -224,7 +224,6 @@ TEST(VoPlannerSharedGrid, PlannersAliveTogetherAnswerAsEachAlone) {
 // one ended. A planner that has planned a crowd before answers every call as a new one does.
 TEST(VoPlannerHistory, TheAnswerDoesNotDependOnTheLastCall) {
   std::mt19937 rng(20261217);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   int after_long = 0, avoiding_after_long = 0, none_after_long = 0;
   for (int block = 0; block < 30; ++block) {
     Scene base;
@@ -234,19 +233,7 @@ TEST(VoPlannerHistory, TheAnswerDoesNotDependOnTheLastCall) {
     for (int k = 0; k < 20; ++k) {
       Scene s = base;
       random_robot(rng, s);
-      // A crowd round the robot, from loose to pressed: no admissible sample in some calls,
-      // a long search in others.
-      const int discs = 3 + static_cast<int>(rng() % 10);
-      for (int i = 0; i < discs; ++i) {
-        MovingDisc d;
-        d.radius_m = 0.2 + 0.2 * unit(rng);
-        const double need = s.robot.radius_m + d.radius_m + s.vo.safety_margin_m;
-        const double bearing = 2.0 * kPi * unit(rng);
-        d.position = s.robot.pose.position() + (need + 0.02 + 1.5 * unit(rng)) * Vec2{std::cos(bearing), std::sin(bearing)};
-        const double heading = 2.0 * kPi * unit(rng);
-        d.velocity = unit(rng) * Vec2{std::cos(heading), std::sin(heading)};
-        s.moving.push_back(d);
-      }
+      vofleet_test::add_crowd(rng, s);
       VoPlanner fresh(s.vo, s.drive);
       const PlanResult expected = fresh.plan(s.robot, s.preferred, s.target, s.moving, s.statics, s.dt);
       const PlanResult got = primed.plan(s.robot, s.preferred, s.target, s.moving, s.statics, s.dt);

@@ -201,6 +201,24 @@ inline void random_robot(std::mt19937& rng, Scene& s) {
   random_obstacles(rng, s);
 }
 
+// Adds 3 to 12 discs close round the robot, from loose to pressed (just outside the margin to
+// 1.5 m beyond it), at random speeds up to 1 m/s: no admissible sample in some calls, a long
+// search in others.
+inline void add_crowd(std::mt19937& rng, Scene& s) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int discs = 3 + static_cast<int>(rng() % 10);
+  for (int i = 0; i < discs; ++i) {
+    MovingDisc d;
+    d.radius_m = 0.2 + 0.2 * unit(rng);
+    const double need = s.robot.radius_m + d.radius_m + s.vo.safety_margin_m;
+    const double bearing = 2.0 * kPi * unit(rng);
+    d.position = s.robot.pose.position() + (need + 0.02 + 1.5 * unit(rng)) * Vec2{std::cos(bearing), std::sin(bearing)};
+    const double heading = 2.0 * kPi * unit(rng);
+    d.velocity = unit(rng) * Vec2{std::cos(heading), std::sin(heading)};
+    s.moving.push_back(d);
+  }
+}
+
 inline bool same_result(const PlanResult& a, const PlanResult& b) {
   return a.status == b.status && a.command.v == b.command.v && a.command.w == b.command.w &&
          a.samples_evaluated == b.samples_evaluated && a.obstacles_considered == b.obstacles_considered;

@@ -153,28 +153,28 @@ void VoPlanner::fill_column(Column& column, Piece* pieces, Piece* static_pieces,
   column.period = period_of(unit);
 }
 
-// Lattice sample i of this call (row i / cols_, column i % cols_): its pieces, static pieces and
-// period motion, its column's times its row's v. Not inlined: its products reach the tests
-// through memory, as the lanes' reach the vectorised passes (lattice_lanes()), so that a compiler
-// that contracts a product and a sum into one rounding (FMA) cannot part the two by a bit.
-__attribute__((noinline)) const VoPlanner::Piece* VoPlanner::lattice_pieces(std::size_t i, Piece* scratch) const {
+// Lattice sample i of this call (row i / cols_, column i % cols_): its pieces and static pieces,
+// its column's unit-speed ones (`unit_pieces`, pieces_per_sample_ a column) times its row's v.
+// Not inlined: its products reach the tests through memory, as the lanes' reach the vectorised
+// passes (lattice_lanes()), so that a compiler that contracts a product and a sum into one
+// rounding (FMA) cannot part the two by a bit.
+__attribute__((noinline)) const VoPlanner::Piece* VoPlanner::scaled_pieces(const std::vector<Piece>& unit_pieces,
+                                                                           std::size_t i, Piece* scratch) const {
   const std::size_t m = pieces_per_sample_;
   const double v = rect_v_[i / cols_];
-  const Piece* unit = &column_pieces_[rect_slot_[i % cols_] * m];
+  const Piece* unit = &unit_pieces[rect_slot_[i % cols_] * m];
   for (std::size_t k = 0; k < m; ++k) {
     scratch[k] = Piece{v * unit[k].start_x, v * unit[k].start_y, v * unit[k].vel_x, v * unit[k].vel_y};
   }
   return scratch;
 }
 
+const VoPlanner::Piece* VoPlanner::lattice_pieces(std::size_t i, Piece* scratch) const {
+  return scaled_pieces(column_pieces_, i, scratch);
+}
+
 const VoPlanner::Piece* VoPlanner::lattice_static_pieces(std::size_t i, Piece* scratch) const {
-  const std::size_t m = pieces_per_sample_;
-  const double v = rect_v_[i / cols_];
-  const Piece* unit = &column_static_pieces_[rect_slot_[i % cols_] * m];
-  for (std::size_t k = 0; k < m; ++k) {
-    scratch[k] = Piece{v * unit[k].start_x, v * unit[k].start_y, v * unit[k].vel_x, v * unit[k].vel_y};
-  }
-  return scratch;
+  return scaled_pieces(column_static_pieces_, i, scratch);
 }
 
 VoPlanner::PeriodMotion VoPlanner::lattice_period(std::size_t i) const {

@@ -257,6 +257,7 @@ class VoPlanner {
   PeriodMotion sample_period(std::size_t i) const { return i < lattice_count_ ? lattice_period(i) : period_[i]; }
   const Piece* lattice_pieces(std::size_t i, Piece* scratch) const;
   const Piece* lattice_static_pieces(std::size_t i, Piece* scratch) const;
+  const Piece* scaled_pieces(const std::vector<Piece>& unit_pieces, std::size_t i, Piece* scratch) const;
   PeriodMotion lattice_period(std::size_t i) const;
   // The test of one sample against this call's obstacles (vo_admissible.cpp).
   bool admissible(std::size_t index, const Pose2& pose);
