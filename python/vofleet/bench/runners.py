@@ -20,7 +20,7 @@ import numpy as np
 
 from .. import _core
 from .numpy_vo import NumpyVo, nearest
-from .scenes import ARRIVAL_FACTOR, GOAL_TOLERANCE_M, Scene, box_corners, float_text, static_obstacles, world_config
+from .scenes import ARRIVAL_FACTOR, GOAL_TOLERANCE_M, Scene, float_text, static_obstacles, world_config
 
 __all__ = ["last_arrival", "Outcome", "TimedRun", "Timing", "time_repeats", "run_vofleet_python", "binding_cost_us", "run_pyrvo",
            "run_navground", "run_numpy"]
@@ -280,8 +280,8 @@ class _PyrvoRun(_GroundTruthRun):
             sim.set_agent_max_neighbors(h, 0)  # humans do not avoid
             sim.set_agent_max_speed(h, float(np.hypot(*scene.human_velocities[k])) + 1e-9)
             self.humans.append(h)
-        for box in scene.obstacles:
-            sim.add_obstacle([tuple(float(c) for c in corner) for corner in box_corners(box)])
+        for wall in static_obstacles(scene):  # (a box's corners, counter-clockwise, as RVO2 wants them)
+            sim.add_obstacle([tuple(float(c) for c in corner) for corner in wall.vertices])
         if len(scene.obstacles):
             sim.process_obstacles()
         self.arrived = np.zeros(scene.n, dtype=bool)
@@ -344,8 +344,8 @@ def _navground_world(scene: Scene, behavior: str) -> Any:
             f"    task: {{type: Waypoints, waypoints: [[{f(far[0])}, {f(far[1])}]], tolerance: 0.1, loop: false}}\n"
             f"    position: [{f(x)}, {f(y)}]\n    radius: {f(scene.human_radius_m)}\n    control_period: {f(scene.dt)}")
     walls = []
-    for box in scene.obstacles:
-        corners = box_corners(box)
+    for wall in static_obstacles(scene):
+        corners = wall.vertices
         for a, b in zip(corners, np.roll(corners, -1, axis=0)):
             walls.append(f"  - line: [[{f(a[0])}, {f(a[1])}], [{f(b[0])}, {f(b[1])}]]")
     return nsim.load_world(("walls:\n" + "\n".join(walls) + "\n" if walls else "") + "agents:\n" + "\n".join(agents))

@@ -20,7 +20,7 @@ from .. import _core
 
 __all__ = ["SCENES", "FAMILY_MAX_N", "GOAL_TOLERANCE_M", "ARRIVAL_FACTOR", "SPEED_SPREAD", "STANDING_SPEED_MPS",
            "Scene", "circle_scene", "rvo_circle_scene", "crowd_scene", "world_config", "static_obstacles",
-           "box_corners", "float_text", "write_scene_file", "scenes_for", "dataclass_row"]
+           "float_text", "write_scene_file", "scenes_for", "dataclass_row"]
 
 #: The scenes by name: these three and the families of :mod:`.families` (sized like the Circle).
 SCENES = ("circle", "circle-rvo", "crowd", "swap2", "swap4", "cross90", "cross45", "corridor", "doorway", "shuffle")
@@ -216,14 +216,6 @@ def static_obstacles(scene: Scene) -> list:
     """The scene's walls as vofleet StaticObstacles (boxes)."""
     return [_core.StaticObstacle.box((float(cx), float(cy)), float(length), float(width), float(yaw))
             for cx, cy, length, width, yaw in scene.obstacles]
-
-
-def box_corners(box: Sequence[float]) -> np.ndarray:
-    """The four corners of a wall row (centre x, centre y, length, width, yaw), counter-clockwise."""
-    cx, cy, length, width, yaw = (float(c) for c in box)
-    c, s = math.cos(yaw), math.sin(yaw)
-    local = np.array([[0.5, 0.5], [-0.5, 0.5], [-0.5, -0.5], [0.5, -0.5]]) * [length, width]
-    return np.column_stack([cx + c * local[:, 0] - s * local[:, 1], cy + s * local[:, 0] + c * local[:, 1]])
 
 
 def float_text(*values: Any) -> str:
