@@ -34,18 +34,20 @@ void VoPlanner::fill_penalties(const PlannerRobot& robot, const Vec2& target, co
   // - going round rather than slowing: a sample slower than the preferred command pays for the
   //   speed it loses, so that a robot does not slow down just to push a conflict beyond the
   //   horizon (the truncated cone's way into a standstill).
-  // (The grid's samples and this call's two, from their two sets, into one array: samples
-  // [from, from + count) of `set` into `into`.)
-  auto penalties = [&](const SampleSet& set, Eigen::Index from, auto&& into) {
-    const Eigen::Index count = into.size();
-    const auto dir_x = set.dir_x.segment(from, count), dir_y = set.dir_y.segment(from, count);
-    into = (params_.weight_command * ((set.chord_vx.segment(from, count) - pvx).square() +
-                                      (set.chord_vy.segment(from, count) - pvy).square())
-                                         .sqrt()) *
-               speed_scale +
+  // (The terms of samples given as five arrays, written into `into`: chord velocity x and y,
+  // direction x and y, chord speed. The lattice's rows, the grid's samples and this call's two
+  // pass their own arrays, so that every sample's penalty is the same arithmetic.)
+  auto penalties = [&](auto&& chord_vx, auto&& chord_vy, auto&& dir_x, auto&& dir_y, auto&& chord_speed,
+                       auto&& into) {
+    into = (params_.weight_command * ((chord_vx - pvx).square() + (chord_vy - pvy).square()).sqrt()) * speed_scale +
            weight_heading * (0.5 * (1.0 - (dir_x * local.x() + dir_y * local.y()))) +
            weight_keep_right * (local.x() * dir_y - local.y() * dir_x).max(0.0) +
-           (params_.weight_slowdown * speed_scale) * (pref_speed - set.chord_speed.segment(from, count)).max(0.0);
+           (params_.weight_slowdown * speed_scale) * (pref_speed - chord_speed).max(0.0);
+  };
+  auto of_set = [&](const SampleSet& set, Eigen::Index from, auto&& into) {
+    const Eigen::Index count = into.size();
+    penalties(set.chord_vx.segment(from, count), set.chord_vy.segment(from, count), set.dir_x.segment(from, count),
+              set.dir_y.segment(from, count), set.chord_speed.segment(from, count), into);
   };
   // With acceleration limits the lattice's samples come first, a row at a time: the same terms
   // on their column's unit motion times the row's v (vo_grid.cpp).
@@ -53,37 +55,32 @@ void VoPlanner::fill_penalties(const PlannerRobot& robot, const Vec2& target, co
   for (std::size_t r = 0; lattice > 0 && r < rows_; ++r) {
     const double v = rect_v_[r], speed = std::abs(v);
     const int d = v > 0.0 ? 0 : v < 0.0 ? 1 : 2;
-    const auto dir_x = rect_dir_[d][0].head(cols), dir_y = rect_dir_[d][1].head(cols);
-    penalty_.segment(static_cast<Eigen::Index>(r) * cols, cols) =
-        (params_.weight_command *
-         ((v * rect_cvx_.head(cols) - pvx).square() + (v * rect_cvy_.head(cols) - pvy).square()).sqrt()) *
-            speed_scale +
-        weight_heading * (0.5 * (1.0 - (dir_x * local.x() + dir_y * local.y()))) +
-        weight_keep_right * (local.x() * dir_y - local.y() * dir_x).max(0.0) +
-        (params_.weight_slowdown * speed_scale) * (pref_speed - speed * rect_cs_.head(cols)).max(0.0);
+    penalties(v * rect_cvx_.head(cols), v * rect_cvy_.head(cols), rect_dir_[d][0].head(cols),
+              rect_dir_[d][1].head(cols), speed * rect_cs_.head(cols),
+              penalty_.segment(static_cast<Eigen::Index>(r) * cols, cols));
   }
   const auto grid_size = static_cast<Eigen::Index>(grid_count_);
-  penalties(grid(), lattice, penalty_.segment(lattice, grid_size - lattice));
-  penalties(extra_, 0, penalty_.segment(grid_size, 2));
+  of_set(grid(), lattice, penalty_.segment(lattice, grid_size - lattice));
+  of_set(extra_, 0, penalty_.segment(grid_size, 2));
   // Formation-aware avoidance: the distance from where the sample is at slot_lookahead_s to
   // where the slot will be then, in units of the farthest the robot drives in that time.
   if (slot_ahead != nullptr && params_.weight_slot > 0.0) {
     const Vec2 slot = rotate(*slot_ahead - p, c, -sn);  // robot frame
     const double reach_scale = speed_scale / params_.slot_lookahead_s;
-    auto slot_term = [&](const SampleSet& set, Eigen::Index from, auto&& into) {
+    auto slot_term = [&](auto&& ahead_x, auto&& ahead_y, auto&& into) {
+      into += (params_.weight_slot * reach_scale) * ((ahead_x - slot.x()).square() + (ahead_y - slot.y()).square()).sqrt();
+    };
+    auto slot_of_set = [&](const SampleSet& set, Eigen::Index from, auto&& into) {
       const Eigen::Index count = into.size();
-      into += (params_.weight_slot * reach_scale) * ((set.ahead_x.segment(from, count) - slot.x()).square() +
-                                                     (set.ahead_y.segment(from, count) - slot.y()).square())
-                                                        .sqrt();
+      slot_term(set.ahead_x.segment(from, count), set.ahead_y.segment(from, count), into);
     };
     for (std::size_t r = 0; lattice > 0 && r < rows_; ++r) {
       const double v = rect_v_[r];
-      penalty_.segment(static_cast<Eigen::Index>(r) * cols, cols) +=
-          (params_.weight_slot * reach_scale) *
-          ((v * rect_ahx_.head(cols) - slot.x()).square() + (v * rect_ahy_.head(cols) - slot.y()).square()).sqrt();
+      slot_term(v * rect_ahx_.head(cols), v * rect_ahy_.head(cols),
+                penalty_.segment(static_cast<Eigen::Index>(r) * cols, cols));
     }
-    slot_term(grid(), lattice, penalty_.segment(lattice, grid_size - lattice));
-    slot_term(extra_, 0, penalty_.segment(grid_size, 2));
+    slot_of_set(grid(), lattice, penalty_.segment(lattice, grid_size - lattice));
+    slot_of_set(extra_, 0, penalty_.segment(grid_size, 2));
   }
 }
 
