@@ -118,10 +118,11 @@ def core_fields(struct: Any, omit: tuple[str, ...] = ()) -> tuple[Field, ...]:
         if unit == "rad" and key.endswith("_rad"):
             key, kind, unit, attr = key[: -len("_rad")] + "_deg", "angle", "deg", d["name"]
         check = "" if d["check"] in ("none", "finite") else d["check"]
-        limit = d["file_limit"] or None
+        in_file = math.degrees if kind == "angle" else float  # the bounds are in the core's unit
+        limit = in_file(d["file_limit"]) if d["file_limit"] else None
         if math.isfinite(d["max"]):
             default_limit = INT_MAX if kind == "int" else UNIT_LIMITS[unit]
-            limit = min(limit if limit is not None else default_limit, d["max"])
+            limit = min(limit if limit is not None else default_limit, in_file(d["max"]))
         out.append(Field(key, kind, unit, d["doc"], check, attr=attr, choices=d["choices"], limit=limit))
     return tuple(out)
 
