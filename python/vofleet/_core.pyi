@@ -620,7 +620,7 @@ class DetourParams:
         """
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, enabled: bool = True, extra_clearance_m: typing.SupportsFloat | typing.SupportsIndex = 0.2, min_distance_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, standing_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.05, keep_right_round_groups: bool = True) -> None:
+    def __init__(self, enabled: bool = True, extra_clearance_m: typing.SupportsFloat | typing.SupportsIndex = 0.2, min_distance_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, standing_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.05, keep_right_round_groups: bool = True, oncoming_turn_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0, oncoming_range_m: typing.SupportsFloat | typing.SupportsIndex = 6.0, oncoming_width_m: typing.SupportsFloat | typing.SupportsIndex = 1.5, oncoming_min_cos: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -661,6 +661,38 @@ class DetourParams:
         """
     @min_distance_m.setter
     def min_distance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def oncoming_min_cos(self) -> float:
+        """
+        and drives towards the robot: faster than standing_speed_mps, and the cosine between its velocity and the reverse of that direction is at least this (0.5: within 60 degrees); in [0, 1]
+        """
+    @oncoming_min_cos.setter
+    def oncoming_min_cos(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def oncoming_range_m(self) -> float:
+        """
+        oncoming traffic is ahead within this distance along the direction to the target (m); > 0
+        """
+    @oncoming_range_m.setter
+    def oncoming_range_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def oncoming_turn_rad(self) -> float:
+        """
+        keep right of oncoming traffic: while a robot or human ahead drives towards the robot, the direction to the target (after any detour) is turned right by this; 0 (the default) = off (rad); >= 0, <= 1.57079632679
+        """
+    @oncoming_turn_rad.setter
+    def oncoming_turn_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def oncoming_width_m(self) -> float:
+        """
+        and within this distance either side of that direction (centres) (m); > 0
+        """
+    @oncoming_width_m.setter
+    def oncoming_width_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def standing_speed_mps(self) -> float:

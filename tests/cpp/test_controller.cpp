@@ -1,6 +1,6 @@
 // The per-robot controller: no allocation per cycle by any allocator, safe answers to bad
-// input, configuration errors that name the field, the leader's slowdown and the seeded
-// symmetry breaking. It needs vofleet::control only, so that the same tests run on the robot's
+// input, configuration errors that name the field, the leader's slowdown, the seeded
+// symmetry breaking and keeping right of oncoming traffic. It needs vofleet::control only, so that the same tests run on the robot's
 // board (tests/cmake/cross_build_control.cmake); test_controller_simulation.cpp has the rest.
 #include <gtest/gtest.h>
 
@@ -395,6 +395,63 @@ TEST(ControllerSymmetryBreaking, ScalesThePreferredCommandByAFactorFixedPerSeed)
     ControllerConfig c;
     c.speed_spread = bad;
     EXPECT_THROW(c.validate(), ConfigError) << bad;
+  }
+}
+
+// Keeping right of oncoming traffic (DetourParams::oncoming_turn_rad): a robot driving +x towards
+// (10, 0) turns its steer target right, about itself, by the angle while a disc ahead within the
+// range and width drives towards it; a disc behind, beside, too far, standing, crossing or
+// driving away leaves the target alone, and so does the rule while off (the default).
+TEST(ControllerOncoming, TurnsTheSteerTargetRightWhileTrafficComesTowardsTheRobot) {
+  ControllerConfig cfg;
+  cfg.detour.oncoming_turn_rad = 0.5;
+  const Vec2 goal(10.0, 0.0);
+  auto steer = [&](const ControllerConfig& c, const MovingDisc& disc) {
+    Controller robot = Controller::path_follower(c, {{0.0, 0.0}, goal});
+    Perception in;
+    in.pose = {0.0, 0.0, 0.0};
+    in.velocity = {0.5, 0.0};
+    in.dt_s = 0.1;
+    in.neighbours = &disc;
+    in.neighbour_count = 1;
+    const ControlOutput out = robot.update(in);
+    EXPECT_FALSE(out.has(ControlFlag::invalid_input));
+    return std::pair<Vec2, Vec2>{out.target, out.steer_target};
+  };
+  auto disc_at = [](double x, double y, double vx, double vy) {
+    MovingDisc d;
+    d.position = {x, y};
+    d.velocity = {vx, vy};
+    d.radius_m = 0.3;
+    d.id = 1;
+    return d;
+  };
+  // Oncoming, straight ahead and a little to the left: turned right by the angle, same length.
+  for (const MovingDisc& d : {disc_at(4.0, 0.0, -1.0, 0.0), disc_at(3.0, 1.2, -0.8, -0.3)}) {
+    const auto [target, steer_target] = steer(cfg, d);
+    const double turn = std::atan2(target.y(), target.x()) - std::atan2(steer_target.y(), steer_target.x());
+    EXPECT_NEAR(turn, 0.5, 1e-12) << d.position.transpose();
+    EXPECT_NEAR(steer_target.norm(), target.norm(), 1e-12);
+  }
+  // Not oncoming: behind, beyond the width, beyond the range, standing, crossing, driving away,
+  // coming at more than acos(0.5) = 60 degrees off the reverse direction.
+  for (const MovingDisc& d : {disc_at(-2.0, 0.0, 1.0, 0.0), disc_at(3.0, 1.6, -1.0, 0.0), disc_at(6.5, 0.0, -1.0, 0.0),
+                              disc_at(3.0, 0.0, -0.04, 0.0), disc_at(3.0, 0.5, 0.0, -1.0), disc_at(3.0, 0.0, 1.0, 0.0),
+                              disc_at(3.0, 0.5, -0.45, -0.9)}) {
+    const auto [target, steer_target] = steer(cfg, d);
+    EXPECT_EQ(steer_target, target) << d.position.transpose() << " moving " << d.velocity.transpose();
+  }
+  // Off by default: the same oncoming disc changes nothing.
+  const auto [target, steer_target] = steer(ControllerConfig{}, disc_at(4.0, 0.0, -1.0, 0.0));
+  EXPECT_EQ(steer_target, target);
+  // Its checks: a turn beyond a right angle, a negative one, ranges not > 0, a cosine beyond 1.
+  for (auto bad : std::vector<void (*)(DetourParams&)>{
+           [](DetourParams& p) { p.oncoming_turn_rad = 1.6; }, [](DetourParams& p) { p.oncoming_turn_rad = -0.1; },
+           [](DetourParams& p) { p.oncoming_range_m = 0.0; }, [](DetourParams& p) { p.oncoming_width_m = kNan; },
+           [](DetourParams& p) { p.oncoming_min_cos = 1.5; }}) {
+    DetourParams p;
+    bad(p);
+    EXPECT_THROW(p.validate(), ConfigError);
   }
 }
 

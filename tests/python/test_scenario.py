@@ -140,6 +140,19 @@ def test_infinite_limit_is_allowed_where_documented() -> None:
     assert math.isinf(load_scenario(data).world.robots[0].drive.accel_max_mps2)
 
 
+def test_angle_keys_are_in_degrees_with_their_bounds_in_degrees() -> None:
+    # detour.oncoming_turn_rad is declared with a bound of pi / 2: the file's key is
+    # oncoming_turn_deg, bounded by 90 (not by 1.5708).
+    data = small_scene()
+    data["robots"][0]["detour"] = {"oncoming_turn_deg": 30}
+    turn = load_scenario(data).world.robots[0].detour.oncoming_turn_rad
+    assert turn == pytest.approx(math.radians(30.0), abs=1e-15)
+    data["robots"][0]["detour"] = {"oncoming_turn_deg": 90}
+    assert load_scenario(data).world.robots[0].detour.oncoming_turn_rad == pytest.approx(math.pi / 2, abs=1e-15)
+    data["robots"][0]["detour"] = {"oncoming_turn_deg": 95}
+    assert_problem(data, "robots[0].detour.oncoming_turn_deg", "must be <= 90")
+
+
 def test_negative_radii_and_limits_are_rejected() -> None:
     data = small_scene()
     data["robots"][1]["radius_m"] = -0.3

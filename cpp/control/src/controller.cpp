@@ -21,6 +21,28 @@ bool inside_any(const StaticObstacle* statics, std::size_t count, const Vec2& p)
   return false;
 }
 
+/// DetourParams::oncoming_turn_rad: `steer_target` turned right about `position` when a disc
+/// ahead drives towards the robot (see the fields for what counts), else unchanged.
+Vec2 keep_right_of_oncoming(const Vec2& position, const Vec2& steer_target, const MovingDisc* discs,
+                            std::size_t count, const DetourParams& params) {
+  const Vec2 to = steer_target - position;
+  const double length = to.norm();
+  if (!(params.oncoming_turn_rad > 0.0) || length < 1e-9) return steer_target;
+  const Vec2 dir = to / length;
+  for (std::size_t j = 0; j < count; ++j) {
+    const MovingDisc& d = discs[j];
+    const Vec2 rel = d.position - position;
+    const double ahead = rel.dot(dir), beside = dir.x() * rel.y() - dir.y() * rel.x();
+    const double speed = d.velocity.norm();
+    if (ahead <= 0.0 || ahead > params.oncoming_range_m || std::abs(beside) > params.oncoming_width_m) continue;
+    if (speed > params.standing_speed_mps && -d.velocity.dot(dir) >= params.oncoming_min_cos * speed) {
+      const double c = std::cos(params.oncoming_turn_rad), s = std::sin(params.oncoming_turn_rad);
+      return position + Vec2(c * to.x() + s * to.y(), -s * to.x() + c * to.y());
+    }
+  }
+  return steer_target;
+}
+
 }  // namespace
 
 void RobotParams::validate(const std::string& prefix) const {
@@ -245,6 +267,8 @@ ControlOutput Controller::update(const Perception& in) noexcept {
     out.steer_target = detour_target(position, out.target, statics, static_count, standing_.data(),
                                      standing_.size(), config_.radius_m + config_.vo.safety_margin_m,
                                      config_.detour, detour_state_);
+    // 2b. Keep right of oncoming traffic (DetourParams::oncoming_turn_rad).
+    out.steer_target = keep_right_of_oncoming(position, out.steer_target, neighbours, neighbour_count, config_.detour);
     if (out.steer_target != out.target) {
       out.preferred = steer_towards(in.pose, out.steer_target, time_constant, drive, target_distance);
     }

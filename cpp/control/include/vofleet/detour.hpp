@@ -22,6 +22,11 @@ struct DetourParams {
   double min_distance_m = 0.5;
   double standing_speed_mps = 0.05;
   bool keep_right_round_groups = true;
+  // Keeping right of oncoming traffic (off while oncoming_turn_rad is 0).
+  double oncoming_turn_rad = 0.0;
+  double oncoming_range_m = 6.0;
+  double oncoming_width_m = 1.5;
+  double oncoming_min_cos = 0.5;
 
   static constexpr auto fields() {
     using P = DetourParams;
@@ -42,7 +47,20 @@ struct DetourParams {
         field("keep_right_round_groups", &P::keep_right_round_groups, "-", Check::none,
               "a group of two or more standing robots and humans (a jam: gaps a robot does not fit "
               "through) is gone round keeping right, whichever side deviates less; off: the side that "
-              "deviates less, as for a single obstacle"));
+              "deviates less, as for a single obstacle"),
+        // Two groups that meet head on pass side by side, each on its right, instead of meeting
+        // front to front and standing (neither fits through the other's gaps).
+        field("oncoming_turn_rad", &P::oncoming_turn_rad, "rad", Check::non_negative,
+              "keep right of oncoming traffic: while a robot or human ahead drives towards the robot, the "
+              "direction to the target (after any detour) is turned right by this; 0 (the default) = off")
+            .with_max(1.5707963267948966),
+        field("oncoming_range_m", &P::oncoming_range_m, "m", Check::positive,
+              "oncoming traffic is ahead within this distance along the direction to the target"),
+        field("oncoming_width_m", &P::oncoming_width_m, "m", Check::positive,
+              "and within this distance either side of that direction (centres)"),
+        field("oncoming_min_cos", &P::oncoming_min_cos, "-", Check::unit_interval,
+              "and drives towards the robot: faster than standing_speed_mps, and the cosine between its "
+              "velocity and the reverse of that direction is at least this (0.5: within 60 degrees)"));
   }
 
   void validate(const std::string& prefix = "detour") const;
