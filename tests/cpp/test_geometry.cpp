@@ -296,6 +296,66 @@ TEST(GeometryDistance, ObstacleDistanceAgainstIndependentCheck) {
   }
 }
 
+// first_time_within against a dense walk along the path: the first of 4001 points closer than
+// the limit is at most one step after the time it gives, never before it; the point at that time
+// is on the grown shape's boundary (or the start, already within); a path no point of which comes
+// that close gets +inf, or a time at which it only grazes the grown shape.
+TEST(GeometryDistance, FirstTimeWithinAgainstAWalkAlongThePath) {
+  std::mt19937 rng(11u);
+  std::uniform_real_distribution<double> c(-4.0, 4.0), size(0.2, 3.0), ang(-kPi, kPi), speed(0.0, 3.0),
+      limit_of(0.02, 1.0), span_of(0.1, 3.0);
+  constexpr int points = 4000;
+  int entered = 0, started_within = 0, never = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const StaticObstacle o = i % 3 == 0 ? StaticObstacle::make_circle(Vec2{c(rng), c(rng)}, 0.5 * size(rng))
+                                        : StaticObstacle::make_box(Vec2{c(rng), c(rng)}, size(rng), size(rng), ang(rng));
+    const Vec2 a{c(rng), c(rng)};
+    // Two paths in three aimed near the obstacle, so that many enter it.
+    const Vec2 to = o.kind == StaticObstacle::Kind::circle ? o.circle.center - a : o.box_center - a;
+    const double heading = i % 3 == 2 ? ang(rng) : std::atan2(to.y(), to.x()) + 0.3 * ang(rng) / kPi;
+    const double limit = limit_of(rng), span = span_of(rng);
+    const Vec2 v = speed(rng) * Vec2{std::cos(heading), std::sin(heading)};
+    const double t = vofleet::first_time_within(o, a, v, limit, span);
+    SCOPED_TRACE("case " + std::to_string(i));
+    int first_index = -1;
+    for (int k = 0; k <= points && first_index < 0; ++k) {
+      if (vofleet::point_obstacle_distance(o, a + v * (span * k / points)) < limit) first_index = k;
+    }
+    if (first_index == 0) {
+      ++started_within;
+      ASSERT_EQ(t, 0.0);
+      continue;
+    }
+    if (first_index < 0) {
+      ++never;
+      if (std::isfinite(t)) {  // grazing between two points of the walk
+        ASSERT_NEAR(vofleet::point_obstacle_distance(o, a + v * t), limit, 1e-6);
+      }
+      continue;
+    }
+    ++entered;
+    const double walked = span * first_index / points, step = span / points;
+    ASSERT_TRUE(std::isfinite(t));
+    ASSERT_LE(t, walked + 1e-12);
+    ASSERT_GE(t, walked - step - 1e-12);
+    ASSERT_NEAR(vofleet::point_obstacle_distance(o, a + v * t), limit, 1e-9);
+  }
+  // The draws exercise all three answers.
+  EXPECT_GT(entered, 300);
+  EXPECT_GT(started_within, 100);
+  EXPECT_GT(never, 300);
+  // A limit that is not > 0 is never come within (a distance is >= 0).
+  const StaticObstacle box = StaticObstacle::make_box(Vec2{0, 0}, 1.0, 1.0, 0.0);
+  EXPECT_TRUE(std::isinf(vofleet::first_time_within(box, Vec2{-3, 0}, Vec2{1, 0}, 0.0, 10.0)));
+  EXPECT_TRUE(std::isinf(vofleet::first_time_within(box, Vec2{0, 0}, Vec2{1, 0}, -1e-9, 10.0)));
+  // Head on at a box's face: the face at x = -0.5 grown by 0.25 is reached after 2.25 m.
+  EXPECT_NEAR(vofleet::first_time_within(box, Vec2{-3, 0}, Vec2{1, 0}, 0.25, 10.0), 2.25, 1e-12);
+  EXPECT_TRUE(std::isinf(vofleet::first_time_within(box, Vec2{-3, 0}, Vec2{1, 0}, 0.25, 2.0)));
+  // Past a corner: the corner's disc decides.
+  EXPECT_NEAR(vofleet::first_time_within(box, Vec2{-3, 0.7}, Vec2{1, 0}, 0.25, 10.0),
+              2.5 - std::sqrt(0.25 * 0.25 - 0.2 * 0.2), 1e-12);
+}
+
 TEST(StaticObstacleValidate, RejectsBadShapes) {
   StaticObstacle c = StaticObstacle::make_circle(Vec2{0, 0}, 1.0);
   EXPECT_NO_THROW(c.validate());

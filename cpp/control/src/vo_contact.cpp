@@ -16,8 +16,6 @@ using vo_internal::rotate;
 
 namespace {
 
-constexpr double static_contact_resolution_s = 1e-12;  // of a time to contact a static obstacle
-
 /// First time (s) in [0, horizon] at which |p - u t| = r, or +inf when it never is.
 double disc_contact_time(const Vec2& p, const Vec2& u, double r, double horizon_s) {
   const double c = p.squaredNorm() - r * r;
@@ -86,29 +84,13 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
       const Piece& pc = spieces[k];
       const Vec2 a = p + rotate(Vec2(pc.start_x, pc.start_y), c, sn);
       const Vec2 velocity = rotate(Vec2(pc.vel_x, pc.vel_y), c, sn);
-      auto distance_along = [&](double s) {
-        const Vec2 b = a + velocity * s;
-        if (o.kind == StaticObstacle::Kind::circle) {
-          return std::max(0.0, point_segment_distance(o.circle.center, a, b) - o.circle.radius_m);
-        }
-        return segment_polygon_distance(o.polygon, a, b);
-      };
-      if (distance_along(static_piece_s_) >= limit) continue;
-      // Bisection on the first time the swept piece comes too close (its distance never grows
-      // with s), to static_contact_resolution_s: far below the fallback's tie of 1e-9 s, so that
-      // the times it compares are the contact times (twenty halvings of a piece left up to 2 us,
-      // and the fallback took a sample that touches a box at once over one clear for 3 ns). It
-      // stops sooner once the rest cannot matter: contact surely at or before cutoff_s, or not
-      // before the earliest contact found so far. lo never passes the contact time.
-      const double t0 = static_piece_s_ * static_cast<double>(k);
-      double lo = 0.0, hi = distance_along(0.0) < limit ? 0.0 : static_piece_s_;
-      for (int it = 0; it < 64 && hi - lo > static_contact_resolution_s && t0 + hi > cutoff_s && t0 + lo < first;
-           ++it) {
-        const double mid = 0.5 * (lo + hi);
-        if (distance_along(mid) < limit) hi = mid; else lo = mid;
+      // The first time the piece comes too close, in closed form (the entry into the obstacle
+      // grown by the limit; the swept piece's distance never grows with s).
+      const double s = first_time_within(o, a, velocity, limit, static_piece_s_);
+      if (std::isfinite(s)) {
+        first = std::min(first, static_piece_s_ * static_cast<double>(k) + s);
+        break;
       }
-      first = std::min(first, t0 + lo);
-      break;
     }
     if (first <= cutoff_s) break;
   }

@@ -64,6 +64,14 @@ double point_polygon_distance(const ConvexPolygon& polygon, const Vec2& p);
 double segment_polygon_distance(const ConvexPolygon& polygon, const Vec2& a, const Vec2& b);
 /// Distance (m) from p to the boundary-or-interior of the obstacle (0 inside).
 double point_obstacle_distance(const StaticObstacle& obstacle, const Vec2& p);
+/// The first s in [0, span_s] at which the point a + v s comes closer than limit_m to the
+/// obstacle (point_obstacle_distance < limit_m), or +inf when it never does in that span: 0 when
+/// a already is; else the first time it enters the obstacle grown by limit_m (for a polygon the
+/// first entry into any of its edges' capsules, for a circle into the grown circle); a path that
+/// only grazes the grown shape does not enter it. Also the first s at which the swept segment
+/// [a, a + v s] comes that close, since its distance never grows with s. limit_m <= 0: +inf.
+double first_time_within(const StaticObstacle& obstacle, const Vec2& a, const Vec2& v, double limit_m,
+                         double span_s);
 
 /// The nearest point of an obstacle's boundary to a point p.
 struct BoundaryPoint {
