@@ -379,3 +379,55 @@ TEST(StaticObstacleValidate, RejectsBadShapes) {
 }
 
 }  // namespace
+
+// EdgeBound's bound never exceeds the distance it bounds, on random boxes, pentagons and
+// segments; it equals it when the segment's near end faces an edge's interior (a robot beside a
+// wall), so that the planner's tests mostly need no distance; it is -inf for a circle.
+TEST(GeometryDistance, EdgeBoundIsALowerBoundThatIsTightBesideAnEdge) {
+  std::mt19937 rng(5u);
+  std::uniform_real_distribution<double> c(-4.0, 4.0), size(0.2, 3.0), ang(-kPi, kPi), unit(0.0, 1.0);
+  int tight = 0, touching = 0;
+  for (int i = 0; i < 5000; ++i) {
+    StaticObstacle o;
+    if (i % 2 == 0) {
+      o = StaticObstacle::make_box(Vec2{c(rng), c(rng)}, size(rng), size(rng), ang(rng));
+    } else {
+      const Vec2 centre{c(rng), c(rng)};
+      const double r = size(rng), turn = ang(rng);
+      std::vector<Vec2> pentagon;
+      for (int k = 0; k < 5; ++k) {
+        const double t = turn + 2.0 * kPi * k / 5.0;
+        pentagon.push_back(centre + r * Vec2{std::cos(t), std::sin(t)});
+      }
+      o = StaticObstacle::make_polygon(pentagon);
+    }
+    const vofleet::EdgeBound bound(o);
+    ASSERT_EQ(bound.edge_count, o.polygon.vertices.size());
+    const Vec2 a{c(rng), c(rng)}, b{c(rng), c(rng)};
+    const double dist = vofleet::segment_polygon_distance(o.polygon, a, b);
+    const double lower = bound.segment_distance_bound(a, b);
+    SCOPED_TRACE("case " + std::to_string(i));
+    ASSERT_LE(lower, dist + 1e-12);
+    if (dist == 0.0) {
+      ++touching;
+      ASSERT_LE(lower, 1e-12);
+    }
+    // A segment along an edge, at a height above it, within the edge's length: tight.
+    const std::size_t e = static_cast<std::size_t>(i) % o.polygon.vertices.size();
+    const Vec2 e0 = o.polygon.vertices[e], e1 = o.polygon.vertices[(e + 1) % o.polygon.vertices.size()];
+    const Vec2 normal(bound.nx[e], bound.ny[e]);
+    const double height = 0.05 + unit(rng);
+    const Vec2 p0 = e0 + (e1 - e0) * (0.2 + 0.6 * unit(rng)) + height * normal;
+    const Vec2 p1 = p0 + height * unit(rng) * normal + 0.1 * unit(rng) * (e1 - e0);
+    const double along = vofleet::segment_polygon_distance(o.polygon, p0, p1);
+    if (std::abs(along - height) < 1e-12) {
+      ++tight;
+      ASSERT_NEAR(bound.segment_distance_bound(p0, p1), height, 1e-12);
+    }
+  }
+  EXPECT_GT(touching, 500);
+  EXPECT_GT(tight, 2000);
+  const StaticObstacle circle = StaticObstacle::make_circle(Vec2{0, 0}, 1.0);
+  EXPECT_EQ(vofleet::EdgeBound(circle).edge_count, 0u);
+  EXPECT_TRUE(std::isinf(vofleet::EdgeBound(circle).segment_distance_bound(Vec2{3, 0}, Vec2{4, 0})));
+}

@@ -174,6 +174,23 @@ double segment_polygon_distance(const ConvexPolygon& polygon, const Vec2& a, con
   return best;
 }
 
+EdgeBound::EdgeBound(const StaticObstacle& obstacle) {
+  const std::vector<Vec2>& vertices = obstacle.polygon.vertices;
+  const std::size_t n = vertices.size();
+  if (obstacle.kind == StaticObstacle::Kind::circle || n > max_edges) return;
+  // Counter-clockwise: the outward normal of the edge from e0 along d is (d.y, -d.x) / |d|.
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& e0 = vertices[i];
+    const Vec2 d = vertices[(i + 1) % n] - e0;
+    const double length = d.norm();
+    if (!(length > 0.0)) continue;
+    nx[edge_count] = d.y() / length;
+    ny[edge_count] = -d.x() / length;
+    h[edge_count] = nx[edge_count] * e0.x() + ny[edge_count] * e0.y();
+    ++edge_count;
+  }
+}
+
 double point_obstacle_distance(const StaticObstacle& obstacle, const Vec2& p) {
   if (obstacle.kind == StaticObstacle::Kind::circle) {
     return std::max(0.0, (p - obstacle.circle.center).norm() - obstacle.circle.radius_m);

@@ -9,6 +9,7 @@
 
 namespace vofleet {
 
+using vo_internal::bound_slack_m;
 using vo_internal::closest_squared;
 using vo_internal::comes_within;
 using vo_internal::rotate;
@@ -69,7 +70,7 @@ bool VoPlanner::statics_admissible(std::size_t index, const Pose2& pose) const {
   Piece scratch[16];
   const Piece* pieces = sample_static_pieces(index, scratch);
   const double inflation = sample_static_inflation(index);
-  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
+  const double c = heading_cos_, sn = heading_sin_;  // (of pose: this call's)
   const Vec2 p = pose.position();
   // The pieces in the world frame, once for all obstacles.
   Vec2 from[16], to[16];
@@ -81,22 +82,19 @@ bool VoPlanner::statics_admissible(std::size_t index, const Pose2& pose) const {
   for (const NearStatic& ns : near_statics_) {
     const StaticObstacle& o = *ns.obstacle;
     const bool inside_margin = ns.distance_m < clearance;
+    // As for discs: inside the margin no closer than now, and the arc not into contact.
+    const double least = !inside_margin              ? clearance + inflation
+                         : ns.distance_m < robot_radius_ ? ns.distance_m - 1e-9
+                                                         : std::max(ns.distance_m - 1e-9, robot_radius_ + inflation);
     for (std::size_t k = 0; k < m; ++k) {
+      if (ns.edges.segment_distance_bound(from[k], to[k]) >= least + bound_slack_m) continue;  // surely far enough
       double dist;
       if (o.kind == StaticObstacle::Kind::circle) {
         dist = std::max(0.0, point_segment_distance(o.circle.center, from[k], to[k]) - o.circle.radius_m);
       } else {
         dist = segment_polygon_distance(o.polygon, from[k], to[k]);
       }
-      if (inside_margin) {
-        // As for discs: no closer than now, and the arc not into contact.
-        const double least = ns.distance_m < robot_radius_
-                                 ? ns.distance_m - 1e-9
-                                 : std::max(ns.distance_m - 1e-9, robot_radius_ + inflation);
-        if (dist < least) return false;
-      } else if (dist < clearance + inflation) {
-        return false;
-      }
+      if (dist < least) return false;
     }
   }
   return true;

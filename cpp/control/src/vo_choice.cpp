@@ -126,17 +126,27 @@ bool VoPlanner::next_bucket() {
     const std::size_t b = next_bucket_++;
     const int lo = bucket_start_[b], hi = bucket_start_[b + 1];
     if (lo == hi) continue;
-    // Insertion sort by penalty: the bucket holds its samples in index order and the sort is
-    // stable, so ties keep the lower index first, as a full sort by (penalty, index) would.
-    for (int i = lo + 1; i < hi; ++i) {
-      const int item = bucket_items_[static_cast<std::size_t>(i)];
-      const double key = penalty_[item];
-      int k = i - 1;
-      while (k >= lo && penalty_[bucket_items_[static_cast<std::size_t>(k)]] > key) {
-        bucket_items_[static_cast<std::size_t>(k + 1)] = bucket_items_[static_cast<std::size_t>(k)];
-        --k;
+    // By (penalty, index). The bucket holds its samples in index order, so a stable sort by
+    // penalty gives that order: insertion sort for the few samples of most buckets, std::sort
+    // with the index as tie-break for the many that a bucket holds when the penalties crowd
+    // together (all inputs are finite, so are the penalties: the order is strict and total).
+    constexpr int insertion_up_to = 16;
+    int* items = bucket_items_.data();
+    const double* penalty = penalty_.data();
+    if (hi - lo > insertion_up_to) {
+      std::sort(items + lo, items + hi,
+                [penalty](int x, int y) { return penalty[x] < penalty[y] || (penalty[x] == penalty[y] && x < y); });
+    } else {
+      for (int i = lo + 1; i < hi; ++i) {
+        const int item = items[i];
+        const double key = penalty[item];
+        int k = i - 1;
+        while (k >= lo && penalty[items[k]] > key) {
+          items[k + 1] = items[k];
+          --k;
+        }
+        items[k + 1] = item;
       }
-      bucket_items_[static_cast<std::size_t>(k + 1)] = item;
     }
     order_.insert(order_.end(), bucket_items_.begin() + lo, bucket_items_.begin() + hi);
     return true;

@@ -155,12 +155,14 @@ void VoPlanner::gather_statics(const PlannerRobot& robot, const VelocityWindow& 
   const Vec2 p = robot.pose.position();
   const double reach = std::max(std::abs(window.v_lo), std::abs(window.v_hi));
   near_statics_.clear();
+  heading_cos_ = std::cos(robot.pose.theta);
+  heading_sin_ = std::sin(robot.pose.theta);
   const double static_reach = 2.0 * reach * params_.static_horizon_s + robot.radius_m +
                               params_.safety_margin_m;
   for (const StaticObstacle& o : Range<StaticObstacle>{statics, static_count}) {
     const double dist = point_obstacle_distance(o, p);
     if (dist > params_.neighbour_range_m || dist > static_reach) continue;
-    near_statics_.push_back({&o, dist});
+    near_statics_.push_back({&o, dist, EdgeBound(o)});
   }
 }
 

@@ -10,6 +10,7 @@
 
 namespace vofleet {
 
+using vo_internal::bound_slack_m;
 using vo_internal::closest_squared;
 using vo_internal::inf;
 using vo_internal::rotate;
@@ -71,7 +72,7 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
   if (near_statics_.empty()) return std::max(0.0, first);
   const Piece* spieces = sample_static_pieces(index, static_scratch);
   const double static_inflation = sample_static_inflation(index);
-  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
+  const double c = heading_cos_, sn = heading_sin_;  // (of pose: this call's)
   const Vec2 p = pose.position();
   const double clearance = robot_radius_ + params_.safety_margin_m;
   const double reach = with_margin ? clearance : robot_radius_;
@@ -84,6 +85,7 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
       const Piece& pc = spieces[k];
       const Vec2 a = p + rotate(Vec2(pc.start_x, pc.start_y), c, sn);
       const Vec2 velocity = rotate(Vec2(pc.vel_x, pc.vel_y), c, sn);
+      if (ns.edges.segment_distance_bound(a, a + velocity * static_piece_s_) >= limit + bound_slack_m) continue;  // never near
       // The first time the piece comes too close, in closed form (the entry into the obstacle
       // grown by the limit; the swept piece's distance never grows with s).
       const double s = first_time_within(o, a, velocity, limit, static_piece_s_);
@@ -118,7 +120,7 @@ double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, doub
   if (near_statics_.empty()) return least;
   const Piece* spieces = sample_static_pieces(index, static_scratch);
   const double static_inflation = sample_static_inflation(index);
-  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
+  const double c = heading_cos_, sn = heading_sin_;  // (of pose: this call's)
   const Vec2 p = pose.position();
   const double clearance = robot_radius_ + params_.safety_margin_m + static_inflation;
   for (const NearStatic& ns : near_statics_) {
@@ -129,6 +131,7 @@ double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, doub
       const double span = std::min(static_piece_s_, until_s - t0);
       const Vec2 a = p + rotate(Vec2(spieces[k].start_x, spieces[k].start_y), c, sn);
       const Vec2 b = a + rotate(Vec2(spieces[k].vel_x, spieces[k].vel_y), c, sn) * span;
+      if (ns.edges.segment_distance_bound(a, b) - clearance >= least + bound_slack_m) continue;  // cannot lower least
       // A distance, 0 when the piece enters the obstacle, as for polygons and in the tests of
       // contact: a circle's depth would rank two pieces through it by how deep they go, where
       // a box's cannot, and the ranking would no longer be by distance to the margins.

@@ -44,6 +44,11 @@ inline __attribute__((always_inline)) bool comes_within(double px, double py, do
   return lhs < rhs;
 }
 
+/// How far (m) a cheap lower bound of a distance must clear a threshold before a test trusts it
+/// instead of the distance (NearStatic::distance_bound): far more than the rounding of either
+/// computation, so that every answer stays the distance's, bit for bit.
+inline constexpr double bound_slack_m = 1e-9;
+
 /// A pointer and a count as a range for `for`.
 template <class T>
 struct Range {

@@ -1,6 +1,9 @@
 // Static obstacle shapes and the 2-D distance queries the planner needs.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,6 +51,31 @@ struct StaticObstacle {
   static StaticObstacle make_polygon(std::vector<Vec2> vertices, std::string name = "");
 
   void validate(const std::string& prefix = "obstacle") const;
+};
+
+/// A convex obstacle's edges as half-planes, for a lower bound on distances to it that costs a
+/// few products: for each edge the nearer end's height above its line (the segment and the
+/// polygon lie on either side of it). The bound equals the distance whenever the closest points
+/// are an end of the segment and an edge's interior, as for a robot beside a wall. A circle, or
+/// a polygon of more than max_edges edges, has no edges here: its bound is -inf.
+struct EdgeBound {
+  static constexpr std::size_t max_edges = 8;
+  std::size_t edge_count = 0;
+  /// Outward unit normal (nx, ny) and offset h of each edge: n.x <= h within the polygon.
+  double nx[max_edges] = {}, ny[max_edges] = {}, h[max_edges] = {};
+
+  EdgeBound() = default;
+  explicit EdgeBound(const StaticObstacle& obstacle);
+  /// A lower bound (m) on the distance from the segment [a, b] to the obstacle; <= 0 when the
+  /// segment may touch it, -inf without edges.
+  double segment_distance_bound(const Vec2& a, const Vec2& b) const {
+    double bound = -std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < edge_count; ++e) {
+      const double ha = nx[e] * a.x() + ny[e] * a.y(), hb = nx[e] * b.x() + ny[e] * b.y();
+      bound = std::max(bound, std::min(ha, hb) - h[e]);
+    }
+    return bound;
+  }
 };
 
 /// The point of the segment [a, b] nearest to p.

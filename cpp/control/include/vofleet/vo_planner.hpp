@@ -146,6 +146,8 @@ class VoPlanner {
   struct NearStatic {
     const StaticObstacle* obstacle;
     double distance_m;  ///< from the robot's centre to the obstacle now
+    /// Its edges, for a cheap bound that spares most tests the distance.
+    EdgeBound edges;
   };
   // What the tests against moving discs read of a sample, together, as the search visits the
   // samples out of memory order.
@@ -391,6 +393,7 @@ class VoPlanner {
   std::size_t last_blocker_ = 0;       // disc that rejected the last sample: tested first
   std::size_t last_dropper_ = 0;       // the same for the fallback's times to contact
   std::vector<NearStatic> near_statics_;
+  double heading_cos_ = 1.0, heading_sin_ = 0.0;  // of this call's pose: robot frame to world
   double robot_radius_ = 0.0;
   // safety_margin_m plus the uncertainty inflation: the margin of every moving disc.
   double moving_margin_m_ = 0.0;
