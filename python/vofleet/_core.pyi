@@ -497,7 +497,7 @@ class PurePursuitParams:
         """
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, lookahead_m: typing.SupportsFloat | typing.SupportsIndex = 1.0, time_constant_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, goal_tolerance_m: typing.SupportsFloat | typing.SupportsIndex = 0.1) -> None:
+    def __init__(self, lookahead_m: typing.SupportsFloat | typing.SupportsIndex = 1.0, time_constant_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, goal_tolerance_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, station_keeping_m: typing.SupportsFloat | typing.SupportsIndex = 0.3) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -522,6 +522,14 @@ class PurePursuitParams:
         """
     @lookahead_m.setter
     def lookahead_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def station_keeping_m(self) -> float:
+        """
+        once at its goal, a robot pushed farther than this from it (by its own avoidance) drives back to within goal_tolerance_m; 0 = off: it stays where it was pushed (m); >= 0
+        """
+    @station_keeping_m.setter
+    def station_keeping_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def time_constant_s(self) -> float:

@@ -188,6 +188,40 @@ TEST(PurePursuit, SingleWaypoint) {
   EXPECT_LE((run.poses.back().position() - Vec2{2, 1}).norm(), 0.1 + 1e-9);
 }
 
+// Once home, a robot pushed off its goal by more than station_keeping_m drives back to within
+// goal_tolerance_m; a smaller push is left alone, and 0 leaves every push alone.
+TEST(PurePursuit, StationKeepingBringsAPushedRobotBackToItsGoal) {
+  const DiffDriveParams drive_params;
+  const Vec2 goal{2, 1};
+  PurePursuitParams params;
+  ASSERT_GT(params.station_keeping_m, params.goal_tolerance_m);  // on by default
+  PurePursuit pp({goal}, params);
+  const PursuitRun run = drive(pp, Pose2{0, 0, 0}, drive_params, 300);
+  ASSERT_GE(run.reached_at, 0);
+  const Pose2 home = run.poses.back();
+
+  const Pose2 nudged{goal.x() + 0.5 * params.station_keeping_m, goal.y(), home.theta};
+  const PursuitCommand small = pp.update(nudged, drive_params);
+  EXPECT_TRUE(small.reached);
+  EXPECT_EQ(small.command.v, 0.0);
+  EXPECT_EQ(small.command.w, 0.0);
+
+  const PursuitRun back = drive(pp, Pose2{goal.x() - 0.4, goal.y() - 0.7, 1.0}, drive_params, 200);
+  EXPECT_TRUE(std::all_of(back.commands.begin(), back.commands.end(), [](const PursuitCommand& c) { return c.reached; }));
+  EXPECT_GT(std::abs(back.commands.front().command.v) + std::abs(back.commands.front().command.w), 0.0);
+  EXPECT_LE((back.poses.back().position() - goal).norm(), params.goal_tolerance_m + 1e-9) << describe(back.poses.back());
+  EXPECT_EQ(back.commands.back().command.v, 0.0);
+  for (const PursuitCommand& c : back.commands) EXPECT_EQ(limit_violation(c.command, drive_params), "");
+
+  params.station_keeping_m = 0.0;
+  PurePursuit off({goal}, params);
+  ASSERT_GE(drive(off, Pose2{0, 0, 0}, drive_params, 300).reached_at, 0);
+  const PursuitCommand stays = off.update(Pose2{goal.x() - 0.4, goal.y() - 0.7, 1.0}, drive_params);
+  EXPECT_TRUE(stays.reached);
+  EXPECT_EQ(stays.command.v, 0.0);
+  EXPECT_EQ(stays.command.w, 0.0);
+}
+
 TEST(PurePursuit, RejectsBadConfiguration) {
   EXPECT_THROW(PurePursuit(std::vector<Vec2>{}), vofleet::ConfigError);
   EXPECT_THROW(PurePursuit(std::vector<Vec2>{{0, 0}, {kNaN, 1}}), vofleet::ConfigError);
@@ -205,6 +239,9 @@ TEST(PurePursuit, RejectsBadConfiguration) {
   }
   p = PurePursuitParams{};
   p.goal_tolerance_m = 0.0;
+  EXPECT_THROW(p.validate(), vofleet::ConfigError);
+  p = PurePursuitParams{};
+  p.station_keeping_m = -0.1;
   EXPECT_THROW(p.validate(), vofleet::ConfigError);
   EXPECT_NO_THROW(PurePursuitParams{}.validate());
 }

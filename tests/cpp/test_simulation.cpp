@@ -24,6 +24,7 @@ namespace {
 using vofleet::FormationSide;
 using vofleet::HumanConfig;
 using vofleet::Pose2;
+using vofleet::PurePursuitParams;
 using vofleet::RobotConfig;
 using vofleet::RobotRole;
 using vofleet::RunMetrics;
@@ -198,6 +199,42 @@ TEST(Simulation, RobotAvoidsACrossingHumanAndArrives) {
   EXPECT_TRUE(sim.robots()[0].reached);
   EXPECT_LE((sim.robots()[0].pose.position() - Vec2{10, 0}).norm(), 0.1 + 1e-9);
   EXPECT_GT(m.robots[0].avoiding_s, 0.0);
+}
+
+// A robot standing at its goal gets out of the way of a human walking straight at it, and then
+// drives back (PurePursuitParams::station_keeping_m); without station keeping it stays where it
+// stepped to. A second robot's long path keeps the run going.
+TEST(Simulation, ARobotPushedOffItsGoalDrivesBack) {
+  for (const double keeping : {PurePursuitParams{}.station_keeping_m, 0.0}) {
+    SCOPED_TRACE("station_keeping_m " + std::to_string(keeping));
+    WorldConfig w;
+    w.time_limit_s = 40.0;
+    const Vec2 home{4.0, 0.0};
+    w.robots.push_back(path_robot("home", Pose2{home.x(), home.y(), 0.0}, {home}));
+    w.robots.push_back(path_robot("far", Pose2{0, 20, 0}, {{0, 20}, {30, 20}}));
+    for (auto& r : w.robots) r.pursuit.station_keeping_m = keeping;
+    HumanConfig h;
+    h.name = "walker";
+    h.radius_m = 0.3;
+    h.start = Vec2{-2.0, 0.0};
+    h.velocity = Vec2{0.5, 0.0};
+    w.humans.push_back(h);
+    Simulation sim(w);
+    double farthest = 0.0;
+    for (int k = 0; k < 400 && sim.state() == RunState::running; ++k) {
+      sim.step();
+      farthest = std::max(farthest, (sim.robots()[0].pose.position() - home).norm());
+    }
+    ASSERT_TRUE(sim.robots()[0].reached);
+    EXPECT_EQ(sim.metrics().collisions.total(), 0);
+    EXPECT_GT(farthest, std::max(keeping, 0.3)) << "the human did not push the robot off its goal";
+    const double end = (sim.robots()[0].pose.position() - home).norm();
+    if (keeping > 0.0) {
+      EXPECT_LE(end, w.robots[0].pursuit.goal_tolerance_m + 1e-9) << "farthest " << farthest;
+    } else {
+      EXPECT_GT(end, 0.3) << "farthest " << farthest;
+    }
+  }
 }
 
 TEST(Simulation, CrossingHumanWithoutAvoidanceCollides) {

@@ -15,6 +15,7 @@ struct PurePursuitParams {
   double lookahead_m = 1.0;
   double time_constant_s = 1.0;
   double goal_tolerance_m = 0.1;
+  double station_keeping_m = 0.3;
 
   static constexpr auto fields() {
     using P = PurePursuitParams;
@@ -23,7 +24,10 @@ struct PurePursuitParams {
               "look-ahead distance Ld of eq (4): the target point is this far ahead on the path"),
         field("time_constant_s", &P::time_constant_s, "s", Check::positive, "t in v = min(d / t, v_max), eq (4)"),
         field("goal_tolerance_m", &P::goal_tolerance_m, "m", Check::positive,
-              "the last waypoint counts as reached within this distance"));
+              "the last waypoint counts as reached within this distance"),
+        field("station_keeping_m", &P::station_keeping_m, "m", Check::non_negative,
+              "once at its goal, a robot pushed farther than this from it (by its own avoidance) drives back "
+              "to within goal_tolerance_m; 0 = off: it stays where it was pushed"));
   }
 
   void validate(const std::string& prefix = "pursuit") const;
@@ -49,7 +53,8 @@ class PurePursuit {
   /// distance too (it equals lookahead_m except near the end of the path, where the target
   /// is the goal). The result is clamped with clamp_to_limits (curvature kept). A target
   /// behind the robot (|alpha| > pi/2) gives a turn on the spot at w_max: eq (4) would drive
-  /// away from it. Once the goal is within goal_tolerance_m the command is a stop.
+  /// away from it. Once the goal is within goal_tolerance_m the command is a stop, and stays
+  /// one (the goal is latched) unless station_keeping_m brings the robot back to it.
   PursuitCommand update(const Pose2& pose, const DiffDriveParams& drive);
 
   const std::vector<Vec2>& path() const { return path_; }
@@ -65,6 +70,7 @@ class PurePursuit {
   std::vector<Vec2> path_;
   PurePursuitParams params_;
   std::size_t segment_ = 0;
+  bool returning_ = false;  // at the goal, driving back to it (station_keeping_m)
   bool reached_ = false;
 };
 
