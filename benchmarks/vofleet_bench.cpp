@@ -316,6 +316,7 @@ int main(int argc, char** argv) {
   vofleet::StepTimes phases;
   vofleet::RunMetrics metrics;
   std::vector<long> arrival(config.robots.size(), -1);
+  std::vector<double> end_distance(config.robots.size(), 0.0);  // to the goal when run 0 ends (m)
   using clock = std::chrono::steady_clock;
   const auto budget_over = [&](clock::time_point start) {
     return std::chrono::duration<double>(clock::now() - start).count() > opt.budget_s;
@@ -340,6 +341,8 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < metrics.robots.size(); ++i) {
         const auto& t = metrics.robots[i].time_to_target_s;
         if (t) arrival[i] = std::lround(*t / config.dt_s);
+        const auto& path = config.robots[i].path;
+        if (!path.empty()) end_distance[i] = (sim.robots()[i].pose.position() - path.back()).norm();
       }
       if (budget_over(t0) && opt.repeats > 1) break;  // one run took the whole budget
     }
@@ -367,6 +370,13 @@ int main(int argc, char** argv) {
   std::string arrivals = "[";
   for (std::size_t i = 0; i < arrival.size(); ++i) arrivals += (i ? "," : "") + std::to_string(arrival[i]);
   arrivals += "]";
+  std::string ends = "[";
+  for (std::size_t i = 0; i < end_distance.size(); ++i) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%s%.4f", i ? "," : "", end_distance[i]);
+    ends += text;
+  }
+  ends += "]";
   const double first_run_robot_steps = n * static_cast<double>(std::max<std::size_t>(1, metrics.steps));
   const auto per = [&](double seconds) { return seconds / first_run_robot_steps * 1e6; };
   std::printf(
@@ -376,12 +386,14 @@ int main(int argc, char** argv) {
       "\"overlaps_robot_human\": %d, \"overlaps_at_fault\": %d, \"check_collisions\": %s, "
       "\"replay_mismatches\": %ld, "
       "\"phase_us_per_agent_step\": {\"index\": %.4f, \"control\": %.4f, \"move\": %.4f, "
-      "\"collisions\": %.4f, \"record\": %.4f}, \"planner_by_status\": %s, \"arrival_steps\": %s}\n",
+      "\"collisions\": %.4f, \"record\": %.4f}, \"planner_by_status\": %s, \"arrival_steps\": %s, "
+      "\"end_goal_distance_m\": %s}\n",
       config.robots.size(), config.humans.size(), step_us.size(), median(step_us), median(plan_us), metrics.steps,
       metrics.completed ? "true" : "false", arrived, config.check_collisions ? min_distance : -1.0, sum_radii,
       config.check_collisions ? metrics.collisions.total() : -1, metrics.collisions.robot_robot,
       metrics.collisions.robot_human, metrics.at_fault.total(), config.check_collisions ? "true" : "false",
       mismatches, per(phases.index_s),
-      per(phases.control_s), per(phases.move_s), per(phases.collisions_s), per(phases.record_s), by_status.c_str(), arrivals.c_str());
+      per(phases.control_s), per(phases.move_s), per(phases.collisions_s), per(phases.record_s), by_status.c_str(), arrivals.c_str(),
+      ends.c_str());
   return 0;
 }

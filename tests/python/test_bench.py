@@ -14,7 +14,7 @@ import pytest
 from vofleet import bench
 from vofleet.cli import main
 
-REQUIRED = {"scene", "n", "impl", "arrived", "us_per_agent_step", "steps", "completed", "min_distance", "sum_radii",
+REQUIRED = {"scene", "n", "impl", "arrived", "home_at_end", "us_per_agent_step", "steps", "completed", "min_distance", "sum_radii",
             "overlaps"}
 
 
@@ -34,12 +34,14 @@ def test_bench_smoke_run_writes_report_json_and_plot(tmp_path: Path, capsys: pyt
         assert REQUIRED <= set(r), r
         assert r["us_per_agent_step"] > 0 and math.isfinite(r["us_per_agent_step"])
         assert 0 <= r["arrived"] <= r["n"]
+        assert 0 <= r["home_at_end"] <= r["n"]
         assert r["steps"] > 0
     for r in rows:
         if r["impl"] == "vofleet-step":
             assert r["overlaps"] == 0, r  # four robots swap on a circle of 4 m or through a door
             assert r["overlaps_at_fault"] == 0, r
             assert r["completed"], r
+            assert r["home_at_end"] == r["n"], r  # none left pushed off its goal (station keeping)
         if r.get("driver") == "python-run":
             assert r["binding_us_per_call"] > 0 and math.isfinite(r["binding_us_per_call"]), r
     text = md.read_text()

@@ -82,7 +82,9 @@ def run_vofleet_cpp(scene: Scene, exe: Path, budget_s: float, repeats: int) -> l
     out = json.loads(done.stdout)
     arrival = np.asarray(out["arrival_steps"], dtype=float)
     in_time = int(((arrival >= 0) & (arrival <= ARRIVAL_FACTOR * scene.free_flight())).sum())
-    common = {"arrived": out["arrived"], "arrived_in_time": in_time, "steps": out["steps"],
+    ends = np.asarray(out["end_goal_distance_m"], dtype=float)
+    common = {"arrived": out["arrived"], "arrived_in_time": in_time,
+              "home_at_end": int((ends <= scene.radius_m).sum()), "steps": out["steps"],
               "last_arrival_steps": last_arrival(arrival),
               "completed": out["completed"], "sum_radii": scene.sum_radii_m, "min_distance": out["min_distance"],
               "overlaps": out["overlaps"], "overlaps_robot_robot": out["overlaps_robot_robot"],

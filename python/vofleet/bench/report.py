@@ -82,7 +82,8 @@ def _summary(rows: Sequence[dict]) -> list:
         if r is None or r.get("arrived") is None:
             return "-"
         cut = f", cut by the time budget at step {r['steps']}" if r.get("truncated") else ""
-        return (f"{r['arrived']}/{r['n']} ({r['arrived_in_time']} in time), last {_fmt(r.get('last_arrival_steps'))}, "
+        return (f"{r['arrived']}/{r['n']} ({r['arrived_in_time']} in time, {_fmt(r.get('home_at_end'))} at the end), "
+                f"last {_fmt(r.get('last_arrival_steps'))}, "
                 f"{_fmt(r.get('overlaps'))} overlaps{cut}")
     table: dict = {}
     for r in rows:
@@ -95,7 +96,8 @@ def _summary(rows: Sequence[dict]) -> list:
     if not table:
         return []
     lines = ["", "## Every scene at a glance", "",
-             "Each implementation's robots home of n (within 6x free flight: in time), the step of the last "
+             "Each implementation's robots home of n (within 6x free flight: in time; still within their radius "
+             "of their goal when the run ends: at the end), the step of the last "
              "one home and its contact episodes (FCL); `cost` is vofleet's planner over pyrvo's ORCA per "
              "agent-step; `last / ORCA` is vofleet's last arrival over ORCA's (both completed runs). A run cut "
              "by the time budget (`--budget-s`) says so: its robots not home may still have been on their way.", "",
@@ -120,7 +122,8 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
              f"- wall time of the run: {seconds:.0f} s" if math.isfinite(seconds) else "- wall time of the run: -", "",
              "Cost is the median over repeats of wall time per agent-step (µs), on one core. "
              "`ratio` is that cost over pyrvo's ORCA (do_step alone) on the same scene. "
-             "`arrived` counts robots at their goal (`in time`: within 6x their free-flight steps); "
+             "`arrived` counts robots that reached their goal (`in time`: within 6x their free-flight steps; "
+             "`at end`: within their radius of it when the run ends, as a robot pushed off its goal may not be); "
              "`steps` is the run's length (to completion, or the step limit, or the time budget: "
              "`trunc`). `min dist` is the least centre distance between two bodies, against the sum "
              "of radii; `overlaps` counts contact episodes. Both come from vofleet's FCL world for "
@@ -131,9 +134,9 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
              f"[{1 - SPEED_SPREAD:g}, 1]); free flight is measured without it. Every other parameter "
              "of vofleet is its default but for what the scene sets (radius, speeds, 400 samples, 10 "
              f"neighbours; `detour.standing_speed_mps` {STANDING_SPEED_MPS:g}, the default).", "",
-             "| scene | n | impl | driver | µs/agent-step | ratio | arrived | in time | last home | steps | "
+             "| scene | n | impl | driver | µs/agent-step | ratio | arrived | in time | at end | last home | steps | "
              "completed | min dist (m) | sum radii (m) | overlaps | note |",
-             "| --- | ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | --- |"]
+             "| --- | ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | --- |"]
     for r in rows:
         note = r.get("skipped", "")
         if r.get("truncated"):
@@ -149,7 +152,7 @@ def markdown(rows: Sequence[dict], machine: dict, command: str, seconds: float) 
         n_label = f"{r['n']}" + (f"+{r['humans']}h" if r.get("humans") else "")
         lines.append(" | ".join(["", r["scene"], n_label, r["impl"], r.get("driver", "-"),
                                  _fmt(r.get("us_per_agent_step"), 3), _fmt(r.get("ratio_to_pyrvo"), 2),
-                                 _fmt(r.get("arrived")), _fmt(r.get("arrived_in_time")),
+                                 _fmt(r.get("arrived")), _fmt(r.get("arrived_in_time")), _fmt(r.get("home_at_end")),
                                  _fmt(r.get("last_arrival_steps")), _fmt(r.get("steps")),
                                  _fmt(r.get("completed")), _fmt(r.get("min_distance"), 3),
                                  _fmt(r.get("sum_radii"), 2), overlaps_cell(r), note, ""]).strip())

@@ -37,6 +37,13 @@ def last_arrival(arrival_steps: np.ndarray) -> Optional[int]:
     return int(arrived.max()) if arrived.size else None
 
 
+def home_at_end(scene: Scene, positions: np.ndarray) -> int:
+    """Robots within their radius of their goal at `positions` (where the run ended): an
+    arrival counts the first time a robot was home, this whether it stayed there."""
+    delta = scene.goals - np.asarray(positions, dtype=float)[:, :2]
+    return int((np.hypot(delta[:, 0], delta[:, 1]) <= scene.radius_m).sum())
+
+
 class Outcome:
     """Arrivals, overlaps and the least distance of a run, from vofleet's FCL world."""
 
@@ -47,9 +54,11 @@ class Outcome:
                       if check_collisions else None)
         self.arrival_step = np.full(scene.n, -1, dtype=np.int64)
         self.steps = 0
+        self.positions = scene.starts[:, :2].copy()
 
     def update(self, positions: np.ndarray, human_positions: np.ndarray, arrived: np.ndarray) -> None:
         self.steps += 1
+        self.positions = np.asarray(positions, dtype=float)
         new = arrived & (self.arrival_step < 0)
         self.arrival_step[new] = self.steps
         if self.world is not None:
@@ -60,7 +69,8 @@ class Outcome:
         ff = self.scene.free_flight()
         arrived = self.arrival_step >= 0
         in_time = arrived & (self.arrival_step <= ARRIVAL_FACTOR * ff)
-        row = {"arrived": int(arrived.sum()), "arrived_in_time": int(in_time.sum()), "steps": int(self.steps),
+        row = {"arrived": int(arrived.sum()), "arrived_in_time": int(in_time.sum()),
+               "home_at_end": home_at_end(self.scene, self.positions), "steps": int(self.steps),
                "last_arrival_steps": last_arrival(self.arrival_step),
                "completed": bool(arrived.all()), "sum_radii": self.scene.sum_radii_m,
                "min_distance": None, "overlaps": None}
@@ -240,7 +250,9 @@ def _vofleet_outcome(scene: Scene, sim: Any, steps: int) -> dict:
             in_time += int(arrival[i] <= ARRIVAL_FACTOR * ff[i])
     clearance = metrics.min_clearance_m
     oscillation = [r.w_sign_changes_per_min for r in metrics.robots]
-    return {"arrived": arrived, "arrived_in_time": in_time, "steps": int(steps), "last_arrival_steps": last_arrival(arrival),
+    positions = np.array([[r.pose.x, r.pose.y] for r in sim.robots])
+    return {"arrived": arrived, "arrived_in_time": in_time, "home_at_end": home_at_end(scene, positions),
+            "steps": int(steps), "last_arrival_steps": last_arrival(arrival),
             "completed": bool(metrics.completed), "sum_radii": scene.sum_radii_m,
             "w_sign_changes_per_min": statistics.mean(oscillation) if oscillation else None,
             "min_distance": clearance + scene.sum_radii_m if math.isfinite(clearance) else None,
