@@ -15,8 +15,9 @@
 // Prints one JSON object on stdout: the medians over the repeats of the cost per robot-step of
 // the whole step (Simulation::step in a plain C++ loop, nothing else timed in that run) and of
 // the planner alone (a second run, below), and what the run did (steps, completed, each
-// robot's arrival step, overlaps by class and min distance from FCL). A run stops at the
-// scene's time limit, after --max-steps, or once it has taken --budget-s seconds.
+// robot's arrival step and its distance to its goal when the run ends, overlaps by class and
+// min distance from FCL). A run stops at the scene's time limit, after --max-steps, or once it
+// has taken --budget-s seconds.
 //
 // The planner alone is timed by replay: after each step, every robot's planner call of that
 // step is made again on a planner of its own, with the same inputs (the state before the step,
