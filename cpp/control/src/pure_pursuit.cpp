@@ -103,8 +103,8 @@ PursuitCommand PurePursuit::update(const Pose2& pose, const DiffDriveParams& dri
   out.reached = reached_;
   if (reached_) {
     out.target = path_.back();
-    // Station keeping: pushed off the goal (by another robot's avoidance, or its own), drive
-    // back until within the tolerance again.
+    // Station keeping: moved off the goal (avoiding those that pass), drive back until within
+    // the tolerance again.
     const double keep = params_.station_keeping_m;
     returning_ = keep > 0.0 && out.distance_to_goal_m > (returning_ ? params_.goal_tolerance_m : keep);
     if (returning_) out.command = steer_towards(pose, out.target, params_.time_constant_s, drive);

@@ -142,7 +142,7 @@ enum class ControlFlag : std::uint32_t {
   polygon_simplified = 1u << 2,    ///< a polygon was replaced by its enclosing circle
   invalid_input = 1u << 3,         ///< non-finite or negative input: the command is a stop
   no_leader = 1u << 4,             ///< a follower without a leader pose: braking
-  reached = 1u << 5,               ///< a path follower at its goal: stopped
+  reached = 1u << 5,               ///< a path follower at its goal (station keeping: PurePursuitParams)
 };
 
 struct ControlOutput {
