@@ -2012,6 +2012,10 @@ class Controller:
         """
         A robot that follows `path` ((N, 2) waypoints, m) with Pure Pursuit.
         """
+    def reconfigure(self, config: ControllerConfig) -> None:
+        """
+        New parameters for the same robot (live tuning): checked first (ConfigError, nothing changes); the path, the progress along it, the slot and the detour side are kept.
+        """
     def reset(self) -> None:
         ...
     def set_slot(self, slot: SlotOffset) -> bool:

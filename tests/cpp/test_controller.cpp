@@ -319,6 +319,67 @@ TEST(Controller, BadConfigurationThrowsNamingTheField) {
   EXPECT_THROW((void)Controller::path_follower(ControllerConfig{}, {}), ConfigError);
 }
 
+// Live tuning: reconfigure() with the same parameters changes nothing of what follows (the
+// path, the progress along it and the detour side are kept, bit for bit), new limits hold from
+// the next cycle on, and a bad configuration is refused without touching the controller.
+TEST(Controller, ReconfigureKeepsTheProgressAndAppliesTheNewLimits) {
+  const ControllerConfig cfg = small_config();
+  // A path that doubles back 1 m beside itself: a controller that lost its progress would
+  // take the robot on the way back for one on the way out.
+  const std::vector<Vec2> path{{0, 0}, {6, 0}, {6, 1}, {3, 1}, {0, 1}};
+  Controller tuned = Controller::path_follower(cfg, path);
+  Controller plain = Controller::path_follower(cfg, path);
+  const std::vector<StaticObstacle> statics{StaticObstacle::make_circle({3.0, -1.5}, 0.3)};
+  Perception in;
+  in.statics = statics.data();
+  in.static_count = statics.size();
+  in.dt_s = 0.05;
+  Pose2 pose{0, 0, 0};
+  Twist velocity;
+  auto step = [&](Controller& c) {
+    in.pose = pose;
+    in.velocity = velocity;
+    return c.update(in);
+  };
+  for (int cycle = 0; cycle < 1000 && !(pose.y > 0.7 && pose.x < 1.5); ++cycle) {
+    const ControlOutput a = step(tuned), b = step(plain);
+    ASSERT_EQ(a.command.v, b.command.v);
+    velocity = a.command;
+    pose = integrate(pose, velocity, in.dt_s);
+  }
+  ASSERT_TRUE(pose.y > 0.7 && pose.x < 1.5) << "the robot is on the way back: " << pose.x << ", " << pose.y;
+  tuned.reconfigure(cfg);
+  for (int cycle = 0; cycle < 40; ++cycle) {
+    const ControlOutput a = step(tuned), b = step(plain);
+    ASSERT_EQ(a.command.v, b.command.v) << "cycle " << cycle;
+    ASSERT_EQ(a.command.w, b.command.w) << "cycle " << cycle;
+    ASSERT_EQ(a.target, b.target) << "cycle " << cycle;
+    velocity = a.command;
+    pose = integrate(pose, velocity, in.dt_s);
+  }
+  ControllerConfig slow = cfg;
+  slow.drive.v_max_mps = 0.2;
+  slow.max_neighbours = 3;
+  tuned.reconfigure(slow);
+  EXPECT_EQ(tuned.config().drive.v_max_mps, 0.2);
+  for (int cycle = 0; cycle < 60; ++cycle) {
+    const ControlOutput a = step(tuned);
+    EXPECT_TRUE(within_limits(a.command, slow.drive)) << "cycle " << cycle << ": v " << a.command.v;
+    EXPECT_GT(a.target.y(), 0.7) << "still on the way back, not on the way out";
+    velocity = a.command;
+    pose = integrate(pose, velocity, in.dt_s);
+  }
+  ControllerConfig bad = slow;
+  bad.vo.horizon_s = -1.0;
+  try {
+    tuned.reconfigure(bad);
+    FAIL() << "no exception";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "controller.vo.horizon_s");
+  }
+  EXPECT_EQ(tuned.config().vo.horizon_s, slow.vo.horizon_s) << "a refused configuration changes nothing";
+}
+
 // The leader's preferred command is scaled by leader_speed_scale of the error it is given, v and
 // w alike (the same path, slower); followers ignore the field.
 TEST(ControllerLeaderSlowdown, ScalesTheLeadersPreferredCommand) {

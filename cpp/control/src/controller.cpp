@@ -76,14 +76,27 @@ Controller::Controller(const ControllerConfig& config, std::vector<Vec2> path, b
   if (!std::isfinite(slot_.forward_m) || !std::isfinite(slot_.left_m)) {
     throw ConfigError("slot", "must be finite", "a non-finite offset");
   }
-  // Every buffer at its capacity now, so that update() never allocates.
+  reserve_buffers();
+}
+
+// Every buffer at its capacity, so that update() never allocates.
+void Controller::reserve_buffers() {
   planner_.reserve(config_.max_neighbours, config_.max_statics);
   neighbours_.reserve(config_.max_neighbours);
-  heap_.reserve(config_.max_neighbours);
   standing_.reserve(config_.max_neighbours);
   statics_.resize(config_.max_statics);
   for (StaticObstacle& o : statics_) o.polygon.vertices.reserve(config_.max_polygon_vertices);
   heap_.reserve(std::max(config_.max_neighbours, config_.max_statics));
+}
+
+void Controller::reconfigure(const ControllerConfig& config) {
+  config.validate();
+  VoPlanner planner(config.vo, config.drive);  // may throw too: before anything changes
+  if (pursuit_) pursuit_->set_params(config.pursuit);
+  config_ = config;
+  planner_ = std::move(planner);
+  symmetry_scale_ = config_.symmetry_scale();
+  reserve_buffers();
 }
 
 Controller Controller::path_follower(const ControllerConfig& config, std::vector<Vec2> path) {

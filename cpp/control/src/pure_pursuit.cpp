@@ -43,6 +43,11 @@ PurePursuit::PurePursuit(std::vector<Vec2> path, PurePursuitParams params)
   }
 }
 
+void PurePursuit::set_params(const PurePursuitParams& params) {
+  params.validate();
+  params_ = params;
+}
+
 void PurePursuit::reset() {
   segment_ = 0;
   returning_ = false;

@@ -99,6 +99,9 @@ void init_controller(py::module_& m) {
           "its followers (m; NaN: unknown). Never raises; invalid input gives a stop with "
           "ControlFlag.invalid_input.")
       .def("reset", &Controller::reset)
+      .def("reconfigure", &Controller::reconfigure, py::arg("config"),
+           "New parameters for the same robot (live tuning): checked first (ConfigError, nothing "
+           "changes); the path, the progress along it, the slot and the detour side are kept.")
       .def_property_readonly("is_follower", &Controller::is_follower)
       .def_property_readonly("reached", &Controller::reached)
       .def_property_readonly("config", &Controller::config, py::return_value_policy::copy);

@@ -182,6 +182,12 @@ class Controller {
   bool set_slot(const SlotOffset& slot) noexcept;
   const SlotOffset& slot() const { return slot_; }
 
+  /// New parameters for the same robot (live tuning): checked first (ConfigError, and nothing
+  /// changes), then the planner and the buffers are rebuilt for them. The path and the progress
+  /// along it, the slot, the goal latch and the detour side are kept, so a robot under way goes
+  /// on from where it is. Allocates: call it between cycles, not in a real-time loop.
+  void reconfigure(const ControllerConfig& config);
+
   bool is_follower() const { return follower_; }
   bool reached() const;
   const ControllerConfig& config() const { return config_; }
@@ -189,6 +195,7 @@ class Controller {
  private:
   Controller(const ControllerConfig& config, std::vector<Vec2> path, bool follower,
              const SlotOffset& slot);
+  void reserve_buffers();
   const MovingDisc* select_neighbours(const Perception& in, std::size_t& count, ControlOutput& out);
   const StaticObstacle* select_statics(const Perception& in, std::size_t& count, ControlOutput& out);
 

@@ -59,6 +59,8 @@ class PurePursuit {
 
   const std::vector<Vec2>& path() const { return path_; }
   const PurePursuitParams& params() const { return params_; }
+  /// New parameters (checked: ConfigError, nothing changed); the path and the progress stay.
+  void set_params(const PurePursuitParams& params);
   bool reached() const { return reached_; }
   /// Index of the path segment the robot is projected on.
   std::size_t segment() const { return segment_; }
