@@ -37,7 +37,22 @@ CASES = {
     # name: (node, params, what the line must say)
     "missing scenario file": ("leader", {"scenario": "/nonexistent/scenario.yaml", "robot": "robot1"},
                               ["~scenario: /nonexistent/scenario.yaml: cannot read the file"]),
-    "no scenario": ("follower", {"robot": "robot2"}, ["~scenario: is required"]),
+    # Without a scenario the robot comes from the server (issue 21), with the format's checks.
+    "no scenario, no leader": ("follower", {"robot": "robot2"}, ["~leader: is required without ~scenario"]),
+    "server value out of range": ("leader", {"robot": "r1", "drive": {"v_max_mps": 5000.0}},
+                                  ["~drive/v_max_mps: must be <= 100"]),
+    "server key misspelt": ("leader", {"robot": "r1", "vo": {"horizn_s": 3.0}},
+                            ["~vo/horizn_s: ", "horizon_s"]),
+    "server slot incomplete": ("follower", {"robot": "r2", "leader": "r1", "slot": {"distance_m": 1.0, "angle_deg": 30}},
+                               ["~slot/side: is required"]),
+    "slot for a leader": ("leader", {"robot": "r1", "slot": {"forward_m": -1.0, "left_m": 1.0}},
+                          ["~slot: is for a follower"]),
+    "other robots not names": ("leader", {"robot": "r1", "robots": [3]}, ["~robots[0]: must be a robot name"]),
+    "server value over the scenario": ("follower", {"scenario": GOOD, "robot": "robot2",
+                                                      "tracker": {"time_constant_s": -1.0}},
+                                         ["~tracker/time_constant_s: must be > 0, got -1"]),
+    "fleet keys with a scenario": ("leader", {"scenario": GOOD, "robot": "robot1", "robots": ["robot2"]},
+                                   ["~robots: is only read without ~scenario"]),
     "invalid scenario": ("world", {"scenario": "BAD"},
                          ["~scenario: ", "bad.yaml: defaults.drive.v_max_mps: must be > 0, got -0.5"]),
     "implausible scenario": ("leader", {"scenario": "BAD_SIZE", "robot": "robot1"},
@@ -76,7 +91,7 @@ def test_bad_input_gives_one_clear_line(case: str, tmp_path: Path) -> None:
     rospy.set_param("/use_sim_time", True)
     args = [f"__name:={name}"]
     for key, value in params.items():
-        if value in BAD_FILES:
+        if isinstance(value, str) and value in BAD_FILES:
             value = _bad_scenario(tmp_path, value)
         # Set on the server, typed, as a launch file would.
         rospy.set_param(f"/{name}/{key}", value)

@@ -60,8 +60,9 @@ def test_leader_slows_down_for_its_followers_error(recorder, probe_node: str, tm
             """The inputs stamped at tick k (errors: follower -> (status, distance)), then the clock."""
             stamp = rospy.Time(0, k * DT_NS)
             for i, name in enumerate(names):
+                # In the fleet frame: no world here publishes a transform from another one.
                 odom[i].publish(convert.odometry_to_msg(poses[i], convert.twist_from_msg(convert.Twist()), stamp,
-                                                        f"{name}/odom", f"{name}/base_link"))
+                                                        "map", f"{name}/base_link"))
             obstacles.publish(convert.obstacles_to_msg([], [], stamp, "map", []))
             for name, (status, distance) in errors.items():
                 msg = ControllerState(robot=name, role="follower", status=status, distance_to_target=distance)

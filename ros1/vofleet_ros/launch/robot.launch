@@ -16,7 +16,8 @@
   <arg name="leader_timeout_s" default="0.5" doc="followers brake when the leader is older than this (s)"/>
 
   <group ns="$(arg robot)">
-    <node pkg="vofleet_ros" type="$(arg role)" name="$(arg role)" output="screen" required="true">
+    <!-- clear_params: what an earlier run (or dynamic_reconfigure) left on the server is not taken. -->
+    <node pkg="vofleet_ros" type="$(arg role)" name="$(arg role)" output="screen" required="true" clear_params="true">
       <param name="scenario" value="$(arg scenario)"/>
       <param name="robot" value="$(arg robot)"/>
       <param name="use_scenario_obstacles" value="$(arg use_scenario_obstacles)"/>

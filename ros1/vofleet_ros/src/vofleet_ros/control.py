@@ -18,6 +18,7 @@ here again.
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass
 from typing import Optional, Sequence
@@ -48,33 +49,73 @@ class HumanView:
     radius_m: float
 
 
-def controller_config(world: _core.WorldConfig, index: int) -> _core.ControllerConfig:
+def controller_config(world: _core.WorldConfig, index: int,
+                      capacities: Optional[_core.ControllerConfig] = None) -> _core.ControllerConfig:
     """Robot ``index``'s ControllerConfig, as the Simulation builds it (controller_config() in
-    cpp/sim/src/world_config.cpp): capacities that never truncate what the scenario holds."""
-    return _core.controller_config(robot=world.robots[index], world=world)
+    cpp/sim/src/world_config.cpp): capacities that never truncate what the scenario holds, or
+    those of ``capacities`` (obstacles that come from a topic, not from the scenario)."""
+    cc = _core.controller_config(robot=world.robots[index], world=world)
+    if capacities is not None:
+        cc.max_neighbours = capacities.max_neighbours
+        cc.max_statics = capacities.max_statics
+        cc.max_polygon_vertices = capacities.max_polygon_vertices
+    return cc
 
 
 class RobotController:
     """The controller of robot ``index`` of a scenario's WorldConfig: one ``vofleet.Controller``,
-    which keeps what the Simulation keeps per robot between steps (path progress, detour side)."""
+    which keeps what the Simulation keeps per robot between steps (path progress, detour side).
+    A path follower whose robot has no path yet has none (``controller`` None) until
+    :meth:`set_path`."""
 
-    def __init__(self, world: _core.WorldConfig, index: int) -> None:
+    def __init__(self, world: _core.WorldConfig, index: int,
+                 capacities: Optional[_core.ControllerConfig] = None) -> None:
         self.world = world
         self.index = index
         self.config = world.robots[index]
         self.robot_count = len(world.robots)
-        cc = controller_config(world, index)
+        self.capacities = capacities
+        self.controller_config = controller_config(world, index, capacities)
+        self.controller: Optional[_core.Controller] = None
+        self.path: list = list(self.config.path)
         if self.config.is_follower():
-            self.controller = _core.Controller.follower(cc, self.config.slot)
-        else:
-            self.controller = _core.Controller.path_follower(cc, self.config.path)
+            self.controller = _core.Controller.follower(self.controller_config, self.config.slot)
+        elif self.path:
+            self.controller = _core.Controller.path_follower(self.controller_config, self.path)
+
+    @property
+    def has_path(self) -> bool:
+        return self.controller is not None
+
+    def set_path(self, path) -> None:
+        """A path follower's new path ((N, 2) waypoints in the fleet frame, m; empty: none, the
+        robot stands): it starts on it as a new controller would. Raises ConfigError for a
+        non-finite waypoint."""
+        assert not self.config.is_follower()
+        self.path = [tuple(p) for p in path]
+        self.controller = (_core.Controller.path_follower(self.controller_config, self.path)
+                           if self.path else None)
+
+    def reconfigure(self, robot: _core.RobotConfig) -> None:
+        """New parameters of the robot (live tuning), from the next step on; the path, the
+        progress along it, the slot and the detour side are kept (Controller.reconfigure).
+        Raises ConfigError (nothing changed) for values out of range."""
+        robots = list(self.world.robots)
+        robots[self.index] = robot
+        world = copy.deepcopy(self.world)
+        world.robots = robots
+        cc = controller_config(world, self.index, self.capacities)
+        if self.controller is not None:
+            self.controller.reconfigure(cc)
+        self.world, self.config, self.controller_config = world, robot, cc
 
     @property
     def is_follower(self) -> bool:
-        return self.controller.is_follower
+        return bool(self.config.is_follower())
 
     def stop(self, current: _core.Twist, dt_s: float) -> _core.Twist:
-        """Braking to a stop within the acceleration limits."""
+        """Braking to a stop within the acceleration limits (and what a path follower without a
+        path does)."""
         return _core.apply_limits(_core.Twist(0.0, 0.0), current, dt_s, self.config.drive)
 
     def neighbours(self, robots: Sequence[RobotView], humans: Sequence[HumanView]) -> list[_core.MovingDisc]:

@@ -1,12 +1,19 @@
 """The ``leader`` and ``follower`` nodes: one robot's controller, on a timer at ``~rate_hz``.
 
-Inputs: its own ``odom``, every other robot's ``/<name>/odom`` of the scenario, ``/obstacles``
-(humans and static obstacles), for a follower its leader's ``/<leader>/controller_state``, and
-for a leader (a path follower that others follow) each of its followers'
-``/<follower>/controller_state``. Outputs: ``cmd_vel`` (geometry_msgs/Twist) and
-``controller_state`` (vofleet_ros/ControllerState) at every tick. The step itself is
-:class:`vofleet_ros.control.RobotController`, i.e. a ``vofleet.Controller``: the core's
-per-robot controller, the one the Simulation runs.
+Inputs: its own ``odom``, every other robot's ``/<name>/odom``, ``/obstacles`` (humans and
+static obstacles), for a follower its leader's ``/<leader>/controller_state``, and for a leader
+each of its followers' ``/<follower>/controller_state``; a leader also takes its path from
+``path`` (nav_msgs/Path) and a single goal from ``goal`` (geometry_msgs/PoseStamped, so that
+RViz's ``move_base_simple/goal`` can be remapped onto it): a new one replaces the old one, an
+empty Path clears it. Outputs: ``cmd_vel`` (geometry_msgs/Twist) and ``controller_state``
+(vofleet_ros/ControllerState) at every tick, ``/diagnostics`` once a second
+(:mod:`vofleet_ros.diagnostics`), and a dynamic_reconfigure server (:mod:`vofleet_ros.tuning`).
+The step itself is :class:`vofleet_ros.control.RobotController`, i.e. a ``vofleet.Controller``:
+the core's per-robot controller, the one the Simulation runs.
+
+The robot comes from ``~scenario``, from the parameter server, or both (the server's values
+win): :mod:`vofleet_ros.robot_params`. A leader without a path (none in its scenario, none
+received yet) stands still, and its controller_state (STOPPED) says that it waits for one.
 
 Formation-aware avoidance (the scenario's ``vo.weight_slot`` and ``leader_slowdown``): a
 follower passes its leader's odometry twist as ``leader_velocity`` (where its slot is going);
@@ -16,11 +23,12 @@ STOPPED, or NaN (unknown: no slowdown) when there is none. With simulated time a
 also waits (``~input_sync_s``) for its followers' states of the tick, so that it hears the
 errors of the same instant, as in the Simulation.
 
-All poses must be in one fixed frame (the world node's odometry frames coincide with ``map``;
-on real robots remap the odometry topics to poses in a shared frame). A node brakes to a stop
-(and says so in a throttled warning) when its own odometry is older than ``~odom_timeout_s``;
-a follower also when its leader's odometry or its leader's controller_state is older than
-``~leader_timeout_s``, and follows again as soon as fresh data arrive.
+Frames: the controller plans in ``~fleet_frame`` (default ``map``); odometry, obstacles and
+goals in any other frame are transformed into it with tf2 (:mod:`vofleet_ros.frames`). A node
+brakes to a stop (and says so in a throttled warning) when its own odometry is older than
+``~odom_timeout_s``; a follower also when its leader's odometry or its leader's
+controller_state is older than ``~leader_timeout_s``, and follows again as soon as fresh data
+arrive.
 """
 
 from __future__ import annotations
@@ -34,20 +42,24 @@ import rospy
 
 from vofleet import _core
 
+import rosgraph.names
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path
+
 from . import convert
-from .control import RobotController, RobotView
+from .control import RobotController, RobotView, controller_config
+from .diagnostics import ControllerDiagnostics
+from .frames import FleetFrame
 from .log import warn_throttled
 from .params import BadInput, Param, fail, load_scenario_or_fail, read_params
+from .robot_params import FLEET_KEYS, ROBOT_KEYS, RobotSetup, robot_setup
+from .tuning import Tuning
 from vofleet_ros.msg import ControllerState, ObstacleArray
-
-
-#: The shared frame the odometry poses are taken to be in (see the module's docstring).
-FIXED_FRAME = "map"
 
 
 def params_for(role: str) -> list[Param]:
     params = [
-        Param("scenario", None, "str", doc="path of a scenario file"),
+        Param("scenario", "", "str", doc="path of a scenario file ('' = the robot from the parameter server)"),
         Param("robot", "", "str", doc="the robot's name in the scenario ('' = the node's namespace)"),
         Param("rate_hz", 0.0, "float", "non_negative", "control rate (Hz); 0 = 1 / the scenario's dt_s"),
         Param("odom_timeout_s", 0.5, "float", "positive",
@@ -58,6 +70,10 @@ def params_for(role: str) -> list[Param]:
               doc="take the static obstacles from the scenario file instead of /obstacles"),
         Param("startup_timeout_s", 60.0, "float", "positive",
               "with /use_sim_time: wall s to wait at the start for a publisher on every input"),
+        Param("fleet_frame", "map", "str", doc="the frame the fleet plans in; inputs in others go through tf2"),
+        Param("transform_wait_s", 0.2, "float", "non_negative",
+              "wall s a message waits for its transform into the fleet frame before it is dropped"),
+        Param("diagnostic_period", 1.0, "float", "positive", "s between two reports on /diagnostics"),
     ]
     if role == "follower":
         params.append(Param("leader_timeout_s", 0.5, "float", "positive",
@@ -76,28 +92,29 @@ class _Latest:
 
 
 class ControllerNode:
-    def __init__(self, role: str, scenario, params: dict, index: int):
+    def __init__(self, role: str, setup: RobotSetup, params: dict):
         self.role = role
         self.p = params
-        self.world = scenario.world
-        self.index = index
-        self.controller = RobotController(self.world, index)
-        self.config = self.world.robots[index]
+        self.world = setup.world
+        self.index = setup.index
+        self.controller = RobotController(self.world, self.index, setup.capacities)
+        self.config = self.world.robots[self.index]
         self.name = self.config.name
         self.names = [r.name for r in self.world.robots]
-        self.role_name = _core.robot_roles(self.world)[index].name
+        self.role_name = _core.robot_roles(self.world)[self.index].name
         rate = params["rate_hz"] or 1.0 / self.world.dt_s
         self.period_ns = int(round(1e9 / rate))
         self.dt_s = self.period_ns * 1e-9
         self.sim_time = bool(rospy.get_param("/use_sim_time", False))
         self.leader_index = self.names.index(self.config.leader) if self.config.leader else -1
+        self.frames = FleetFrame(params["fleet_frame"], params["transform_wait_s"])
         self._cond = threading.Condition()
         self.odom = [_Latest() for _ in self.names]
         self.obstacles = _Latest()
         self.leader_state = _Latest()
+        self._new_path: Optional[list] = None  # a path from a topic, for the next tick
         # A leader's followers: their controller_state (stamp, (status, distance_to_target)).
-        self.follower_indices = [] if self.config.is_follower() else [
-            j for j, r in enumerate(self.world.robots) if r.leader == self.name]
+        self.follower_indices = list(setup.followers)
         self.follower_states = {j: _Latest() for j in self.follower_indices}
         # Inputs a tick waits for (sim time): odometry by index, "obstacles", ("state", j), and a
         # follower's "leader state" of the tick before (the leader's of this tick waits for ours).
@@ -114,7 +131,7 @@ class ControllerNode:
         self.cmd_pub: Optional[rospy.Publisher] = None
         self.subs = []
         for i, name in enumerate(self.names):
-            topic = "odom" if i == index else f"/{name}/odom"
+            topic = "odom" if i == self.index else f"/{name}/odom"
             self.subs.append(rospy.Subscriber(topic, convert.Odometry, self._on_odom, i, queue_size=10))
         self.subs.append(rospy.Subscriber("/obstacles", ObstacleArray, self._on_obstacles, queue_size=10))
         if self.leader_index >= 0:
@@ -125,16 +142,49 @@ class ControllerNode:
         self.state_subs = {j: rospy.Subscriber(f"/{self.names[j]}/controller_state", ControllerState,
                                                self._on_follower_state, j, queue_size=10)
                            for j in self.follower_indices}
+        # A leader's path and goal (not waited for: a path comes when someone sends one).
+        self.goal_subs = [] if self.controller.is_follower else [
+            rospy.Subscriber("path", Path, self._on_goal, 0, queue_size=1),
+            rospy.Subscriber("goal", PoseStamped, self._on_goal, 1, queue_size=1)]
         if params["use_scenario_obstacles"]:
             self._statics = list(self.world.statics)
         else:
             self._statics = []
+        self.diagnostics = ControllerDiagnostics(self.name, role, self.dt_s, self._input_ages)
+        self.tuning = Tuning(self.config, self._check_robot)
+
+    def _check_robot(self, robot: _core.RobotConfig) -> Optional[str]:
+        """The core's checks of a tuned robot (ControllerConfig.validate): None, or the problem."""
+        robots = list(self.world.robots)
+        robots[self.index] = robot
+        world = _core.WorldConfig()
+        world.robots = robots
+        world.statics = self.world.statics
+        world.max_neighbours = self.world.max_neighbours
+        try:
+            controller_config(world, self.index, self.controller.capacities).validate("robot")
+        except _core.ConfigError as error:
+            return str(error)
+        return None
+
+    def _input_ages(self) -> list[tuple[str, Optional[float]]]:
+        """The age of each input now (s; None: never heard), for the diagnostics."""
+        now = rospy.get_rostime()
+        with self._cond:
+            ages = [(self.subs[self.index].resolved_name, self._age(self.odom[self.index], now))]
+            if self.leader_index >= 0:
+                ages.append((self.subs[self.leader_index].resolved_name, self._age(self.odom[self.leader_index], now)))
+                ages.append((self.leader_state_sub.resolved_name, self._age(self.leader_state, now)))
+            ages.append(("/obstacles", self._age(self.obstacles, now)))
+            ages += [(self.state_subs[j].resolved_name, self._age(self.follower_states[j], now))
+                     for j in self.follower_indices]
+        return ages
 
     # ---- inputs -----------------------------------------------------------------------------
 
     def _on_odom(self, msg, i: int) -> None:
         try:
-            value = convert.odometry_from_msg(msg)
+            value = self.frames.odometry(msg)
         except convert.BadMessage as error:
             topic = self.subs[i].resolved_name
             warn_throttled(topic, 2.0, f"{topic}: dropped an Odometry: {error}")
@@ -146,7 +196,7 @@ class ControllerNode:
 
     def _on_obstacles(self, msg) -> None:
         try:
-            statics, humans = convert.obstacles_from_msg(msg)
+            statics, humans = self.frames.obstacles(msg)
         except convert.BadMessage as error:
             warn_throttled("/obstacles", 2.0, f"/obstacles: dropped an ObstacleArray: {error}")
             return
@@ -154,6 +204,20 @@ class ControllerNode:
             self.obstacles.stamp, self.obstacles.value = msg.header.stamp, (statics, humans)
             self._sync.add("obstacles")
             self._cond.notify_all()
+
+    def _on_goal(self, msg, which: int) -> None:
+        """A Path (``which`` 0) or a single goal (1): the leader's new path, from the next tick."""
+        try:
+            points = self.frames.path(msg) if which == 0 else [self.frames.pose_stamped(msg)]
+        except convert.BadMessage as error:
+            topic = self.goal_subs[which].resolved_name
+            warn_throttled(topic, 2.0, f"{topic}: dropped a {type(msg).__name__}: {error}")
+            return
+        with self._cond:
+            self._new_path = points
+        what = (f"a goal at ({points[0][0]:.2f}, {points[0][1]:.2f})" if which == 1 else
+                f"a path of {len(points)} waypoints" if points else "an empty path: standing still")
+        rospy.loginfo(f"{self.name}: {what} in {self.frames.frame}")
 
     def _from_another_run(self, msg, topic: str) -> bool:
         """With simulated time, a state stamped more than two periods past this node's clock
@@ -265,8 +329,25 @@ class ControllerNode:
                 errors.append(distance)
         return _core.followers_error(errors)
 
+    def _apply_changes(self) -> None:
+        """A tuned robot (dynamic_reconfigure) and a new path take effect at the tick."""
+        robot = self.tuning.take()
+        if robot is not None:
+            try:
+                self.controller.reconfigure(robot)
+            except _core.ConfigError as error:  # checked before it was taken: not expected
+                rospy.logerr(f"{self.name}: dynamic_reconfigure: not taken: {error}")
+        with self._cond:
+            path, self._new_path = self._new_path, None
+        if path is not None:
+            try:
+                self.controller.set_path(path)
+            except _core.ConfigError as error:
+                rospy.logwarn(f"{self.name}: dropped a path: {error}")
+
     def tick(self, now: rospy.Time, started: rospy.Time) -> None:
         self._wait_inputs(now)
+        self._apply_changes()
         with self._cond:
             odom = [o.value for o in self.odom]
             own_age = self._age(self.odom[self.index], now)
@@ -296,9 +377,15 @@ class ControllerNode:
         if reason:
             self._stop(now, current, key, reason)
             return
+        if not self.controller.has_path:
+            self._stop(now, current, "path", f"waiting for a path on {self.goal_subs[0].resolved_name} or a goal on "
+                                             f"{self.goal_subs[1].resolved_name}", waiting=True)
+            return
         if self._stopped_because:
-            rospy.loginfo(f"{self.name}: inputs fresh again: {self.role} control resumes")
+            rospy.loginfo(f"{self.name}: {'a path' if self._stopped_because == 'path' else 'inputs fresh again'}: "
+                          f"{self.role} control resumes")
             self._stopped_because = ""
+            self.diagnostics.set_state("")
         statics, humans = obstacles if obstacles is not None else ([], [])
         if self.p["use_scenario_obstacles"]:
             statics = self._statics
@@ -306,8 +393,10 @@ class ControllerNode:
                   for j in range(len(self.names)) if j != self.index and odom[j] is not None]
         # A follower's leader: its pose, and its executed (v, w) for where the slot is going.
         leader_pose, leader_velocity = odom[self.leader_index] if self.leader_index >= 0 else (None, None)
+        started_s = time.perf_counter()
         out = self.controller.step(pose, current, self.dt_s, leader_pose, robots, humans, statics,
                                    leader_velocity=leader_velocity, followers_error_m=followers_error_m)
+        cost_s = time.perf_counter() - started_s
         if out.has(_core.ControlFlag.invalid_input):
             warn_throttled("invalid input", 5.0, f"{self.name}: the controller refused a non-finite or negative "
                                                  "input: stopping")
@@ -324,18 +413,24 @@ class ControllerNode:
                                            out.steer_target, out.samples_evaluated, distance,
                                            out.has(_core.ControlFlag.reached)))
         self.cmd_pub.publish(convert.twist_to_msg(out.command))
+        self.diagnostics.tick(rospy.get_rostime().to_sec(), int(out.plan), cost_s)
+        self.diagnostics.update()
 
-    def _stop(self, now: rospy.Time, current: _core.Twist, key: str, reason: str) -> None:
+    def _stop(self, now: rospy.Time, current: _core.Twist, key: str, reason: str, waiting: bool = False) -> None:
+        """Brakes to a stop: an input is missing or stale, or (``waiting``) a leader has no path."""
         if key != self._stopped_because:
-            rospy.logwarn(f"{self.name}: {reason}: braking to a stop")
-        else:
+            (rospy.loginfo if waiting else rospy.logwarn)(f"{self.name}: {reason}: braking to a stop")
+        elif not waiting:
             warn_throttled("stopped", 5.0, f"{self.name}: {reason}: stopped")
         self._stopped_because = key
+        self.diagnostics.set_state(reason, waiting)
         command = self.controller.stop(current, self.dt_s)
         pose = self.odom[self.index].value[0]
         self.state_pub.publish(self._state(now, ControllerState.STOPPED, _core.Twist(), command, pose.position(),
                                            pose.position(), 0, 0.0, False, reason))
         self.cmd_pub.publish(convert.twist_to_msg(command))
+        self.diagnostics.tick(rospy.get_rostime().to_sec(), ControllerState.STOPPED)
+        self.diagnostics.update()
 
     def _state(self, now, status: int, preferred, command, target, steer_target, samples: int, distance: float,
                reached: bool, reason: str = "") -> ControllerState:
@@ -344,7 +439,7 @@ class ControllerNode:
                               target=convert.point_msg(target), steer_target=convert.point_msg(steer_target),
                               samples_evaluated=samples, distance_to_target=distance, reached=reached)
         msg.header.stamp = now
-        msg.header.frame_id = FIXED_FRAME
+        msg.header.frame_id = self.frames.frame
         return msg
 
     def _wait_for_input_publishers(self) -> None:
@@ -374,15 +469,18 @@ class ControllerNode:
         self.cmd_pub = rospy.Publisher("cmd_vel", convert.Twist, queue_size=10)
         own = self.subs[self.index].resolved_name
         rospy.loginfo(f"{self.name} ({self.role_name}): waiting for {own}")
+        self.diagnostics.set_state(f"no odometry on {own} yet")
         next_note = time.monotonic() + 5.0
         while not rospy.is_shutdown():
             with self._cond:
                 if self.odom[self.index].stamp is not None:
                     break
                 self._cond.wait(0.1)
+            self.diagnostics.update()
             if time.monotonic() > next_note:
                 rospy.loginfo(f"{self.name}: still waiting for {own}")
                 next_note = time.monotonic() + 5.0
+        self.diagnostics.set_state("")
         period = rospy.Duration(0, self.period_ns)
         next_tick = rospy.get_rostime()
         started = next_tick
@@ -427,21 +525,32 @@ def _sleep_until(t: rospy.Time) -> bool:
 def main(role: str) -> int:
     rospy.init_node(role)
     try:
-        params = read_params(params_for(role))
-        scenario = load_scenario_or_fail(params["scenario"])
-        names = [r.name for r in scenario.world.robots]
+        params = read_params(params_for(role), others=ROBOT_KEYS + FLEET_KEYS)
+        private = rospy.get_param("~", {})
         robot = params["robot"] or rospy.get_namespace().strip("/").split("/")[-1]
         if not robot:
             raise BadInput("~robot: is required when the node runs outside a robot's namespace")
-        if robot not in names:
-            raise BadInput(f"~robot: no robot called {robot!r} in {params['scenario']} (robots: {', '.join(names)})")
-        index = names.index(robot)
-        is_follower = scenario.world.robots[index].is_follower()
-        if role == "leader" and is_follower:
-            raise BadInput(f"~robot: {robot} follows {scenario.world.robots[index].leader} in "
-                           f"{params['scenario']}: run the follower node for it")
-        if role == "follower" and not is_follower:
-            raise BadInput(f"~robot: {robot} follows a path in {params['scenario']}: run the leader node for it")
+        scenario = None
+        if params["scenario"]:
+            scenario = load_scenario_or_fail(params["scenario"])
+            _check_role(role, robot, scenario, params["scenario"])
+        else:
+            if not rosgraph.names.is_legal_base_name(robot):
+                raise BadInput(f"~robot: must be a ROS name (a letter, then letters, digits or _), got {robot!r}")
+            if params["use_scenario_obstacles"]:
+                raise BadInput("~use_scenario_obstacles: needs ~scenario")
+        setup = robot_setup(role, robot, private, scenario)
     except BadInput as error:
         fail(error)
-    return ControllerNode(role, scenario, params, index).run()
+    return ControllerNode(role, setup, params).run()
+
+
+def _check_role(role: str, robot: str, scenario, path: str) -> None:
+    names = scenario.robot_names
+    if robot not in names:
+        raise BadInput(f"~robot: no robot called {robot!r} in {path} (robots: {', '.join(names)})")
+    config = scenario.world.robots[names.index(robot)]
+    if role == "leader" and config.is_follower():
+        raise BadInput(f"~robot: {robot} follows {config.leader} in {path}: run the follower node for it")
+    if role == "follower" and not config.is_follower():
+        raise BadInput(f"~robot: {robot} follows a path in {path}: run the leader node for it")

@@ -19,7 +19,7 @@ from vofleet import _core
 from .control import HumanView
 from vofleet_ros.msg import Obstacle, ObstacleArray
 
-__all__ = ["BadMessage", "yaw_from_quaternion", "quaternion_from_yaw", "twist_from_msg", "twist_to_msg",
+__all__ = ["BadMessage", "require_finite", "yaw_from_quaternion", "quaternion_from_yaw", "twist_from_msg", "twist_to_msg",
            "odometry_from_msg", "odometry_to_msg", "obstacles_from_msg", "obstacles_to_msg", "point_msg"]
 
 
@@ -27,7 +27,7 @@ class BadMessage(ValueError):
     """A message that must not be used; the text names the field."""
 
 
-def _finite(values: Iterable[tuple[str, float]]) -> None:
+def require_finite(values: Iterable[tuple[str, float]]) -> None:
     for name, value in values:
         if not math.isfinite(value):
             raise BadMessage(f"{name} is {value}")
@@ -44,8 +44,8 @@ def quaternion_from_yaw(yaw: float) -> Quaternion:
 
 def twist_from_msg(msg: Twist) -> _core.Twist:
     """(v, w) = (linear.x, angular.z); every component must be finite."""
-    _finite((f"linear.{a}", getattr(msg.linear, a)) for a in "xyz")
-    _finite((f"angular.{a}", getattr(msg.angular, a)) for a in "xyz")
+    require_finite((f"linear.{a}", getattr(msg.linear, a)) for a in "xyz")
+    require_finite((f"angular.{a}", getattr(msg.angular, a)) for a in "xyz")
     return _core.Twist(msg.linear.x, msg.angular.z)
 
 
@@ -59,8 +59,8 @@ def twist_to_msg(twist: _core.Twist) -> Twist:
 def odometry_from_msg(msg: Odometry) -> tuple[_core.Pose2, _core.Twist]:
     """The planar pose (m, rad) and the twist (m/s, rad/s, in the child frame)."""
     p, q = msg.pose.pose.position, msg.pose.pose.orientation
-    _finite((f"pose.position.{a}", getattr(p, a)) for a in "xyz")
-    _finite((f"pose.orientation.{a}", getattr(q, a)) for a in "xyzw")
+    require_finite((f"pose.position.{a}", getattr(p, a)) for a in "xyz")
+    require_finite((f"pose.orientation.{a}", getattr(q, a)) for a in "xyzw")
     norm = math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w)
     if not 0.5 < norm < 1.5:
         raise BadMessage(f"pose.orientation is not a unit quaternion (norm {norm:.3g})")
@@ -90,11 +90,11 @@ def obstacles_from_msg(msg: ObstacleArray) -> tuple[list[_core.StaticObstacle], 
     humans: list[HumanView] = []
     for k, o in enumerate(msg.obstacles):
         where = f"obstacles[{k}]"
-        _finite((f"{where}.{f}", getattr(o, f)) for f in ("radius", "length", "width", "yaw"))
-        _finite((f"{where}.position.{a}", getattr(o.position, a)) for a in "xy")
-        _finite((f"{where}.velocity.{a}", getattr(o.velocity, a)) for a in "xy")
+        require_finite((f"{where}.{f}", getattr(o, f)) for f in ("radius", "length", "width", "yaw"))
+        require_finite((f"{where}.position.{a}", getattr(o.position, a)) for a in "xy")
+        require_finite((f"{where}.velocity.{a}", getattr(o.velocity, a)) for a in "xy")
         for j, v in enumerate(o.vertices):
-            _finite((f"{where}.vertices[{j}].{a}", getattr(v, a)) for a in "xy")
+            require_finite((f"{where}.vertices[{j}].{a}", getattr(v, a)) for a in "xy")
         centre = (o.position.x, o.position.y)
         if o.category == Obstacle.HUMAN:
             if o.shape != Obstacle.CIRCLE or not o.radius > 0:

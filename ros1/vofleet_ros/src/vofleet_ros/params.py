@@ -78,8 +78,9 @@ def _convert(p: Param, value: Any) -> tuple[Any, Optional[str]]:
     return (int(value) if p.kind == "int" else x), None
 
 
-def read_params(params: Sequence[Param]) -> dict[str, Any]:
-    """Reads the node's private parameters; raises BadInput naming every problem."""
+def read_params(params: Sequence[Param], others: Sequence[str] = ()) -> dict[str, Any]:
+    """Reads the node's private parameters; raises BadInput naming every problem. ``others``
+    are names read (and checked) elsewhere, not unknown."""
     problems = []
     values: dict[str, Any] = {}
     for p in params:
@@ -95,7 +96,7 @@ def read_params(params: Sequence[Param]) -> dict[str, Any]:
         values[p.name] = value
     # A private parameter nobody reads is most likely a typo of one that is read.
     prefix = rospy.get_name().rstrip("/") + "/"
-    known = {p.name for p in params}
+    known = {p.name for p in params} | set(others)
     for full in rospy.get_param_names():
         if not full.startswith(prefix):
             continue
