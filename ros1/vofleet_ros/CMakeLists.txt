@@ -27,8 +27,16 @@ catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)
 # Plain install(), not catkin_install_python(): the scripts keep their `#!/usr/bin/env python3`,
 # so they run with the python3 first on the PATH (the venv where vofleet is installed), and in
 # the devel space roslaunch finds them in scripts/ (catkin's relays would pin /usr/bin/python3).
-install(PROGRAMS scripts/world scripts/leader scripts/follower scripts/fleet
+install(PROGRAMS scripts/world scripts/leader scripts/follower scripts/fleet scripts/dynparam
         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-# scenarios/ is a link to the repository's scenarios/: the paper launch files name them.
-install(DIRECTORY scenarios/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scenarios)
+# scenarios/ is a link to the repository's scenarios/: the paper launch files name them. The
+# files themselves are installed (install(DIRECTORY) would copy the link, dangling there).
+get_filename_component(_scenarios "${CMAKE_CURRENT_SOURCE_DIR}/scenarios" REALPATH)
+install(DIRECTORY "${_scenarios}/" DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scenarios)
+
+# The launch tests: `catkin_make run_tests` runs them with rostest (tools/ros-test.sh does).
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest(test/formation.test)
+endif()

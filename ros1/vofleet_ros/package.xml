@@ -14,13 +14,25 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <!-- The messages: generated at build time, needed by every package that uses them. -->
   <build_depend>message_generation</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
-  <exec_depend>message_runtime</exec_depend>
+
+  <!-- What the nodes import (tests/ros/test_package.py checks that every import is here). -->
   <exec_depend>rospy</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
+  <exec_depend>roslib</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>tf2_msgs</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>diagnostic_updater</exec_depend>
+  <exec_depend>dynamic_reconfigure</exec_depend>
+
+  <test_depend>rostest</test_depend>
 </package>

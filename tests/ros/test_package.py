@@ -44,3 +44,26 @@ def test_roslaunch_resolves_the_paper_launch() -> None:
                          text=True, timeout=60)
     assert out.returncode == 0, out.stderr
     assert set(out.stdout.split()) == {"/world", "/fleet"}
+
+
+#: Python modules of the standard library, of vofleet itself and of PyPI (pip's, not catkin's).
+_NOT_ROS = {"vofleet", "vofleet_ros", "numpy", "__future__"} | set(__import__("sys").stdlib_module_names)
+
+
+def test_package_xml_declares_every_ros_package_the_nodes_import() -> None:
+    import ast
+
+    imported = set()
+    for path in [*(PACKAGE / "src").rglob("*.py"), *(PACKAGE / "scripts").iterdir()]:
+        for node in ast.walk(ast.parse(path.read_text(), str(path))):
+            if isinstance(node, ast.Import):
+                imported |= {alias.name.split(".")[0] for alias in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                imported.add(node.module.split(".")[0])
+    imported -= _NOT_ROS
+    package = ET.parse(PACKAGE / "package.xml").getroot()
+    declared = {e.text for e in package if e.tag in ("depend", "exec_depend")}
+    assert {"rospy", "tf2_ros", "dynamic_reconfigure", "diagnostic_msgs"} <= imported
+    assert imported <= declared, f"imported but not in package.xml: {sorted(imported - declared)}"
+    assert package.findtext("build_export_depend") == "message_runtime"
+    assert "rostest" in {e.text for e in package if e.tag == "test_depend"}
