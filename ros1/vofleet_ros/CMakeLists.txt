@@ -19,7 +19,7 @@ endif()
 
 catkin_python_setup()
 
-add_message_files(FILES Obstacle.msg ObstacleArray.msg ControllerState.msg)
+add_message_files(FILES Obstacle.msg ObstacleArray.msg ControllerState.msg FormationSlots.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)

@@ -12,7 +12,7 @@ import math
 from typing import Callable
 
 from vofleet import _core
-from vofleet_ros.control import HumanView, RobotController, RobotView
+from vofleet_ros.control import FormationReshaper, HumanView, RobotController, RobotView
 from vofleet_ros.world_model import Plan, WorldModel
 
 __all__ = ["lockstep_run"]
@@ -31,10 +31,17 @@ def lockstep_run(scenario, leader_velocity: bool = True, followers_error_m: bool
     names = [r.name for r in world.robots]
     leader = [names.index(r.leader) if r.leader else -1 for r in world.robots]
     controllers = [RobotController(world, i) for i in range(len(world.robots))]
+    # A leader of a formation chooses its shape at each tick and gives its followers their slots.
+    reshapers = [FormationReshaper(world, f) for f in range(len(world.formations))]
     # The followers first: a leader node waits for its followers' states of the tick.
     order = sorted(range(len(controllers)), key=lambda i: not controllers[i].is_follower)
+    steps = 0
     while model.running:
         poses = [_core.Pose2(p.x, p.y, heading(p.theta)) for p in model.poses]
+        for r in reshapers:
+            r.update(poses[r.leader], [poses[i].position() for i in r.members], world.statics, steps * world.dt_s)
+            for k, i in enumerate(r.members):
+                controllers[i].controller.set_slot(r.slot(k))
         executing = model.commands
         humans = [HumanView(h.position, h.velocity, h.radius_m) for h in model.humans]
         outputs: dict = {}
@@ -54,4 +61,5 @@ def lockstep_run(scenario, leader_velocity: bool = True, followers_error_m: bool
         plans = [Plan(outputs[i].preferred, outputs[i].samples_evaluated, outputs[i].plan)
                  for i in range(len(controllers))]
         model.step(commands, plans)
+        steps += 1
     return model.result().to_dict()

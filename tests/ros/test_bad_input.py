@@ -20,8 +20,6 @@ BAD_FILES = {
     "BAD_BINARY": ("name: paper_0deg", "name: paper_0deg\x00"),
     "BAD_YAML": ("path: [[0.0, 0.0], [15.0, 0.0]]", "path: [[0.0, 0.0], [15.0, 0.0]"),  # malformed: a [ unclosed
 }
-RESHAPING = str(SCENARIOS / "doorway.yaml")  # a formation of two shapes (a V that folds into a column)
-RESHAPING_LINE = ["~scenario: ", "doorway.yaml: formations[0]: reshaping (2 shapes) is not supported by the ROS nodes"]
 
 
 def _bad_scenario(tmp_path: Path, kind: str) -> str:
@@ -63,11 +61,6 @@ CASES = {
                         ["~scenario: ", "bad.yaml: not a YAML file (binary content)"]),
     "malformed YAML": ("leader", {"scenario": "BAD_YAML", "robot": "robot1"},
                        ["~scenario: ", "bad.yaml: not valid YAML at line 44, column 3: "]),
-    # The nodes do not reshape (issue 21): refused, every node, rather than run another run.
-    "reshaping formation, world": ("world", {"scenario": RESHAPING}, RESHAPING_LINE),
-    "reshaping formation, fleet": ("fleet", {"scenario": RESHAPING}, RESHAPING_LINE),
-    "reshaping formation, leader": ("leader", {"scenario": RESHAPING, "robot": "leader"}, RESHAPING_LINE),
-    "reshaping formation, follower": ("follower", {"scenario": RESHAPING, "robot": "f1"}, RESHAPING_LINE),
     "negative rate": ("follower", {"scenario": GOOD, "robot": "robot2", "rate_hz": -10},
                       ["~rate_hz: must be >= 0, got -10"]),
     "timeout not a number": ("follower", {"scenario": GOOD, "robot": "robot2", "leader_timeout_s": "soon"},

@@ -136,15 +136,15 @@ def test_a_formation_of_one_shape_matches(keep: slice) -> None:
         json.dumps(scenario.run(record=False).to_dict(), sort_keys=True)
 
 
-def test_a_reshaping_formation_is_not_what_the_nodes_run() -> None:
-    # Why the nodes refuse a formation of several shapes (tests/ros/test_bad_input.py): they
-    # keep the first shape's slots and never reshape, so the run would be another one. When the
-    # nodes reshape (issue 21), this fails: lift the refusal in vofleet_ros.params then.
+def test_a_reshaping_formation_matches() -> None:
+    # The leader's node chooses the shape at each tick from the state of that instant, as the
+    # Simulation does, and gives its followers their slots (FormationReshaper); the world's
+    # model reshapes too, for the followers' targets and errors in its metrics.
     scenario = _doorway_with_shapes(slice(None))
     theirs = scenario.run(record=False).to_dict()
     ours = lockstep_run(scenario)
-    assert len(theirs["reshape_events"]) >= 1 and ours["reshape_events"] == []
-    assert ours != theirs
+    assert len(theirs["reshape_events"]) >= 2  # folds before the door, opens after it
+    assert json.dumps(ours, sort_keys=True) == json.dumps(theirs, sort_keys=True)
 
 
 def test_world_limits_what_it_is_sent() -> None:

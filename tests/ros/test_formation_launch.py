@@ -33,6 +33,8 @@ PAPER = ["paper_0deg", "paper_m45deg", "paper_m90deg"]
 # And one with formation-aware avoidance: a follower's leader_velocity and a leader's
 # followers_error_m cross ROS too (the odometry's twist, the followers' controller_state).
 FORMATION_AWARE = ["paper_0deg_formation_aware"]
+# And a formation that reshapes: the leader's node chooses the shape and sends the slots.
+RESHAPING = ["doorway"]
 # Wall-clock safety nets only: in lockstep the world waits for every controller's command and
 # each controller's tick for the inputs stamped at it, on messages. On a loaded machine a wait
 # may be long; one that ran out would change the run (and is a warning the test fails on), so
@@ -71,11 +73,11 @@ def heading_through_odometry(theta: float) -> float:
 
 
 @needs_master
-@pytest.mark.parametrize("name", PAPER + FORMATION_AWARE)
+@pytest.mark.parametrize("name", PAPER + FORMATION_AWARE + RESHAPING)
 def test_paper_scenario_through_ros_gives_vofleet_runs_metrics(name: str, launch, recorder, tmp_path: Path) -> None:
     from geometry_msgs.msg import Twist
     from std_msgs.msg import String
-    from vofleet_ros.msg import ControllerState
+    from vofleet_ros.msg import ControllerState, FormationSlots
 
     scenario = str(SCENARIOS / f"{name}.yaml")  # the same string as the world's ~scenario: the "source" field
     python_run = load_scenario(scenario).run(record=False).to_dict()
@@ -84,6 +86,9 @@ def test_paper_scenario_through_ros_gives_vofleet_runs_metrics(name: str, launch
         recorder.record(f"/{robot}/cmd_vel", Twist)
         recorder.record(f"/{robot}/controller_state", ControllerState)
     recorder.record("/world/metrics", String)
+    leaders = [f.leader for f in load_scenario(scenario).world.formations]
+    for leader in leaders:
+        recorder.record(f"/{leader}/formation_slots", FormationSlots)
     metrics_path = tmp_path / "metrics.json"
     started = time.monotonic()
     run = launch("formation.launch", scenario=scenario, real_time_factor=0, exit_when_done="true",
@@ -111,6 +116,25 @@ def test_paper_scenario_through_ros_gives_vofleet_runs_metrics(name: str, launch
     diff = differences(ros, python_run, rel_tol=1e-9)
     assert not diff, f"{len(diff)} metrics differ from vofleet run's by more than 1e-9:\n" + "\n".join(diff[:40])
     assert ros["state"] == "completed" and ros["collisions"]["total"] == 0  # what the paper scenarios show
+    if name in RESHAPING:
+        # The shapes the leader's node sent its followers are vofleet run's at every tick heard
+        # (the probe may miss some on a loaded machine; the followers, which wait for each, do
+        # not: their formation errors above are the Simulation's).
+        events = python_run["reshape_events"]
+        assert len(events) >= 2
+
+        def shape_at(t: float) -> str:
+            shape = load_scenario(scenario).world.formations[0].shapes[0].kind.name
+            for e in events:
+                if e["time_s"] <= t + 1e-9:
+                    shape = e["to"]
+            return shape
+
+        slots = [m for _, m in recorder.get(f"/{leaders[0]}/formation_slots")]
+        wrong = [(m.header.stamp.to_sec(), m.shape_kind) for m in slots if m.shape_kind != shape_at(m.header.stamp.to_sec())]
+        assert not wrong, wrong[:10]
+        assert {m.shape_kind for m in slots} == {e["to"] for e in events}, "both shapes heard"
+        assert all(len(m.slots) == len(m.followers) == 4 for m in slots)
 
     # What the probe hears of the controllers: states stamped on the ticks of the scenario's
     # dt_s, never two for one tick, to the last step's (the world needed it to step; the tick at

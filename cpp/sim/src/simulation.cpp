@@ -300,6 +300,10 @@ struct Simulation::Impl {
     if (state != RunState::running) return state;
     const auto t_start = clock::now();
     const std::size_t n = robots.size();
+    // The formations choose their shapes from the state at time t, as in step(): the leaders'
+    // controllers outside choose the same from the same state, and the followers' targets and
+    // formation errors here are those of the shape they were given.
+    reshape();
     // Nothing is perceived here; the latency's ring still takes this step's discs.
     perceiver.clear();
     if (perceiver.delayed()) perceiver.index(robots, humans, steps);

@@ -27,7 +27,7 @@ import numpy as np
 
 from vofleet import _core
 
-__all__ = ["RobotView", "HumanView", "RobotController", "controller_config"]
+__all__ = ["RobotView", "HumanView", "RobotController", "FormationReshaper", "controller_config"]
 
 
 @dataclass
@@ -96,6 +96,10 @@ class RobotController:
         self.controller = (_core.Controller.path_follower(self.controller_config, self.path)
                            if self.path else None)
 
+    def set_slot(self, slot: _core.SlotOffset) -> None:
+        """A follower's new slot (its leader reshaped), from this step on."""
+        self.controller.set_slot(slot)
+
     def reconfigure(self, robot: _core.RobotConfig) -> None:
         """New parameters of the robot (live tuning), from the next step on; the path, the
         progress along it, the slot and the detour side are kept (Controller.reconfigure).
@@ -150,3 +154,32 @@ class RobotController:
                                       leader_velocity=leader_velocity if leader_velocity is not None
                                       else _core.Twist(),
                                       followers_error_m=followers_error_m)
+
+
+class FormationReshaper:
+    """The shape chooser of a formation (``world.formations[index]``), built as the Simulation
+    builds it (cpp/sim/src/simulation.cpp): its leader runs it at every tick from the state of
+    that instant and tells its followers their slots. ``members`` are the followers' indices in
+    the world, in the formation's order (follower k holds ``slot(k)``)."""
+
+    def __init__(self, world: _core.WorldConfig, index: int) -> None:
+        formation = world.formations[index]
+        names = [r.name for r in world.robots]
+        self.leader = names.index(formation.leader)
+        self.members = [names.index(name) for name in formation.followers]
+        footprint = max(world.robots[i].radius_m for i in [self.leader, *self.members])
+        self.shapes = list(formation.shapes)
+        self.chooser = _core.ReshapingFormation(self.shapes, len(self.members), footprint, formation.reshape)
+
+    def update(self, leader_pose: _core.Pose2, positions: Sequence, statics: Sequence[_core.StaticObstacle],
+               time_s: float) -> bool:
+        """One cycle at ``time_s`` (the Simulation's time: steps * dt_s) from the leader's pose and
+        the followers' positions (m, in the formation's order); True when the shape changed."""
+        return self.chooser.update(leader_pose, [tuple(p) for p in positions], list(statics), time_s)
+
+    def slot(self, k: int) -> _core.SlotOffset:
+        return self.chooser.slot(k)
+
+    @property
+    def shape(self) -> int:
+        return self.chooser.shape

@@ -11,6 +11,12 @@ empty Path clears it. Outputs: ``cmd_vel`` (geometry_msgs/Twist) and ``controlle
 The step itself is :class:`vofleet_ros.control.RobotController`, i.e. a ``vofleet.Controller``:
 the core's per-robot controller, the one the Simulation runs.
 
+Formations that reshape (the scenario's ``formations[]``): a leader chooses the shape at each
+tick from the odometry of the tick (:class:`vofleet_ros.control.FormationReshaper`, the core's
+``ReshapingFormation`` built as the Simulation builds it) and publishes the slots on
+``formation_slots`` (vofleet_ros/FormationSlots) before it waits for its followers' states; a
+follower takes its slot from its leader's, and with simulated time waits for those of the tick.
+
 The robot comes from ``~scenario``, from the parameter server, or both (the server's values
 win): :mod:`vofleet_ros.robot_params`. A leader without a path (none in its scenario, none
 received yet) stands still, and its controller_state (STOPPED) says that it waits for one.
@@ -33,6 +39,7 @@ arrive.
 
 from __future__ import annotations
 
+import math
 import threading
 import time
 from typing import Optional
@@ -47,14 +54,14 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 
 from . import convert
-from .control import RobotController, RobotView, controller_config
+from .control import FormationReshaper, RobotController, RobotView, controller_config
 from .diagnostics import ControllerDiagnostics
 from .frames import FleetFrame
 from .log import warn_throttled
 from .params import BadInput, Param, fail, load_scenario_or_fail, read_params
 from .robot_params import FLEET_KEYS, ROBOT_KEYS, RobotSetup, robot_setup
 from .tuning import Tuning
-from vofleet_ros.msg import ControllerState, ObstacleArray
+from vofleet_ros.msg import ControllerState, FormationSlots, ObstacleArray
 
 
 def params_for(role: str) -> list[Param]:
@@ -146,6 +153,21 @@ class ControllerNode:
         self.goal_subs = [] if self.controller.is_follower else [
             rospy.Subscriber("path", Path, self._on_goal, 0, queue_size=1),
             rospy.Subscriber("goal", PoseStamped, self._on_goal, 1, queue_size=1)]
+        # Formations: a leader chooses their shapes at each tick and publishes the slots; a follower
+        # of one takes its slot from there (and with simulated time waits for those of the tick).
+        self.reshapers = [FormationReshaper(self.world, f) for f, fc in enumerate(self.world.formations)
+                          if fc.leader == self.name]
+        self.slots_pub = (rospy.Publisher("formation_slots", FormationSlots, queue_size=10, latch=True)
+                          if self.reshapers else None)
+        self.slots = _Latest()
+        if self.leader_index >= 0:
+            self.slots_sub = rospy.Subscriber(f"/{self.names[self.leader_index]}/formation_slots", FormationSlots,
+                                              self._on_slots, queue_size=10)
+            if any(self.name in fc.followers for fc in self.world.formations):
+                self.subs.append(self.slots_sub)
+                self._sync.add("slots")
+        # The formation's clock: the Simulation's steps * dt_s at the scenario's rate.
+        self._time_unit_s = self.world.dt_s if not params["rate_hz"] else self.dt_s
         if params["use_scenario_obstacles"]:
             self._statics = list(self.world.statics)
         else:
@@ -219,6 +241,21 @@ class ControllerNode:
                 f"a path of {len(points)} waypoints" if points else "an empty path: standing still")
         rospy.loginfo(f"{self.name}: {what} in {self.frames.frame}")
 
+    def _on_slots(self, msg) -> None:
+        if self._from_another_run(msg, self.slots_sub.resolved_name):
+            return
+        if self.name not in msg.followers or len(msg.slots) != len(msg.followers):
+            return  # another formation's, or not for this robot
+        p = msg.slots[msg.followers.index(self.name)]
+        if not (math.isfinite(p.x) and math.isfinite(p.y)):
+            warn_throttled(self.slots_sub.resolved_name, 2.0, f"{self.slots_sub.resolved_name}: dropped a "
+                                                              "FormationSlots: a non-finite slot")
+            return
+        with self._cond:
+            self.slots.stamp, self.slots.value = msg.header.stamp, _core.SlotOffset(p.x, p.y)
+            self._sync.add("slots")
+            self._cond.notify_all()
+
     def _from_another_run(self, msg, topic: str) -> bool:
         """With simulated time, a state stamped more than two periods past this node's clock
         (the latched one of a node of an earlier run, met at the start): not used."""
@@ -254,7 +291,7 @@ class ControllerNode:
 
     # ---- the tick ---------------------------------------------------------------------------
 
-    def _wait_inputs(self, now: rospy.Time) -> None:
+    def _wait_inputs(self, now: rospy.Time, states: bool = True) -> None:
         """With simulated time, waits (briefly, wall clock) for the inputs stamped at ``now``, so
         that every robot plans from the same instant, as in ``vofleet run``; a follower also for
         its leader's controller_state of the tick before (in lockstep the leader sent it before
@@ -271,12 +308,16 @@ class ControllerNode:
         def missing() -> list:
             out = []
             for key in self._sync:
+                if not states and isinstance(key, tuple):
+                    continue
                 if key == "leader state":
                     if before is not None and (self.leader_state.stamp is None or self.leader_state.stamp < before):
                         out.append(key)
                     continue
                 if key == "obstacles":
                     latest = self.obstacles
+                elif key == "slots":
+                    latest = self.slots
                 elif isinstance(key, tuple):
                     latest = self.follower_states[key[1]]
                 else:
@@ -308,6 +349,8 @@ class ControllerNode:
             return "/obstacles"
         if key == "leader state":
             return self.leader_state_sub.resolved_name
+        if key == "slots":
+            return self.slots_sub.resolved_name
         if isinstance(key, tuple):
             return self.state_subs[key[1]].resolved_name
         return self.subs[key].resolved_name
@@ -345,9 +388,41 @@ class ControllerNode:
             except _core.ConfigError as error:
                 rospy.logwarn(f"{self.name}: dropped a path: {error}")
 
+    def _reshape(self, now: rospy.Time) -> None:
+        """A leader's formations choose their shapes from the odometry of the tick (the
+        followers' states are not needed, and they wait for these slots) and publish them."""
+        with self._cond:
+            odom = [o.value for o in self.odom]
+            obstacles = self.obstacles.value
+        statics = self._statics if self.p["use_scenario_obstacles"] else (obstacles[0] if obstacles else [])
+        time_s = (now.to_nsec() // self.period_ns) * self._time_unit_s
+        for r in self.reshapers:
+            changed = False
+            if all(odom[i] is not None for i in [r.leader, *r.members]):
+                changed = r.update(odom[r.leader][0], [odom[i][0].position() for i in r.members], statics, time_s)
+            if changed:
+                rospy.loginfo(f"{self.name}: t = {time_s:.1f} s: the formation takes shape {r.shape} "
+                              f"({r.shapes[r.shape].kind.name})")
+            msg = FormationSlots(shape=r.shape, shape_kind=r.shapes[r.shape].kind.name, reshaped=changed,
+                                 corridor_width_m=r.chooser.corridor.width_m,
+                                 followers=[self.names[i] for i in r.members],
+                                 slots=[convert.point_msg((r.slot(k).forward_m, r.slot(k).left_m))
+                                        for k in range(len(r.members))])
+            msg.header.stamp = now
+            msg.header.frame_id = self.frames.frame
+            self.slots_pub.publish(msg)
+
     def tick(self, now: rospy.Time, started: rospy.Time) -> None:
+        if self.reshapers:  # the followers wait for the slots before they send their states
+            self._wait_inputs(now, states=False)
+            self._reshape(now)
         self._wait_inputs(now)
         self._apply_changes()
+        with self._cond:
+            slot = self.slots.value
+            self.slots.value = None
+        if slot is not None:
+            self.controller.set_slot(slot)
         with self._cond:
             odom = [o.value for o in self.odom]
             own_age = self._age(self.odom[self.index], now)

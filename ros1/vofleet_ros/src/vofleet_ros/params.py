@@ -124,10 +124,7 @@ def load_scenario_or_fail(path: str) -> Any:
     """The scenario at ``path``; BadInput with one line per problem if it does not load.
 
     Beyond the format's own checks, every robot's name must be a legal ROS base name: it is the
-    namespace of the robot's topics (``/<name>/cmd_vel``) and frames (``<name>/odom``). And no
-    formation may reshape (more than one shape): the nodes do not run the shape choosers of
-    ``vofleet run`` (the followers keep the first shape's slots), so such a run would silently be
-    another one; a formation of one shape is run as ``vofleet run`` runs it.
+    namespace of the robot's topics (``/<name>/cmd_vel``) and frames (``<name>/odom``).
     """
     try:
         scenario = load_scenario(path)
@@ -136,9 +133,6 @@ def load_scenario_or_fail(path: str) -> Any:
     bad = [f"~scenario: {path}: robots[{i}].name: must be a ROS name (a letter, then letters, digits or _) to "
            f"name the robot's topics and frames, got {_describe(robot.name)}"
            for i, robot in enumerate(scenario.world.robots) if not rosgraph.names.is_legal_base_name(robot.name)]
-    bad += [f"~scenario: {path}: formations[{i}]: reshaping ({len(f.shapes)} shapes) is not supported by the ROS "
-            "nodes (their followers keep the first shape's slots): give it one shape, or run the file with "
-            "`vofleet run`" for i, f in enumerate(scenario.world.formations) if len(f.shapes) > 1]
     if bad:
         raise BadInput(*bad)
     return scenario

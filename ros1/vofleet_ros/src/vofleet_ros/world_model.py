@@ -87,4 +87,5 @@ class WorldModel:
     def result(self) -> RunResult:
         """The run as ``vofleet run`` reports it (RunResult.to_json is its JSON)."""
         return RunResult(self.scenario, self.sim.metrics(), self.sim.recording, self.state.name,
-                         avoidance=all(r.avoidance for r in self.world.robots))
+                         avoidance=all(r.avoidance for r in self.world.robots),
+                         reshapes=tuple(self.sim.reshape_events))

@@ -84,9 +84,10 @@ class Simulation {
   RunState step();
   /// One step of dt with commands from controllers outside the simulation, one per robot in
   /// order: the simulation applies the drive's limits, moves robots and humans, counts
-  /// collisions and keeps the metrics, as `step` does, but runs no controller of its own. A
-  /// missing or non-finite command is a stop (under acceleration limits, braking as hard as
-  /// they allow). Never throws.
+  /// collisions and keeps the metrics, as `step` does, but runs no controller of its own. Its
+  /// formations reshape as in `step` (the shape of each is chosen from the state at time t;
+  /// the leaders outside choose the same from the same state). A missing or non-finite
+  /// command is a stop (under acceleration limits, braking as hard as they allow). Never throws.
   RunState step_external(const std::vector<ExternalCommand>& commands);
   /// Steps until the run is finished and returns the metrics.
   RunMetrics run();
