@@ -165,7 +165,8 @@ def stop_node(process: subprocess.Popen) -> str:
 
 
 def dynparam(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([str(PACKAGE / "scripts" / "dynparam"), *args], capture_output=True, text=True, timeout=60)
+    """``rosrun vofleet_ros dynparam ...``, as ros1/README.md says."""
+    return subprocess.run(["rosrun", "vofleet_ros", "dynparam", *args], capture_output=True, text=True, timeout=60)
 
 
 def diagnostic(messages: list, name: str, level: Optional[int] = None) -> list:
@@ -250,6 +251,13 @@ def test_a_leader_without_a_scenario_takes_its_goals_from_topics_in_any_frame(pr
         # An empty path clears it: the leader stands and waits again.
         path_pub.publish(Path())
         wait_for(lambda: "waiting for a path" in states.last().reason, 10, "the leader to wait again")
+
+        # Its odometry stops: it brakes, and /diagnostics says ERROR with the reason.
+        robot.running = False
+        wait_for(lambda: "own odometry is" in states.last().reason, 10, "the leader to stop for its odometry")
+        wait_for(lambda: any("own odometry" in s.message for s in diagnostic(diagnostics.all(), name,
+                                                                             DiagnosticStatus.ERROR)),
+                 10, "an ERROR on /diagnostics")
     finally:
         out = stop_node(node)
         for closable in (robot, states, diagnostics):

@@ -65,11 +65,12 @@ class Planar:
 class FleetFrame:
     """tf2 lookups into the fleet frame (a tf2 buffer and its listener)."""
 
-    def __init__(self, fleet_frame: str, wait_s: float) -> None:
+    def __init__(self, fleet_frame: str, wait_s: float, buffer: Optional[tf2_ros.Buffer] = None) -> None:
+        """``buffer``: a tf2 buffer filled elsewhere (None: one of its own, with a listener on /tf)."""
         self.frame = fleet_frame
         self.wait_s = wait_s
-        self.buffer = tf2_ros.Buffer()
-        self.listener = tf2_ros.TransformListener(self.buffer)
+        self.buffer = buffer if buffer is not None else tf2_ros.Buffer()
+        self.listener = tf2_ros.TransformListener(self.buffer) if buffer is None else None
 
     def _is_fleet(self, frame_id: str) -> bool:
         return frame_id.lstrip("/") in ("", self.frame.lstrip("/"))
