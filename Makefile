@@ -29,7 +29,7 @@ venv: $(VPY)
 
 # Builds the extension in build/py-* (kept between runs, so a rebuild is incremental).
 install: venv
-	$(VPY) -m pip install --quiet "scikit-build-core>=0.10" "pybind11>=3.1"
+	$(VPY) -m pip install --quiet "scikit-build-core>=1.2" "pybind11>=3.1"
 	$(VPY) -m pip install --quiet --no-build-isolation --config-settings=build-dir=$(PY_BUILD) ".[test]"
 
 # VOFLEET_REQUIRE_TEST_TOOLS: a missing GoogleTest fails the configure and a missing cross
