@@ -46,7 +46,13 @@ if(VOFLEET_CONTROL_ONLY)
   set(VOFLEET_BUILD_BENCHMARKS OFF)
 endif()
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Install rules (libraries, headers, the CMake package, pkg-config files) at the top level; as a
+# subproject (add_subdirectory, FetchContent) only when the parent asks for them.
+option(VOFLEET_INSTALL "Install vofleet's libraries, headers, CMake package and pkg-config files"
+  ${VOFLEET_TOP_LEVEL})
+
+# The build type is the parent's business when vofleet is a subproject.
+if(VOFLEET_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -75,11 +81,17 @@ endfunction()
 # vofleet::vofleet (cpp/sim): humans, sensing, the neighbour index, the FCL collision world and
 # the simulation, on top of vofleet::control; headers vofleet/sim/*.hpp.
 set(VOFLEET_INSTALL_TARGETS vofleet_control)
+set(VOFLEET_SIM_PC "")
 add_subdirectory(cpp/control)
 if(NOT VOFLEET_CONTROL_ONLY)
   add_subdirectory(cpp/sim)
   list(APPEND VOFLEET_INSTALL_TARGETS vofleet)
+  set(VOFLEET_SIM_PC vofleet)
 endif()
+# Shared builds (BUILD_SHARED_LIBS): the ABI may change with every minor version before 1.0, as
+# the CMake package's version compatibility (SameMinorVersion) says.
+set_target_properties(${VOFLEET_INSTALL_TARGETS} PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 if(VOFLEET_BUILD_TESTS)
   enable_testing()
@@ -98,8 +110,11 @@ if(VOFLEET_BUILD_PYTHON)
   add_subdirectory(python/src)
 endif()
 
-# The C++ package for firmware: find_package(vofleet) + vofleet::vofleet.
-if(NOT SKBUILD)
+# The C++ package: find_package(vofleet [COMPONENTS control sim]) with vofleet::control (the
+# controllers, for firmware) and vofleet::vofleet (the simulation, component sim), and a
+# pkg-config file for each (vofleet-control, vofleet). A control-only installation
+# (VOFLEET_CONTROL_ONLY) has the component control alone.
+if(VOFLEET_INSTALL AND NOT SKBUILD)
   install(TARGETS ${VOFLEET_INSTALL_TARGETS} EXPORT vofleetTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -112,10 +127,57 @@ if(NOT SKBUILD)
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vofleet)
   set(VOFLEET_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vofleet)
   install(EXPORT vofleetTargets NAMESPACE vofleet:: DESTINATION ${VOFLEET_CMAKE_DIR})
+  if(VOFLEET_CONTROL_ONLY)
+    set(VOFLEET_COMPONENTS control)
+  else()
+    set(VOFLEET_COMPONENTS control sim)
+  endif()
   configure_package_config_file(cmake/vofleetConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/vofleetConfig.cmake INSTALL_DESTINATION ${VOFLEET_CMAKE_DIR})
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/vofleetConfigVersion.cmake
     COMPATIBILITY SameMinorVersion)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vofleetConfig.cmake
     ${CMAKE_CURRENT_BINARY_DIR}/vofleetConfigVersion.cmake DESTINATION ${VOFLEET_CMAKE_DIR})
+  # pkg-config: the prefix found from the file's own place, so that an unpacked or moved
+  # installation works as well as the one at CMAKE_INSTALL_PREFIX.
+  set(VOFLEET_PC_DIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  file(RELATIVE_PATH VOFLEET_PC_TO_PREFIX "/root/${VOFLEET_PC_DIR}" "/root")
+  string(REGEX REPLACE "/$" "" VOFLEET_PC_TO_PREFIX "${VOFLEET_PC_TO_PREFIX}")
+  set(VOFLEET_PC_PREFIX "\${pcfiledir}/${VOFLEET_PC_TO_PREFIX}")
+  # A static libvofleet needs FCL and the threads on the consumer's link line, --static or not.
+  if(BUILD_SHARED_LIBS)
+    set(VOFLEET_PC_STATIC_REQUIRES "")
+    set(VOFLEET_PC_STATIC_LIBS "")
+  else()
+    set(VOFLEET_PC_STATIC_REQUIRES ", fcl")
+    set(VOFLEET_PC_STATIC_LIBS " -pthread")
+  endif()
+  foreach(pc vofleet-control ${VOFLEET_SIM_PC})
+    configure_file(cmake/${pc}.pc.in ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc @ONLY)
+    install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc DESTINATION ${VOFLEET_PC_DIR})
+  endforeach()
+endif()
+
+# make deb: a Debian package of what is installed (CPack). Built control-only it is the firmware
+# package, libvofleet-control-dev: headers, the static library, the CMake package and the
+# pkg-config file, needing Eigen's headers and nothing else (no FCL).
+if(VOFLEET_TOP_LEVEL AND VOFLEET_INSTALL AND NOT SKBUILD)
+  if(VOFLEET_CONTROL_ONLY)
+    set(CPACK_PACKAGE_NAME libvofleet-control-dev)
+    set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.3)")
+    set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "vofleet's controllers for robot firmware (C++17, Eigen only)")
+  else()
+    set(CPACK_PACKAGE_NAME libvofleet-dev)
+    set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.3), libfcl-dev (>= 0.6)")
+    set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "vofleet's controllers and simulation (C++17, Eigen, FCL)")
+  endif()
+  set(CPACK_PACKAGE_VENDOR "vofleet developers")
+  set(CPACK_PACKAGE_CONTACT "vofleet developers <vofleet@example.org>")
+  set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+  set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_PACKAGE_SECTION libdevel)
+  set(CPACK_DEBIAN_PACKAGE_LICENSE BSD-3-Clause)
+  set(CPACK_GENERATOR DEB)
+  include(CPack)
 endif()

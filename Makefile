@@ -11,7 +11,7 @@ OUT ?= out
 JOBS ?= $(shell nproc)
 VPY := $(VENV)/bin/python
 
-.PHONY: demo test deps venv install cpp-build cpp-test py-test stubs clean
+.PHONY: demo test deps venv install cpp-build cpp-test py-test stubs clean deb
 
 demo: install
 	$(VENV)/bin/vofleet paper --out $(OUT)/paper
@@ -51,6 +51,10 @@ stubs: install
 
 clean:
 	rm -rf build $(OUT)
+
+# The Debian package of the control library for firmware (libvofleet-control-dev) in dist/.
+deb: deps
+	tools/build-deb.sh build/deb dist
 
 # ROS 1: builds ros1/vofleet_ros with catkin in build/ros1_ws and runs tests/ros against a
 # roscore of its own on a free port (tools/ros-test.sh).

@@ -76,6 +76,15 @@ add_test(NAME install_and_build_example
     -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/install_and_build_example.cmake)
 
+# The Debian package of the control library (make deb), built against, with find_package
+# COMPONENTS and pkg-config; the CMake package's manners as a subproject.
+add_test(NAME debian_package_control
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/debian_package
+    -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/debian_package.cmake)
+
 # vofleet::control, its tests (vofleet_control_tests) and the firmware example cross-built for
 # aarch64 without FCL, against GoogleTest built from Debian's sources, and run under qemu-user.
 # Without the cross compiler, GoogleTest's sources or qemu the test is skipped, or fails with
