@@ -11,12 +11,12 @@ OUT ?= out
 JOBS ?= $(shell nproc)
 VPY := $(VENV)/bin/python
 
-.PHONY: demo test deps venv install cpp-build cpp-test py-test stubs clean deb
+.PHONY: demo test deps venv install cpp-build cpp-test py-test stubs clean deb wheel wheel-test
 
 demo: install
 	$(VENV)/bin/vofleet paper --out $(OUT)/paper
 
-test: cpp-test py-test ros-test sanitize
+test: cpp-test py-test ros-test sanitize wheel-test
 
 deps:
 	@tools/install-debian-deps.sh
@@ -51,6 +51,19 @@ stubs: install
 
 clean:
 	rm -rf build $(OUT)
+
+# A binary wheel in dist/ that installs without a compiler: built from the extension's build tree
+# (build/py, shared with make install) and repaired with auditwheel, which copies libfcl, libccd
+# and what they need into it (the manylinux policy this glibc allows).
+wheel: install
+	$(VPY) -m pip install --quiet "auditwheel>=6.8" "patchelf>=0.17"
+	rm -rf build/wheel dist/vofleet-*.whl
+	$(VPY) -m pip wheel . --quiet --no-deps --no-build-isolation -w build/wheel --config-settings=build-dir=$(PY_BUILD)
+	PATH="$(abspath $(VENV))/bin:$$PATH" $(VPY) -m auditwheel repair build/wheel/vofleet-*.whl -w dist
+
+# The wheel in a bare venv (tools/wheel-test.sh).
+wheel-test: wheel
+	tools/wheel-test.sh
 
 # The Debian package of the control library for firmware (libvofleet-control-dev) in dist/.
 deb: deps
