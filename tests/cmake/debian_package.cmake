@@ -11,14 +11,7 @@
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
-function(run_step what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  message(STATUS "${what}: ok")
-  set(last_output "${out}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/steps.cmake")
 
 run_step("tools/build-deb.sh" "${SOURCE_DIR}/tools/build-deb.sh" "${WORK_DIR}/build" "${WORK_DIR}/dist")
 file(GLOB debs "${WORK_DIR}/dist/libvofleet-control-dev_*.deb")
@@ -70,14 +63,7 @@ endif()
 message(STATUS "find_package(vofleet COMPONENTS sim) fails on the control package: ok")
 
 # 3. pkg-config, with nothing but the compiler.
-get_filename_component(pc_dir "${pc_files}" DIRECTORY)
-set(ENV{PKG_CONFIG_PATH} "${pc_dir}")
-run_step("pkg-config --cflags --libs vofleet-control" pkg-config --cflags --libs vofleet-control)
-string(STRIP "${last_output}" flags)
-separate_arguments(flags UNIX_COMMAND "${flags}")
-run_step("c++ with pkg-config" c++ -O2 "${SOURCE_DIR}/examples/firmware_loop.cpp" ${flags} -std=c++17
-  -o "${WORK_DIR}/firmware_loop_pc")
-run_step("run firmware_loop (pkg-config)" "${WORK_DIR}/firmware_loop_pc")
+build_with_pkg_config(vofleet-control "${root}" "${SOURCE_DIR}/examples/firmware_loop.cpp" "${WORK_DIR}/firmware_loop_pc")
 
 # 4. As a subproject: no build type forced, no install rules unless asked.
 function(parent dir install build)

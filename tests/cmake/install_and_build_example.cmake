@@ -5,14 +5,7 @@
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 
-function(run_step what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  message(STATUS "${what}: ok")
-  set(last_output "${out}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/steps.cmake")
 
 run_step("install" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
 run_step("configure examples" "${CMAKE_COMMAND}" -S "${SOURCE_DIR}/examples" -B "${WORK_DIR}/build"
@@ -23,15 +16,4 @@ message(STATUS "${last_output}")
 run_step("run firmware_loop" "${WORK_DIR}/build/firmware_loop")
 message(STATUS "${last_output}")
 
-file(GLOB_RECURSE pc_files "${prefix}/*/vofleet.pc")
-if(NOT pc_files)
-  message(FATAL_ERROR "no vofleet.pc installed")
-endif()
-get_filename_component(pc_dir "${pc_files}" DIRECTORY)
-set(ENV{PKG_CONFIG_PATH} "${pc_dir}")
-run_step("pkg-config --cflags --libs vofleet" pkg-config --cflags --libs vofleet)
-string(STRIP "${last_output}" flags)
-separate_arguments(flags UNIX_COMMAND "${flags}")
-run_step("c++ with pkg-config" c++ -O2 "${SOURCE_DIR}/examples/formation_demo.cpp" ${flags} -std=c++17
-  -o "${WORK_DIR}/formation_demo_pc")
-run_step("run formation_demo (pkg-config)" "${WORK_DIR}/formation_demo_pc")
+build_with_pkg_config(vofleet "${prefix}" "${SOURCE_DIR}/examples/formation_demo.cpp" "${WORK_DIR}/formation_demo_pc")
