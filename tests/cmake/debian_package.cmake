@@ -6,7 +6,7 @@
 #    find_package(vofleet REQUIRED COMPONENTS control) and with pkg-config, and runs;
 #  - find_package(vofleet COMPONENTS sim) fails there, saying the installation is control only;
 #  - as a subproject (add_subdirectory) vofleet sets no CMAKE_BUILD_TYPE and installs nothing
-#    unless VOFLEET_INSTALL asks for it.
+#    unless VOFLEET_INSTALL asks for it; a shared build's library has the SOVERSION 0.1.
 # Arguments: SOURCE_DIR, WORK_DIR, CMAKE_GENERATOR.
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -66,7 +66,7 @@ message(STATUS "find_package(vofleet COMPONENTS sim) fails on the control packag
 build_with_pkg_config(vofleet-control "${root}" "${SOURCE_DIR}/examples/firmware_loop.cpp" "${WORK_DIR}/firmware_loop_pc")
 
 # 4. As a subproject: no build type forced, no install rules unless asked.
-function(parent dir install build)
+function(parent dir install)
   file(MAKE_DIRECTORY "${dir}")
   file(WRITE "${dir}/CMakeLists.txt"
     "cmake_minimum_required(VERSION 3.18)\n"
@@ -76,14 +76,12 @@ function(parent dir install build)
     "add_executable(firmware_loop \"${SOURCE_DIR}/examples/firmware_loop.cpp\")\n"
     "target_link_libraries(firmware_loop PRIVATE vofleet::control)\n"
     "install(TARGETS firmware_loop DESTINATION bin)\n")
-  run_step("configure a parent (VOFLEET_INSTALL ${install})" "${CMAKE_COMMAND}" -S "${dir}" -B "${dir}/build"
-    -G "${CMAKE_GENERATOR}" -DVOFLEET_INSTALL=${install})
-  if(build)
-    run_step("build the parent" "${CMAKE_COMMAND}" --build "${dir}/build")
-    run_step("install the parent" "${CMAKE_COMMAND}" --install "${dir}/build" --prefix "${dir}/prefix")
-  endif()
+  run_step("configure a parent (VOFLEET_INSTALL ${install}, ${ARGN})" "${CMAKE_COMMAND}" -S "${dir}"
+    -B "${dir}/build" -G "${CMAKE_GENERATOR}" -DVOFLEET_INSTALL=${install} ${ARGN})
+  run_step("build the parent" "${CMAKE_COMMAND}" --build "${dir}/build")
+  run_step("install the parent" "${CMAKE_COMMAND}" --install "${dir}/build" --prefix "${dir}/prefix")
 endfunction()
-parent("${WORK_DIR}/parent" OFF TRUE)
+parent("${WORK_DIR}/parent" OFF)
 file(STRINGS "${WORK_DIR}/parent/build/CMakeCache.txt" build_type REGEX "^CMAKE_BUILD_TYPE:")
 if(NOT build_type MATCHES "^CMAKE_BUILD_TYPE:[A-Z]*=$")
   message(FATAL_ERROR "as a subproject vofleet set the parent's build type: ${build_type}")
@@ -91,11 +89,16 @@ endif()
 if(EXISTS "${WORK_DIR}/parent/prefix/include/vofleet" OR NOT EXISTS "${WORK_DIR}/parent/prefix/bin/firmware_loop")
   message(FATAL_ERROR "as a subproject vofleet installed its files unasked (or the parent's were not installed)")
 endif()
-# Asked for (VOFLEET_INSTALL ON), the install rules are there (configured only: the build above
-# showed that the subproject builds).
-parent("${WORK_DIR}/parent_installs" ON FALSE)
-file(READ "${WORK_DIR}/parent_installs/build/vofleet/cmake_install.cmake" rules)
-if(NOT rules MATCHES "cpp/control/include/vofleet" OR NOT rules MATCHES "vofleet-control.pc")
-  message(FATAL_ERROR "with VOFLEET_INSTALL ON the subproject has no install rules")
+# Asked for (VOFLEET_INSTALL ON), it installs; built shared, the library carries its SOVERSION.
+parent("${WORK_DIR}/parent_installs" ON -DBUILD_SHARED_LIBS=ON -DCMAKE_BUILD_TYPE=Release)
+file(GLOB_RECURSE shared "${WORK_DIR}/parent_installs/prefix/*/libvofleet_control.so.*")
+if(NOT EXISTS "${WORK_DIR}/parent_installs/prefix/include/vofleet/controller.hpp" OR NOT shared)
+  message(FATAL_ERROR "with VOFLEET_INSTALL ON the subproject did not install its headers and shared library")
 endif()
-message(STATUS "as a subproject: no build type, installs only when asked: ok")
+list(GET shared 0 one)
+run_step("readelf -d" readelf -d "${one}")
+if(NOT last_output MATCHES "SONAME[^\n]*libvofleet_control\\.so\\.0\\.1\\]")
+  message(FATAL_ERROR "libvofleet_control.so has not the SOVERSION 0.1:\n${last_output}")
+endif()
+run_step("run the parent's firmware_loop (shared)" "${WORK_DIR}/parent_installs/build/firmware_loop")
+message(STATUS "as a subproject: no build type, installs only when asked; SOVERSION 0.1: ok")
