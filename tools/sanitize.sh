@@ -18,8 +18,8 @@ cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_F
   "-Dpybind11_DIR=$($PY -m pybind11 --cmakedir)" > "$BUILD.configure.log"
 cmake --build "$BUILD" -j "$(nproc)"
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# The nested builds (installed package, cross compiler) test packaging, not memory.
-(cd "$BUILD" && ctest -j "$(nproc)" --output-on-failure -E "install_and_build_example|cross_build_control")
+# The nested builds (installed package, Debian package, cross compiler) test packaging, not memory.
+(cd "$BUILD" && ctest -j "$(nproc)" --output-on-failure -E "install_and_build_example|debian_package_control|cross_build_control")
 pkg="$BUILD/pkg"
 rm -rf "$pkg" && mkdir -p "$pkg" && cp -r python/vofleet "$pkg/" && cp "$BUILD"/python/src/_core*.so "$pkg/vofleet/"
 preload="$(g++ -print-file-name=libasan.so):$(g++ -print-file-name=libubsan.so)"
