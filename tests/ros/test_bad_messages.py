@@ -80,6 +80,7 @@ def test_nan_twist_is_ignored_and_odometry_stays_finite(launch, recorder) -> Non
 def test_conversions_refuse_non_finite_values() -> None:
     from geometry_msgs.msg import Point, Twist
     from nav_msgs.msg import Odometry
+    from vofleet import _core
     from vofleet_ros import convert
     from vofleet_ros.msg import Obstacle, ObstacleArray
 
@@ -102,6 +103,15 @@ def test_conversions_refuse_non_finite_values() -> None:
                             vertices=[Point(0, 0, 0), Point(1, 0, 0), Point(math.nan, 1, 0)])):
         with pytest.raises(convert.BadMessage):
             convert.obstacles_from_msg(ObstacleArray(obstacles=[broken]))
+    slots = convert.formation_slots_to_msg(1, "column", True, 1.6, ["f1", "f2"],
+                                           [_core.SlotOffset(-1.2, 0.0), _core.SlotOffset(-2.4, 0.0)], None, "map")
+    assert convert.slot_from_msg(slots, "f2").forward_m == -2.4 and convert.slot_from_msg(slots, "f9") is None
+    slots.slots[1].y = math.nan
+    with pytest.raises(convert.BadMessage, match="slots.y"):
+        convert.slot_from_msg(slots, "f2")
+    del slots.slots[1]
+    with pytest.raises(convert.BadMessage, match="1 slots for 2 followers"):
+        convert.slot_from_msg(slots, "f1")
 
 
 @needs_devel

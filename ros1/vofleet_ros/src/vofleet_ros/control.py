@@ -100,17 +100,32 @@ class RobotController:
         """A follower's new slot (its leader reshaped), from this step on."""
         self.controller.set_slot(slot)
 
+    def _configured(self, robot: _core.RobotConfig) -> tuple[_core.WorldConfig, _core.ControllerConfig]:
+        """The world with ``robot`` in place of this one, and its ControllerConfig."""
+        world = copy.deepcopy(self.world)
+        robots = list(world.robots)
+        robots[self.index] = robot
+        world.robots = robots
+        return world, controller_config(world, self.index, self.capacities)
+
+    def check(self, robot: _core.RobotConfig) -> Optional[str]:
+        """The core's checks of new parameters for this robot (ControllerConfig.validate):
+        None, or the problem."""
+        try:
+            self._configured(robot)[1].validate("robot")
+        except _core.ConfigError as error:
+            return str(error)
+        return None
+
     def reconfigure(self, robot: _core.RobotConfig) -> None:
         """New parameters of the robot (live tuning), from the next step on; the path, the
         progress along it, the slot and the detour side are kept (Controller.reconfigure).
         Raises ConfigError (nothing changed) for values out of range."""
-        robots = list(self.world.robots)
-        robots[self.index] = robot
-        world = copy.deepcopy(self.world)
-        world.robots = robots
-        cc = controller_config(world, self.index, self.capacities)
+        world, cc = self._configured(robot)
         if self.controller is not None:
             self.controller.reconfigure(cc)
+        else:
+            cc.validate("robot")
         self.world, self.config, self.controller_config = world, robot, cc
 
     @property

@@ -39,7 +39,6 @@ arrive.
 
 from __future__ import annotations
 
-import math
 import threading
 import time
 from typing import Optional
@@ -54,7 +53,7 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 
 from . import convert
-from .control import FormationReshaper, RobotController, RobotView, controller_config
+from .control import FormationReshaper, RobotController, RobotView
 from .diagnostics import ControllerDiagnostics
 from .frames import FleetFrame
 from .log import warn_throttled
@@ -173,21 +172,7 @@ class ControllerNode:
         else:
             self._statics = []
         self.diagnostics = ControllerDiagnostics(self.name, role, self.dt_s, self._input_ages)
-        self.tuning = Tuning(self.config, self._check_robot)
-
-    def _check_robot(self, robot: _core.RobotConfig) -> Optional[str]:
-        """The core's checks of a tuned robot (ControllerConfig.validate): None, or the problem."""
-        robots = list(self.world.robots)
-        robots[self.index] = robot
-        world = _core.WorldConfig()
-        world.robots = robots
-        world.statics = self.world.statics
-        world.max_neighbours = self.world.max_neighbours
-        try:
-            controller_config(world, self.index, self.controller.capacities).validate("robot")
-        except _core.ConfigError as error:
-            return str(error)
-        return None
+        self.tuning = Tuning(self.config, self.controller.check)
 
     def _input_ages(self) -> list[tuple[str, Optional[float]]]:
         """The age of each input now (s; None: never heard), for the diagnostics."""
@@ -244,15 +229,16 @@ class ControllerNode:
     def _on_slots(self, msg) -> None:
         if self._from_another_run(msg, self.slots_sub.resolved_name):
             return
-        if self.name not in msg.followers or len(msg.slots) != len(msg.followers):
-            return  # another formation's, or not for this robot
-        p = msg.slots[msg.followers.index(self.name)]
-        if not (math.isfinite(p.x) and math.isfinite(p.y)):
-            warn_throttled(self.slots_sub.resolved_name, 2.0, f"{self.slots_sub.resolved_name}: dropped a "
-                                                              "FormationSlots: a non-finite slot")
+        try:
+            slot = convert.slot_from_msg(msg, self.name)
+        except convert.BadMessage as error:
+            topic = self.slots_sub.resolved_name
+            warn_throttled(topic, 2.0, f"{topic}: dropped a FormationSlots: {error}")
             return
+        if slot is None:
+            return  # another formation's
         with self._cond:
-            self.slots.stamp, self.slots.value = msg.header.stamp, _core.SlotOffset(p.x, p.y)
+            self.slots.stamp, self.slots.value = msg.header.stamp, slot
             self._sync.add("slots")
             self._cond.notify_all()
 
@@ -403,14 +389,10 @@ class ControllerNode:
             if changed:
                 rospy.loginfo(f"{self.name}: t = {time_s:.1f} s: the formation takes shape {r.shape} "
                               f"({r.shapes[r.shape].kind.name})")
-            msg = FormationSlots(shape=r.shape, shape_kind=r.shapes[r.shape].kind.name, reshaped=changed,
-                                 corridor_width_m=r.chooser.corridor.width_m,
-                                 followers=[self.names[i] for i in r.members],
-                                 slots=[convert.point_msg((r.slot(k).forward_m, r.slot(k).left_m))
-                                        for k in range(len(r.members))])
-            msg.header.stamp = now
-            msg.header.frame_id = self.frames.frame
-            self.slots_pub.publish(msg)
+            self.slots_pub.publish(convert.formation_slots_to_msg(
+                r.shape, r.shapes[r.shape].kind.name, changed, r.chooser.corridor.width_m,
+                [self.names[i] for i in r.members], [r.slot(k) for k in range(len(r.members))], now,
+                self.frames.frame))
 
     def tick(self, now: rospy.Time, started: rospy.Time) -> None:
         if self.reshapers:  # the followers wait for the slots before they send their states

@@ -8,7 +8,7 @@ instead of integrating or planning with it.
 from __future__ import annotations
 
 import math
-from typing import Iterable, Sequence
+from typing import Iterable, Optional, Sequence
 
 import numpy as np
 from geometry_msgs.msg import Point, Quaternion, Twist, Vector3
@@ -17,10 +17,11 @@ from nav_msgs.msg import Odometry
 from vofleet import _core
 
 from .control import HumanView
-from vofleet_ros.msg import Obstacle, ObstacleArray
+from vofleet_ros.msg import FormationSlots, Obstacle, ObstacleArray
 
 __all__ = ["BadMessage", "require_finite", "yaw_from_quaternion", "quaternion_from_yaw", "twist_from_msg", "twist_to_msg",
-           "odometry_from_msg", "odometry_to_msg", "obstacles_from_msg", "obstacles_to_msg", "point_msg"]
+           "odometry_from_msg", "odometry_to_msg", "obstacles_from_msg", "obstacles_to_msg", "point_msg",
+           "formation_slots_to_msg", "slot_from_msg"]
 
 
 class BadMessage(ValueError):
@@ -143,3 +144,25 @@ def obstacles_to_msg(statics: Sequence[_core.StaticObstacle], humans: Sequence[_
                                       position=point_msg(h.position), radius=h.radius_m,
                                       velocity=Vector3(x=float(v[0]), y=float(v[1]), z=0.0)))
     return msg
+
+
+def formation_slots_to_msg(shape: int, shape_kind: str, reshaped: bool, corridor_width_m: float,
+                           followers: Sequence[str], slots: Sequence[_core.SlotOffset], stamp,
+                           frame_id: str) -> FormationSlots:
+    msg = FormationSlots(shape=shape, shape_kind=shape_kind, reshaped=reshaped, corridor_width_m=corridor_width_m,
+                         followers=list(followers), slots=[point_msg((s.forward_m, s.left_m)) for s in slots])
+    msg.header.stamp = stamp
+    msg.header.frame_id = frame_id
+    return msg
+
+
+def slot_from_msg(msg: FormationSlots, follower: str) -> Optional[_core.SlotOffset]:
+    """``follower``'s slot in a FormationSlots (None: the message is not for it); BadMessage for
+    a non-finite slot or a message whose lists differ in length."""
+    if follower not in msg.followers:
+        return None
+    if len(msg.slots) != len(msg.followers):
+        raise BadMessage(f"{len(msg.slots)} slots for {len(msg.followers)} followers")
+    p = msg.slots[msg.followers.index(follower)]
+    require_finite((("slots.x", p.x), ("slots.y", p.y)))
+    return _core.SlotOffset(p.x, p.y)
