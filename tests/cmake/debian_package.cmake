@@ -57,7 +57,9 @@ run_step("run firmware_loop (CMake)" "${WORK_DIR}/with_cmake/build/firmware_loop
 consumer("${WORK_DIR}/with_sim" "control sim")
 execute_process(COMMAND "${CMAKE_COMMAND}" -S "${WORK_DIR}/with_sim" -B "${WORK_DIR}/with_sim/build"
   -G "${CMAKE_GENERATOR}" "-DCMAKE_PREFIX_PATH=${root}/usr" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc EQUAL 0 OR NOT "${out}${err}" MATCHES "control only: it[ \n]+has no component sim")
+# CMake wraps the message at a width, where depends on the path's length: compare it flattened.
+string(REGEX REPLACE "[ \n]+" " " flat "${out}${err}")
+if(rc EQUAL 0 OR NOT flat MATCHES "control only: it has no component sim")
   message(FATAL_ERROR "find_package(vofleet COMPONENTS sim) on a control-only installation: rc ${rc}\n${out}\n${err}")
 endif()
 message(STATUS "find_package(vofleet COMPONENTS sim) fails on the control package: ok")
