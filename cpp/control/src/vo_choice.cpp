@@ -86,8 +86,9 @@ void VoPlanner::fill_penalties(const PlannerRobot& robot, const Vec2& target, co
 
 void VoPlanner::order_by_penalty() {
   // Best-first over the rest: the first admissible sample in penalty order is the optimum.
-  // The order is built lazily: a counting sort into buckets by penalty (monotone, so bucket
-  // order never contradicts penalty order), then each bucket is sorted only when reached.
+  // The samples are scattered into buckets by penalty (monotone, so bucket order never
+  // contradicts penalty order), each bucket's in index order; first_admissible() goes through
+  // them bucket by bucket and never sorts one.
   // The range over every sample (the preferred and unusable ones too: only monotony matters).
   // The preferred and unusable samples go to one more bucket, past the last, that the search
   // never reaches: the passes below then have no branch.
@@ -117,41 +118,6 @@ void VoPlanner::order_by_penalty() {
   int* items = bucket_items_.data();
   for (std::size_t i = 0; i < sample_count_; ++i) items[fill[bucket_of[i]]++] = static_cast<int>(i);
   order_.clear();
-  next_bucket_ = 0;
-}
-
-bool VoPlanner::next_bucket() {
-  const auto buckets = static_cast<std::size_t>(bucket_count_);
-  while (next_bucket_ < buckets) {
-    const std::size_t b = next_bucket_++;
-    const int lo = bucket_start_[b], hi = bucket_start_[b + 1];
-    if (lo == hi) continue;
-    // By (penalty, index). The bucket holds its samples in index order, so a stable sort by
-    // penalty gives that order: insertion sort for the few samples of most buckets, std::sort
-    // with the index as tie-break for the many that a bucket holds when the penalties crowd
-    // together (all inputs are finite, so are the penalties: the order is strict and total).
-    constexpr int insertion_up_to = 16;
-    int* items = bucket_items_.data();
-    const double* penalty = penalty_.data();
-    if (hi - lo > insertion_up_to) {
-      std::sort(items + lo, items + hi,
-                [penalty](int x, int y) { return penalty[x] < penalty[y] || (penalty[x] == penalty[y] && x < y); });
-    } else {
-      for (int i = lo + 1; i < hi; ++i) {
-        const int item = items[i];
-        const double key = penalty[item];
-        int k = i - 1;
-        while (k >= lo && penalty[items[k]] > key) {
-          items[k + 1] = items[k];
-          --k;
-        }
-        items[k + 1] = item;
-      }
-    }
-    order_.insert(order_.end(), bucket_items_.begin() + lo, bucket_items_.begin() + hi);
-    return true;
-  }
-  return false;
 }
 
 std::size_t VoPlanner::first_admissible(const Pose2& pose, int& samples_evaluated) {
@@ -163,12 +129,42 @@ std::size_t VoPlanner::first_admissible(const Pose2& pose, int& samples_evaluate
   constexpr int filter_from = 100;
   const bool filtered = !near_moving_.empty() && last_evaluated_ >= filter_from;
   if (filtered) cone_filter(0);
-  for (std::size_t next = 0;; ++next) {
-    if (next == order_.size() && !next_bucket()) break;
-    const std::size_t index = static_cast<std::size_t>(order_[next]);
-    ++samples_evaluated;
-    if (filtered && index < grid_count_ && hit_[index] != 0.0) continue;
-    if (admissible(index, pose)) return index;
+  // Bucket after bucket: the first admissible sample in penalty order is the best admissible
+  // one of the first bucket that holds any. Most buckets hold a few samples: those are tested
+  // in the order they lie in, none that could not beat the best admissible one found in it so
+  // far, and never sorted (a call that finds nothing admissible goes through every bucket; the
+  // fallback sorts the few samples it needs in order). A bucket of many (penalties crowded
+  // together) is sorted first and searched in order, so that it is not tested through.
+  // samples_evaluated counts as a search in penalty order would: every sample before the
+  // answer, and the answer.
+  constexpr int sorted_from = 17;
+  const vo_internal::PenaltyOrder before{penalty_.data()};
+  int* items = bucket_items_.data();
+  const double* hit = hit_.data();
+  const auto grid_count = static_cast<int>(grid_count_);
+  auto passes = [&](int index) {
+    return !(filtered && index < grid_count && hit[index] != 0.0) && admissible(static_cast<std::size_t>(index), pose);
+  };
+  for (int b = 0; b < bucket_count_; ++b) {
+    const int lo = bucket_start_[static_cast<std::size_t>(b)], hi = bucket_start_[static_cast<std::size_t>(b) + 1];
+    int best = -1, rank = 0;
+    if (hi - lo >= sorted_from) {
+      std::sort(items + lo, items + hi, before);
+      for (int p = lo; p < hi && best < 0; ++p) {
+        if (passes(items[p])) best = items[p], rank = p - lo;
+      }
+    } else {
+      for (int p = lo; p < hi; ++p) {
+        if ((best < 0 || before(items[p], best)) && passes(items[p])) best = items[p];
+      }
+      for (int p = lo; best >= 0 && p < hi; ++p) rank += before(items[p], best) ? 1 : 0;
+    }
+    if (best >= 0) {
+      samples_evaluated += rank + 1;
+      return static_cast<std::size_t>(best);
+    }
+    samples_evaluated += hi - lo;
+    order_.insert(order_.end(), items + lo, items + hi);
   }
   return no_sample;
 }

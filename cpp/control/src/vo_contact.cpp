@@ -38,7 +38,8 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
   double first = params_.horizon_s;
   Piece scratch[16], static_scratch[16];  // (arc_segments <= 16)
   const Piece* pieces = sample_pieces(index, scratch);
-  const double inflation = sample_motion(index).inflation_m;
+  const SampleMotion& motion = sample_motion(index);
+  const double inflation = motion.inflation_m;
   const std::size_t count = near_moving_.size();
   const std::size_t from = first_disc != nullptr && *first_disc < count ? *first_disc : 0;
   for (std::size_t q = 0; q < count; ++q) {
@@ -52,6 +53,9 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
       if (first_disc != nullptr) *first_disc = j;
       return 0.0;
     }
+    // A disc out of the sample's reach over the horizon (by more than any rounding of the times
+    // below) is never touched: its test would find no time.
+    if (d.beyond_reach(inflation + bound_slack_m, motion.travel_m)) continue;
     const double reach = with_margin ? d.radius_m : d.contact_m;
     const double r = std::min(reach, d.distance_m) + inflation;
     for (std::size_t k = 0; k < m && piece_s_ * static_cast<double>(k) < first; ++k) {
@@ -99,14 +103,22 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
   return std::max(0.0, first);
 }
 
-double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, double until_s) const {
+double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, double until_s, double floor_m) const {
   const std::size_t m = pieces_per_sample_;
   Piece scratch[16], static_scratch[16];  // (arc_segments <= 16)
   const Piece* pieces = sample_pieces(index, scratch);
-  const double inflation = sample_motion(index).inflation_m;
+  const SampleMotion& motion = sample_motion(index);
+  const double inflation = motion.inflation_m;
+  // Within until_s a sample's chords keep within |v| t of the start, a disc within its speed
+  // times t of where it is now: the share of their travels over the horizon that they close the
+  // gap by at most.
+  const double part = std::min(until_s, params_.horizon_s) / params_.horizon_s;
   double least = inf;
   for (std::size_t j = 0; j < near_moving_.size(); ++j) {
     const NearDisc& d = near_moving_[j];
+    // A disc whose clearance is surely no lower than the least so far cannot lower it.
+    const double lowest = d.distance_m - (motion.travel_m + d.travel_m) * part - d.radius_m - inflation;
+    if (d.scale * lowest >= least + bound_slack_m) continue;
     for (std::size_t k = 0; k < m; ++k) {
       const double t0 = piece_s_ * static_cast<double>(k);
       if (t0 >= until_s) break;
@@ -116,6 +128,7 @@ double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, doub
       const double span = std::min(piece_s_, until_s - t0);
       least = std::min(least, d.scale * (std::sqrt(closest_squared(P, U, span)) - d.radius_m - inflation));
     }
+    if (least < floor_m) return least;
   }
   if (near_statics_.empty()) return least;
   const Piece* spieces = sample_static_pieces(index, static_scratch);
@@ -140,6 +153,7 @@ double VoPlanner::predicted_clearance(std::size_t index, const Pose2& pose, doub
                               : segment_polygon_distance(o.polygon, a, b);
       least = std::min(least, dist - clearance);
     }
+    if (least < floor_m) return least;
   }
   return least;
 }

@@ -53,20 +53,32 @@ VoPlanner::Fallback VoPlanner::fallback(const Pose2& pose, double dt_s) {
   std::size_t best = pref_index();
   double best_near = -inf, best_clearance = -inf;
   // "During the next control period" is the whole period, even when it spans more than one
-  // piece (predicted_clearance takes any time span).
+  // piece (predicted_clearance takes any time span). Each clearance is worked out only as far
+  // as the choice needs it: the near one until it is surely below best_near's tolerance, the
+  // one over the horizon, when near ties, until it is surely no better than best_clearance.
   auto consider = [&](std::size_t index) {
     if (ttc_[index] < best_ttc - 1e-9) return;
-    const double near = std::min(0.0, predicted_clearance(index, pose, dt_s));
-    if (near < best_near - 1e-12) return;
-    const double clearance = predicted_clearance(index, pose, params_.horizon_s);
-    if (near > best_near + 1e-12 || clearance > best_clearance) {
+    const double near_bar = best_near - 1e-12;
+    const double near = std::min(0.0, predicted_clearance(index, pose, dt_s, near_bar));
+    if (near < near_bar) return;
+    const bool better_near = near > best_near + 1e-12;
+    const double clearance = predicted_clearance(index, pose, params_.horizon_s,
+                                                 better_near ? -inf : std::nextafter(best_clearance, inf));
+    if (better_near || clearance > best_clearance) {
       best_near = near;
       best_clearance = clearance;
       best = index;
     }
   };
+  // The tie-breaks go to the first: the preferred sample, then the rest in penalty order (of
+  // those still in the running only).
   consider(pref_index());
-  for (int index : order_) consider(static_cast<std::size_t>(index));
+  candidates_.clear();
+  for (int index : order_) {
+    if (ttc_[static_cast<std::size_t>(index)] >= best_ttc - 1e-9) candidates_.push_back(index);
+  }
+  std::sort(candidates_.begin(), candidates_.end(), vo_internal::PenaltyOrder{penalty_.data()});
+  for (int index : candidates_) consider(static_cast<std::size_t>(index));
   fallback_hint_ = best;
   return {best, best_ttc};
 }

@@ -58,6 +58,13 @@ struct Range {
   const T* end() const { return first + count; }
 };
 
+/// The planner's order of samples, best first: by penalty, ties by index. Strict and total, as
+/// every penalty is finite.
+struct PenaltyOrder {
+  const double* penalty;
+  bool operator()(int x, int y) const { return penalty[x] < penalty[y] || (penalty[x] == penalty[y] && x < y); }
+};
+
 /// v turned by the angle whose cosine and sine are c and s.
 inline Vec2 rotate(const Vec2& v, double c, double s) { return {c * v.x() - s * v.y(), s * v.x() + c * v.y()}; }
 

@@ -67,8 +67,9 @@ VoPlanner::VoPlanner(VoParams params, DiffDriveParams drive)
   hit_.assign(grid_count_, 0.0);
   penalty_ = Eigen::ArrayXd::Zero(size);
   order_.reserve(n);
+  candidates_.reserve(n);
   bucket_items_.resize(n);
-  // About four samples a bucket: a bucket is sorted only when the search reaches it.
+  // About four samples a bucket (see first_admissible()).
   bucket_count_ = static_cast<int>(std::clamp<std::size_t>(n / 4, 1, 1024));
   bucket_start_.resize(static_cast<std::size_t>(bucket_count_) + 2);  // and the one never searched
   // Without acceleration limits the window never moves: planners of the same parameters share

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -283,12 +284,10 @@ class VoPlanner {
   double time_to_collision(std::size_t index, const Pose2& pose, double cutoff_s, bool with_margin = true,
                            std::size_t* first_disc = nullptr) const;
   /// The least distance (m) the sample's pieces keep from any obstacle in range during
-  /// [0, until_s], beyond the sum of radii plus the margin (negative: inside the margin).
-  double predicted_clearance(std::size_t index, const Pose2& pose, double until_s) const;
-  // The best-first order (vo_choice.cpp).
-  /// Appends the next non-empty bucket of samples to order_, sorted by (penalty, index);
-  /// false when every bucket is used up.
-  bool next_bucket();
+  /// [0, until_s], beyond the sum of radii plus the margin (negative: inside the margin); once
+  /// it is below floor_m, a value below floor_m (its obstacles so far).
+  double predicted_clearance(std::size_t index, const Pose2& pose, double until_s,
+                             double floor_m = -std::numeric_limits<double>::infinity()) const;
 
   // The steps of plan(), in the order it takes them (each in the file named).
   /// Window (vo_grid.cpp): the samples' period motion for dt_s, the window of commands reachable
@@ -316,11 +315,12 @@ class VoPlanner {
                         bool period_tests);
   /// Penalty (vo_choice.cpp): penalty_ of every sample (VoParams::weight_command and after).
   void fill_penalties(const PlannerRobot& robot, const Vec2& target, const Vec2* slot_ahead);
-  /// Choice (vo_choice.cpp): the samples scattered into penalty buckets (order_ empty, the
-  /// preferred and unusable samples in the bucket never searched).
+  /// Choice (vo_choice.cpp): the samples scattered into penalty buckets, each in index order
+  /// (order_ empty, the preferred and unusable samples in the bucket never searched).
   void order_by_penalty();
   /// Choice (vo_choice.cpp): the first admissible sample in penalty order, or no_sample; counts
-  /// the samples it goes through into `samples_evaluated`.
+  /// into `samples_evaluated` the samples a search in that order goes through. With none it
+  /// leaves every searched sample in order_.
   std::size_t first_admissible(const Pose2& pose, int& samples_evaluated);
   /// Fallback (vo_fallback.cpp): with no sample admissible, the one that stays clear longest (see
   /// PlanStatus::no_admissible) and its time to contact with the margins.
@@ -381,13 +381,13 @@ class VoPlanner {
   Column stop_column_;                 // the stop command's column (any w), made again when it moves
   std::vector<Piece> stop_pieces_, stop_static_pieces_;
   bool stop_valid_ = false;
-  // Best-first order, built lazily: samples scattered into penalty buckets (monotone in the
-  // penalty), each bucket sorted by (penalty, index) only when the search reaches it.
-  std::vector<int> order_;             // sorted samples so far, best first
+  // Best-first order: samples scattered into penalty buckets (monotone in the penalty), each
+  // bucket in index order.
+  std::vector<int> order_;             // the samples searched, bucket by bucket
+  std::vector<int> candidates_;        // the fallback's, in (penalty, index) order
   std::vector<int> bucket_items_;      // samples grouped by bucket
   std::vector<int> bucket_start_;      // bucket b holds bucket_items_[start[b], start[b + 1])
   int bucket_count_ = 1;               // buckets searched (one more holds the samples left out)
-  std::size_t next_bucket_ = 0;
   std::vector<NearDisc> near_moving_;
   std::vector<double> near_piece_x_, near_piece_y_;  // disc j at piece k's start: [j * m + k]
   std::size_t last_blocker_ = 0;       // disc that rejected the last sample: tested first
