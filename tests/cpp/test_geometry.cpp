@@ -356,6 +356,59 @@ TEST(GeometryDistance, FirstTimeWithinAgainstAWalkAlongThePath) {
               2.5 - std::sqrt(0.25 * 0.25 - 0.2 * 0.2), 1e-12);
 }
 
+// circle_entry_time, which the times to contact with discs and with static obstacles share:
+// each case of its contract, and against a walk along the relative motion.
+TEST(GeometryDistance, CircleEntryTimeKeepsItsContract) {
+  constexpr double never = std::numeric_limits<double>::infinity();
+  // From 3 m away, closing at 1 m/s on a circle of radius 1: enters after 2 s, not within 1.5 s.
+  EXPECT_NEAR(vofleet::circle_entry_time(Vec2{3, 0}, Vec2{1, 0}, 1.0, 5.0), 2.0, 1e-12);
+  EXPECT_EQ(vofleet::circle_entry_time(Vec2{3, 0}, Vec2{1, 0}, 1.0, 1.5), never);
+  // Moving away, standing, or passing by outside: never.
+  EXPECT_EQ(vofleet::circle_entry_time(Vec2{3, 0}, Vec2{-1, 0}, 1.0, 5.0), never);
+  EXPECT_EQ(vofleet::circle_entry_time(Vec2{3, 0}, Vec2{0, 0}, 1.0, 5.0), never);
+  EXPECT_EQ(vofleet::circle_entry_time(Vec2{3, 2}, Vec2{1, 0}, 1.0, 10.0), never);
+  // Grazing (passing at exactly r) is not entering; passing a hair inside is.
+  EXPECT_EQ(vofleet::circle_entry_time(Vec2{3, 1}, Vec2{1, 0}, 1.0, 10.0), never);
+  EXPECT_NEAR(vofleet::circle_entry_time(Vec2{3, 1 - 1e-6}, Vec2{1, 0}, 1.0, 10.0), 3.0, 2e-3);
+  // Inside already: 0 while approaching the centre, never while not.
+  EXPECT_EQ(vofleet::circle_entry_time(Vec2{0.5, 0}, Vec2{1, 0}, 1.0, 5.0), 0.0);
+  EXPECT_EQ(vofleet::circle_entry_time(Vec2{0.5, 0}, Vec2{-1, 0}, 1.0, 5.0), never);
+  EXPECT_EQ(vofleet::circle_entry_time(Vec2{0.5, 0}, Vec2{0, 0}, 1.0, 5.0), never);
+  // On the circle and approaching: 0.
+  EXPECT_EQ(vofleet::circle_entry_time(Vec2{1, 0}, Vec2{1, 0}, 1.0, 5.0), 0.0);
+  // Against a walk of 4001 points: the first point inside is at most one step after the time.
+  std::mt19937 rng(5u);
+  std::uniform_real_distribution<double> c(-4.0, 4.0), r_of(0.1, 2.0), span_of(0.1, 4.0);
+  int entered = 0, inside = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec2 p{c(rng), c(rng)}, u{c(rng), c(rng)};
+    const double r = r_of(rng), span = span_of(rng);
+    const double t = vofleet::circle_entry_time(p, u, r, span);
+    SCOPED_TRACE("case " + std::to_string(i));
+    int first = -1;
+    for (int k = 0; k <= 4000 && first < 0; ++k) {
+      if ((p - u * (span * k / 4000)).norm() < r) first = k;
+    }
+    if (first == 0) {
+      // Inside at the start: 0 when approaching, else never.
+      ++inside;
+      ASSERT_EQ(t, p.dot(u) > 0.0 ? 0.0 : never);
+    } else if (first < 0) {
+      if (std::isfinite(t)) {  // entered between two points of the walk
+        ASSERT_NEAR((p - u * t).norm(), r, 1e-6);
+      }
+    } else {
+      ++entered;
+      ASSERT_LE(t, span * first / 4000 + 1e-12);
+      ASSERT_GE(t, span * (first - 1) / 4000 - 1e-12);
+      ASSERT_NEAR((p - u * t).norm(), r, 1e-9);
+    }
+  }
+  // The draws exercise both finite answers.
+  EXPECT_GT(entered, 100);
+  EXPECT_GT(inside, 50);
+}
+
 TEST(StaticObstacleValidate, RejectsBadShapes) {
   StaticObstacle c = StaticObstacle::make_circle(Vec2{0, 0}, 1.0);
   EXPECT_NO_THROW(c.validate());

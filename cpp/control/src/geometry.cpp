@@ -198,28 +198,13 @@ double point_obstacle_distance(const StaticObstacle& obstacle, const Vec2& p) {
   return point_polygon_distance(obstacle.polygon, p);
 }
 
-namespace {
-
-/// First s in [0, span] at which |a + v s - centre| < radius, the path starting outside or on
-/// that circle; +inf when it never enters (grazing is not entering).
-double circle_entry_time(const Vec2& centre, double radius, const Vec2& a, const Vec2& v, double span) {
-  const Vec2 p = centre - a;
-  const double b = p.dot(v), vv = v.squaredNorm();
-  const double disc = b * b - vv * (p.squaredNorm() - radius * radius);
-  if (!(b > 0.0) || !(vv > 0.0) || !(disc > 0.0)) return std::numeric_limits<double>::infinity();
-  const double s = (b - std::sqrt(disc)) / vv;
-  return s <= span ? std::max(0.0, s) : std::numeric_limits<double>::infinity();
-}
-
-}  // namespace
-
 double first_time_within(const StaticObstacle& obstacle, const Vec2& a, const Vec2& v, double limit_m,
                          double span_s) {
   constexpr double never = std::numeric_limits<double>::infinity();
   if (!(limit_m > 0.0)) return never;
   if (point_obstacle_distance(obstacle, a) < limit_m) return 0.0;
   if (obstacle.kind == StaticObstacle::Kind::circle) {
-    return circle_entry_time(obstacle.circle.center, obstacle.circle.radius_m + limit_m, a, v, span_s);
+    return circle_entry_time(obstacle.circle.center - a, v, obstacle.circle.radius_m + limit_m, span_s);
   }
   // Outside the grown polygon now: it is entered through the boundary of one edge's capsule,
   // either one of its end discs or one of its two long sides (the short sides lie inside the
@@ -231,7 +216,7 @@ double first_time_within(const StaticObstacle& obstacle, const Vec2& a, const Ve
     const Vec2& e0 = vertices[i];
     const Vec2 d = vertices[(i + 1) % n] - e0;
     const double length = d.norm();
-    first = std::min(first, circle_entry_time(e0, limit_m, a, v, span_s));
+    first = std::min(first, circle_entry_time(e0 - a, v, limit_m, span_s));
     if (!(length > 0.0)) continue;
     const Vec2 u = d / length, normal(-u.y(), u.x());
     const double f0 = normal.dot(a - e0), fv = normal.dot(v);

@@ -15,22 +15,6 @@ using vo_internal::closest_squared;
 using vo_internal::inf;
 using vo_internal::rotate;
 
-namespace {
-
-/// First time (s) in [0, horizon] at which |p - u t| = r, or +inf when it never is.
-double disc_contact_time(const Vec2& p, const Vec2& u, double r, double horizon_s) {
-  const double c = p.squaredNorm() - r * r;
-  const double b = p.dot(u);
-  if (c < 0.0) return b > 0.0 ? 0.0 : inf;  // overlapping: approaching is contact now
-  const double a = u.squaredNorm();
-  if (a <= 0.0) return inf;
-  const double disc = b * b - a * c;
-  if (disc < 0.0 || b <= 0.0) return inf;
-  const double t = (b - std::sqrt(disc)) / a;
-  return t <= horizon_s ? t : inf;
-}
-
-}  // namespace
 
 double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double cutoff_s, bool with_margin,
                                      std::size_t* first_disc) const {
@@ -62,7 +46,7 @@ double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double
       const Piece& pc = pieces[k];
       const Vec2 P(near_piece_x_[j * m + k] - pc.start_x, near_piece_y_[j * m + k] - pc.start_y);
       const Vec2 U(pc.vel_x - d.vel_x, pc.vel_y - d.vel_y);
-      const double t = disc_contact_time(P, U, r, piece_s_);
+      const double t = circle_entry_time(P, U, r, piece_s_);
       if (std::isfinite(t)) {
         first = std::min(first, piece_s_ * static_cast<double>(k) + t);
         break;

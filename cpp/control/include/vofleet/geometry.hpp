@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -92,6 +93,21 @@ double point_polygon_distance(const ConvexPolygon& polygon, const Vec2& p);
 double segment_polygon_distance(const ConvexPolygon& polygon, const Vec2& a, const Vec2& b);
 /// Distance (m) from p to the boundary-or-interior of the obstacle (0 inside).
 double point_obstacle_distance(const StaticObstacle& obstacle, const Vec2& p);
+/// The first t in [0, span_s] at which |p - u t| falls below r (p - u t: a point relative to a
+/// circle's centre, or a disc relative to a point moving at u relative to it): 0 when it is
+/// below r already and shrinking, else the time it enters the circle of radius r; +inf when it
+/// does not within span_s (grazing is not entering, nor is starting inside and not approaching).
+inline double circle_entry_time(const Vec2& p, const Vec2& u, double r, double span_s) {
+  constexpr double never = std::numeric_limits<double>::infinity();
+  const double c = p.squaredNorm() - r * r;
+  const double b = p.dot(u);
+  if (c < 0.0) return b > 0.0 ? 0.0 : never;
+  const double a = u.squaredNorm();
+  const double disc = b * b - a * c;
+  if (!(b > 0.0) || !(a > 0.0) || !(disc > 0.0)) return never;
+  const double t = (b - std::sqrt(disc)) / a;
+  return t <= span_s ? std::max(0.0, t) : never;
+}
 /// The first s in [0, span_s] at which the point a + v s comes closer than limit_m to the
 /// obstacle (point_obstacle_distance < limit_m), or +inf when it never does in that span: 0 when
 /// a already is; else the first time it enters the obstacle grown by limit_m (for a polygon the
