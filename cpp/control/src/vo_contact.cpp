@@ -15,7 +15,6 @@ using vo_internal::closest_squared;
 using vo_internal::inf;
 using vo_internal::rotate;
 
-
 double VoPlanner::time_to_collision(std::size_t index, const Pose2& pose, double cutoff_s, bool with_margin,
                                      std::size_t* first_disc) const {
   const std::size_t m = pieces_per_sample_;
