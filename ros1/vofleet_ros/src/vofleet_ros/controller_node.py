@@ -374,13 +374,20 @@ class ControllerNode:
             except _core.ConfigError as error:
                 rospy.logwarn(f"{self.name}: dropped a path: {error}")
 
+    def _statics_from(self, obstacles) -> list:
+        """The static obstacles of a tick: the scenario's with ~use_scenario_obstacles, else those of
+        the last ObstacleArray heard (``obstacles``: (statics, humans), or None)."""
+        if self.p["use_scenario_obstacles"]:
+            return self._statics
+        return obstacles[0] if obstacles is not None else []
+
     def _reshape(self, now: rospy.Time) -> None:
         """A leader's formations choose their shapes from the odometry of the tick (the
         followers' states are not needed, and they wait for these slots) and publish them."""
         with self._cond:
             odom = [o.value for o in self.odom]
             obstacles = self.obstacles.value
-        statics = self._statics if self.p["use_scenario_obstacles"] else (obstacles[0] if obstacles else [])
+        statics = self._statics_from(obstacles)
         time_s = (now.to_nsec() // self.period_ns) * self._time_unit_s
         for r in self.reshapers:
             changed = False
@@ -443,9 +450,8 @@ class ControllerNode:
                           f"{self.role} control resumes")
             self._stopped_because = ""
             self.diagnostics.set_state("")
-        statics, humans = obstacles if obstacles is not None else ([], [])
-        if self.p["use_scenario_obstacles"]:
-            statics = self._statics
+        humans = obstacles[1] if obstacles is not None else []
+        statics = self._statics_from(obstacles)
         robots = [RobotView(j, odom[j][0], odom[j][1], self.world.robots[j].radius_m)
                   for j in range(len(self.names)) if j != self.index and odom[j] is not None]
         # A follower's leader: its pose, and its executed (v, w) for where the slot is going.
