@@ -152,7 +152,8 @@ inline std::vector<Vec2> obstacle_corners(const StaticObstacle& o) {
   return corners;
 }
 
-/// Distance from the segment [a, b] to a static obstacle (0 when it touches or enters it): for a
+/// Distance from the segment [a, b] to a static obstacle (0 when it touches or enters it), written
+/// apart from vofleet::segment_obstacle_distance so that the tests check against it: for a
 /// convex polygon, 0 when an end lies inside or the segment crosses an edge, else the least of the
 /// ends' distances to the polygon and the corners' distances to the segment.
 inline double segment_obstacle_distance(const StaticObstacle& o, const Vec2& a, const Vec2& b) {

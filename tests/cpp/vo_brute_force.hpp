@@ -218,7 +218,7 @@ class BruteForce {
       for (int k = 0; k < pieces() && k * hs < first; ++k) {
         const double t0 = k * hs;
         const Vec2 a = at(u, t0), b = at(u, t0 + hs);
-        auto swept = [&](double s) { return segment_obstacle_distance(*o.obstacle, a, a + (b - a) * (s / hs)); };
+        auto swept = [&](double s) { return vofleet_test::segment_obstacle_distance(*o.obstacle, a, a + (b - a) * (s / hs)); };
         if (swept(hs) >= limit) continue;
         // The swept chord's distance never grows with s: bisect to the last bit.
         double lo = 0.0, hi = hs;
@@ -252,7 +252,7 @@ class BruteForce {
       for (int k = 0; k < pieces() && k * hs < until_s; ++k) {
         const double t0 = k * hs, span = std::min(hs, until_s - t0);
         const Vec2 a = at(u, t0), b = at(u, t0 + hs);
-        least = std::min(least, segment_obstacle_distance(*o.obstacle, a, a + (b - a) * (span / hs)) - margin);
+        least = std::min(least, vofleet_test::segment_obstacle_distance(*o.obstacle, a, a + (b - a) * (span / hs)) - margin);
       }
     }
     return least;

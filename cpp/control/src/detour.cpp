@@ -12,13 +12,6 @@ namespace vofleet {
 namespace {
 constexpr double half_pi = 1.57079632679489661923;
 
-double segment_obstacle_distance(const StaticObstacle& o, const Vec2& a, const Vec2& b) {
-  if (o.kind == StaticObstacle::Kind::circle) {
-    return std::max(0.0, point_segment_distance(o.circle.center, a, b) - o.circle.radius_m);
-  }
-  return segment_polygon_distance(o.polygon, a, b);
-}
-
 /// Angle (rad, relative to `reference`) of the tangent from the origin to a disc of radius r
 /// centred at `q`, on the side `side` (+1 left, -1 right); also its length.
 double tangent_angle(const Vec2& q, double r, double reference, int side, double& length) {

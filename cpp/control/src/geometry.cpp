@@ -198,6 +198,13 @@ double point_obstacle_distance(const StaticObstacle& obstacle, const Vec2& p) {
   return point_polygon_distance(obstacle.polygon, p);
 }
 
+double segment_obstacle_distance(const StaticObstacle& obstacle, const Vec2& a, const Vec2& b) {
+  if (obstacle.kind == StaticObstacle::Kind::circle) {
+    return std::max(0.0, point_segment_distance(obstacle.circle.center, a, b) - obstacle.circle.radius_m);
+  }
+  return segment_polygon_distance(obstacle.polygon, a, b);
+}
+
 double first_time_within(const StaticObstacle& obstacle, const Vec2& a, const Vec2& v, double limit_m,
                          double span_s) {
   constexpr double never = std::numeric_limits<double>::infinity();

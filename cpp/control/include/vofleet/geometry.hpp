@@ -93,6 +93,8 @@ double point_polygon_distance(const ConvexPolygon& polygon, const Vec2& p);
 double segment_polygon_distance(const ConvexPolygon& polygon, const Vec2& a, const Vec2& b);
 /// Distance (m) from p to the boundary-or-interior of the obstacle (0 inside).
 double point_obstacle_distance(const StaticObstacle& obstacle, const Vec2& p);
+/// Distance (m) from the segment [a, b] to the obstacle (0 when it touches or enters it).
+double segment_obstacle_distance(const StaticObstacle& obstacle, const Vec2& a, const Vec2& b);
 /// The first t in [0, span_s] at which |p - u t| falls below r (p - u t: a point relative to a
 /// circle's centre, or a disc relative to a point moving at u relative to it): 0 when it is
 /// below r already and shrinking, else the time it enters the circle of radius r; +inf when it
