@@ -628,7 +628,7 @@ class DetourParams:
         """
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, enabled: bool = True, extra_clearance_m: typing.SupportsFloat | typing.SupportsIndex = 0.2, min_distance_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, standing_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.05, keep_right_round_groups: bool = True, oncoming_turn_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0, oncoming_range_m: typing.SupportsFloat | typing.SupportsIndex = 6.0, oncoming_width_m: typing.SupportsFloat | typing.SupportsIndex = 1.5, oncoming_min_cos: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
+    def __init__(self, enabled: bool = True, extra_clearance_m: typing.SupportsFloat | typing.SupportsIndex = 0.2, min_distance_m: typing.SupportsFloat | typing.SupportsIndex = 0.5, standing_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.05, keep_right_round_groups: bool = True, oncoming_turn_rad: typing.SupportsFloat | typing.SupportsIndex = 1.0, oncoming_wall_range_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, oncoming_clear_m: typing.SupportsFloat | typing.SupportsIndex = 1.0, oncoming_range_m: typing.SupportsFloat | typing.SupportsIndex = 6.0, oncoming_width_m: typing.SupportsFloat | typing.SupportsIndex = 1.5, oncoming_min_cos: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -671,6 +671,14 @@ class DetourParams:
     def min_distance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def oncoming_clear_m(self) -> float:
+        """
+        the turn is halved (down to 0.05 rad, then none) until the turned direction keeps the robot's radius plus the planner's safety margin from every static obstacle over this distance; 0 = always the whole turn (m); >= 0
+        """
+    @oncoming_clear_m.setter
+    def oncoming_clear_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def oncoming_min_cos(self) -> float:
         """
         and drives towards the robot: faster than standing_speed_mps, and the cosine between its velocity and the reverse of that direction is at least this (0.5: within 60 degrees); in [0, 1]
@@ -689,10 +697,18 @@ class DetourParams:
     @property
     def oncoming_turn_rad(self) -> float:
         """
-        keep right of oncoming traffic: while a robot or human ahead drives towards the robot, the direction to the target (after any detour) is turned right by this; 0 (the default) = off (rad); >= 0, <= 1.57079632679
+        keep right of oncoming traffic near walls, for a robot that drives alone (not a follower, nor a leader that hears its followers' error): while another robot (a disc flagged reciprocating; humans keep to no rule) ahead drives towards the robot and a static obstacle is within oncoming_wall_range_m, the direction to the target (after any detour) is turned right by this; 0 = off (rad); >= 0, <= 1.57079632679
         """
     @oncoming_turn_rad.setter
     def oncoming_turn_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def oncoming_wall_range_m(self) -> float:
+        """
+        keeping right of oncoming traffic applies while a static obstacle is within this distance of the robot's centre; 0 = everywhere, in the open too (m); >= 0
+        """
+    @oncoming_wall_range_m.setter
+    def oncoming_wall_range_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def oncoming_width_m(self) -> float:
@@ -2024,7 +2040,7 @@ class Controller:
         """
     def update(self, pose: Pose2, velocity: Twist, dt_s: typing.SupportsFloat | typing.SupportsIndex, leader_pose: Pose2 | None = None, neighbours: collections.abc.Sequence[MovingDisc] = [], statics: collections.abc.Sequence[StaticObstacle] = [], leader_velocity: Twist = ..., followers_error_m: typing.SupportsFloat | typing.SupportsIndex = ...) -> ControlOutput:
         """
-        One control cycle: own pose and (v, w), the period dt_s (s), the leader's pose for a follower (None: brake), other robots and humans, static obstacles, the leader's (v, w) for a follower (to predict its slot), and for a leader the largest formation error of its followers (m; NaN: unknown). Never raises; invalid input gives a stop with ControlFlag.invalid_input.
+        One control cycle: own pose and (v, w), the period dt_s (s), the leader's pose for a follower (None: brake), other robots and humans, static obstacles, the leader's (v, w) for a follower (to predict its slot), and for a leader the largest formation error of its followers (m; NaN: unknown; a finite value marks a leader, which does not keep right of oncoming robots). Never raises; invalid input gives a stop with ControlFlag.invalid_input.
         """
     @property
     def config(self) -> ControllerConfig:

@@ -459,40 +459,57 @@ TEST(ControllerSymmetryBreaking, ScalesThePreferredCommandByAFactorFixedPerSeed)
   }
 }
 
-// Keeping right of oncoming traffic (DetourParams::oncoming_turn_rad): a robot driving +x towards
-// (10, 0) turns its steer target right, about itself, by the angle while a disc ahead within the
-// range and width drives towards it; a disc behind, beside, too far, standing, crossing or
-// driving away leaves the target alone, and so does the rule while off (the default).
+// The steer target and the target of a robot at the origin driving +x towards (10, 0) (at
+// 0.5 m/s) with one disc and the static obstacles round it.
+std::pair<Vec2, Vec2> oncoming_steer(const ControllerConfig& c, const MovingDisc& disc,
+                                     const std::vector<StaticObstacle>& statics = {},
+                                     double followers_error_m = kNan) {
+  Controller robot = Controller::path_follower(c, {{0.0, 0.0}, {10.0, 0.0}});
+  Perception in;
+  in.followers_error_m = followers_error_m;
+  in.pose = {0.0, 0.0, 0.0};
+  in.velocity = {0.5, 0.0};
+  in.dt_s = 0.1;
+  in.neighbours = &disc;
+  in.neighbour_count = 1;
+  in.statics = statics.data();
+  in.static_count = statics.size();
+  const ControlOutput out = robot.update(in);
+  EXPECT_FALSE(out.has(ControlFlag::invalid_input));
+  return {out.target, out.steer_target};
+}
+
+MovingDisc disc_at(double x, double y, double vx, double vy) {
+  MovingDisc d;
+  d.position = {x, y};
+  d.velocity = {vx, vy};
+  d.radius_m = 0.3;
+  d.id = 1;
+  d.reciprocating = true;  // another robot
+  return d;
+}
+
+// How far right (rad) the steer target is turned from the target about the origin.
+double right_turn(const std::pair<Vec2, Vec2>& targets) {
+  const auto& [target, steer_target] = targets;
+  return std::atan2(target.y(), target.x()) - std::atan2(steer_target.y(), steer_target.x());
+}
+
+// Keeping right of oncoming traffic (DetourParams::oncoming_turn_rad), everywhere
+// (oncoming_wall_range_m 0): the steer target turns right, about the robot, by the angle while a
+// robot ahead within the range and width drives towards it; a robot behind, beside, too far,
+// standing, crossing or driving away leaves the target alone, and so does a human (a disc not
+// flagged reciprocating: it keeps to no rule).
 TEST(ControllerOncoming, TurnsTheSteerTargetRightWhileTrafficComesTowardsTheRobot) {
   ControllerConfig cfg;
   cfg.detour.oncoming_turn_rad = 0.5;
-  const Vec2 goal(10.0, 0.0);
-  auto steer = [&](const ControllerConfig& c, const MovingDisc& disc) {
-    Controller robot = Controller::path_follower(c, {{0.0, 0.0}, goal});
-    Perception in;
-    in.pose = {0.0, 0.0, 0.0};
-    in.velocity = {0.5, 0.0};
-    in.dt_s = 0.1;
-    in.neighbours = &disc;
-    in.neighbour_count = 1;
-    const ControlOutput out = robot.update(in);
-    EXPECT_FALSE(out.has(ControlFlag::invalid_input));
-    return std::pair<Vec2, Vec2>{out.target, out.steer_target};
-  };
-  auto disc_at = [](double x, double y, double vx, double vy) {
-    MovingDisc d;
-    d.position = {x, y};
-    d.velocity = {vx, vy};
-    d.radius_m = 0.3;
-    d.id = 1;
-    return d;
-  };
+  cfg.detour.oncoming_wall_range_m = 0.0;
+  auto steer = [&](const ControllerConfig& c, const MovingDisc& disc) { return oncoming_steer(c, disc); };
   // Oncoming, straight ahead and a little to the left: turned right by the angle, same length.
   for (const MovingDisc& d : {disc_at(4.0, 0.0, -1.0, 0.0), disc_at(3.0, 1.2, -0.8, -0.3)}) {
-    const auto [target, steer_target] = steer(cfg, d);
-    const double turn = std::atan2(target.y(), target.x()) - std::atan2(steer_target.y(), steer_target.x());
-    EXPECT_NEAR(turn, 0.5, 1e-12) << d.position.transpose();
-    EXPECT_NEAR(steer_target.norm(), target.norm(), 1e-12);
+    const auto targets = steer(cfg, d);
+    EXPECT_NEAR(right_turn(targets), 0.5, 1e-12) << d.position.transpose();
+    EXPECT_NEAR(targets.second.norm(), targets.first.norm(), 1e-12);
   }
   // Not oncoming: behind, beyond the width, beyond the range, standing, crossing, driving away,
   // coming at more than acos(0.5) = 60 degrees off the reverse direction.
@@ -502,18 +519,79 @@ TEST(ControllerOncoming, TurnsTheSteerTargetRightWhileTrafficComesTowardsTheRobo
     const auto [target, steer_target] = steer(cfg, d);
     EXPECT_EQ(steer_target, target) << d.position.transpose() << " moving " << d.velocity.transpose();
   }
-  // Off by default: the same oncoming disc changes nothing.
-  const auto [target, steer_target] = steer(ControllerConfig{}, disc_at(4.0, 0.0, -1.0, 0.0));
+  MovingDisc human = disc_at(4.0, 0.0, -1.0, 0.0);
+  human.reciprocating = false;
+  const auto human_ahead = steer(cfg, human);
+  EXPECT_EQ(human_ahead.second, human_ahead.first);
+  // Off (a turn of 0): the same oncoming disc changes nothing.
+  ControllerConfig off;
+  off.detour.oncoming_turn_rad = 0.0;
+  off.detour.oncoming_wall_range_m = 0.0;
+  const auto [target, steer_target] = steer(off, disc_at(4.0, 0.0, -1.0, 0.0));
   EXPECT_EQ(steer_target, target);
-  // Its checks: a turn beyond a right angle, a negative one, ranges not > 0, a cosine beyond 1.
+  // Its checks: a turn beyond a right angle, a negative one, ranges not > 0 (>= 0 for the wall's
+  // range and the clear distance), a cosine beyond 1.
   for (auto bad : std::vector<void (*)(DetourParams&)>{
            [](DetourParams& p) { p.oncoming_turn_rad = 1.6; }, [](DetourParams& p) { p.oncoming_turn_rad = -0.1; },
            [](DetourParams& p) { p.oncoming_range_m = 0.0; }, [](DetourParams& p) { p.oncoming_width_m = kNan; },
-           [](DetourParams& p) { p.oncoming_min_cos = 1.5; }}) {
+           [](DetourParams& p) { p.oncoming_min_cos = 1.5; }, [](DetourParams& p) { p.oncoming_wall_range_m = -1.0; },
+           [](DetourParams& p) { p.oncoming_clear_m = kNan; }}) {
     DetourParams p;
     bad(p);
     EXPECT_THROW(p.validate(), ConfigError);
   }
+}
+
+// With the defaults the rule holds near walls only (oncoming_wall_range_m, 5 m): in the open and
+// with the nearest wall 5.85 m away the oncoming disc changes nothing; with a wall 2.85 m to the
+// left the steer target turns right by the whole oncoming_turn_rad (1 rad). With a wall 0.95 m to
+// the right, a whole turn would lead into it within oncoming_clear_m (1 m): the turn is halved
+// until that stretch keeps the robot's radius plus the safety margin (0.4 m) from it, here once,
+// and the whole turn comes back with oncoming_clear_m 0. Neither a leader that hears its
+// followers nor a follower keeps right.
+TEST(ControllerOncoming, KeepsRightNearWallsOnlyAndNotIntoThem) {
+  const ControllerConfig cfg;
+  const MovingDisc oncoming = disc_at(4.0, 0.0, -1.0, 0.0);
+  const DetourParams defaults;
+  ASSERT_EQ(defaults.oncoming_turn_rad, 1.0);
+  ASSERT_EQ(defaults.oncoming_wall_range_m, 5.0);
+  ASSERT_EQ(defaults.oncoming_clear_m, 1.0);
+  auto wall_at = [](double y) { return StaticObstacle::make_box({3.0, y}, 10.0, 0.3); };  // from y - 0.15 to y + 0.15
+  auto open = oncoming_steer(cfg, oncoming);
+  EXPECT_EQ(open.second, open.first);
+  auto far = oncoming_steer(cfg, oncoming, {wall_at(6.0)});
+  EXPECT_EQ(far.second, far.first);
+  EXPECT_NEAR(right_turn(oncoming_steer(cfg, oncoming, {wall_at(3.0)})), 1.0, 1e-12);
+  const std::vector<StaticObstacle> right_wall{wall_at(-1.1)};
+  const auto beside = oncoming_steer(cfg, oncoming, right_wall);
+  EXPECT_NEAR(right_turn(beside), 0.5, 1e-12);
+  const Vec2 ray_end = beside.second.normalized() * cfg.detour.oncoming_clear_m;
+  EXPECT_GE(point_obstacle_distance(right_wall[0], ray_end), cfg.radius_m + cfg.vo.safety_margin_m);
+  ControllerConfig whole = cfg;
+  whole.detour.oncoming_clear_m = 0.0;
+  EXPECT_NEAR(right_turn(oncoming_steer(whole, oncoming, right_wall)), 1.0, 1e-12);
+  // A leader that hears its followers (a finite followers_error_m) keeps its path: its own
+  // followers, catching up, would count as oncoming.
+  const auto leading = oncoming_steer(cfg, oncoming, {wall_at(3.0)}, 0.2);
+  EXPECT_EQ(leading.second, leading.first);
+  // A follower at the origin whose slot lies ahead along +x (its leader at (10, 0)): its slot
+  // turns with the leader's path, not with the traffic.
+  const std::vector<StaticObstacle> left_wall{wall_at(3.0)};
+  Controller follower = Controller::follower(cfg, v_slot(1.5, 0.5236, FormationSide::left));
+  Perception in;
+  in.pose = {0.0, 0.0, 0.0};
+  in.velocity = {0.5, 0.0};
+  in.has_leader = true;
+  in.leader_pose = {10.0, 0.0, 0.0};
+  in.neighbours = &oncoming;
+  in.neighbour_count = 1;
+  in.statics = left_wall.data();
+  in.static_count = left_wall.size();
+  const ControlOutput out = follower.update(in);
+  ASSERT_FALSE(out.has(ControlFlag::invalid_input));
+  ASSERT_GT(out.target.x(), 5.0);
+  ASSERT_LT(std::abs(out.target.y()), 1.5);  // the oncoming robot is ahead of it, within the width
+  EXPECT_EQ(out.steer_target, out.target);
 }
 
 }  // namespace

@@ -100,7 +100,10 @@ TEST(Controller, SameCommandsAsTheSimulationStepForStep) {
     for (std::size_t i = 0; i < n; ++i) {
       std::vector<MovingDisc> discs;
       for (std::size_t j = 0; j < n; ++j) {
-        if (j != i) discs.push_back({pose[j].position(), velocity_vector(pose[j], command[j]), 0.3, static_cast<int>(j)});
+        // Another robot that avoids too (reciprocating), as the simulation tells its robots.
+        if (j != i) {
+          discs.push_back({pose[j].position(), velocity_vector(pose[j], command[j]), 0.3, static_cast<int>(j), true});
+        }
       }
       for (std::size_t h = 0; h < humans.size(); ++h) {
         discs.push_back({humans[h].position(), humans[h].velocity(), humans[h].radius_m(), static_cast<int>(n + h)});

@@ -21,23 +21,56 @@ bool inside_any(const StaticObstacle* statics, std::size_t count, const Vec2& p)
   return false;
 }
 
-/// DetourParams::oncoming_turn_rad: `steer_target` turned right about `position` when a disc
-/// ahead drives towards the robot (see the fields for what counts), else unchanged.
+/// Whether a static obstacle is within `range_m` of `p` (always true for a range of 0).
+bool near_static(const StaticObstacle* statics, std::size_t count, const Vec2& p, double range_m) {
+  if (range_m <= 0.0) return true;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (point_obstacle_distance(statics[i], p) <= range_m) return true;
+  }
+  return false;
+}
+
+/// Whether the segment [a, b] keeps `clearance_m` from every static obstacle.
+bool clear_of_statics(const StaticObstacle* statics, std::size_t count, const Vec2& a, const Vec2& b,
+                      double clearance_m) {
+  for (std::size_t i = 0; i < count; ++i) {
+    if (segment_obstacle_distance(statics[i], a, b) < clearance_m) return false;
+  }
+  return true;
+}
+
+/// DetourParams::oncoming_turn_rad: `steer_target` turned right about `position` when another
+/// robot (a reciprocating disc) ahead drives towards the robot near a static obstacle, by the turn or by half of it, a
+/// quarter and so on while that direction would lead into a static obstacle within
+/// oncoming_clear_m (see the fields for what counts); else unchanged.
 Vec2 keep_right_of_oncoming(const Vec2& position, const Vec2& steer_target, const MovingDisc* discs,
-                            std::size_t count, const DetourParams& params) {
+                            std::size_t count, const StaticObstacle* statics, std::size_t static_count,
+                            const DetourParams& params, double clearance_m) {
   const Vec2 to = steer_target - position;
   const double length = to.norm();
   if (!(params.oncoming_turn_rad > 0.0) || length < 1e-9) return steer_target;
+  if (!near_static(statics, static_count, position, params.oncoming_wall_range_m)) return steer_target;
   const Vec2 dir = to / length;
-  for (std::size_t j = 0; j < count; ++j) {
+  bool oncoming = false;
+  for (std::size_t j = 0; j < count && !oncoming; ++j) {
     const MovingDisc& d = discs[j];
     const Vec2 rel = d.position - position;
     const double ahead = rel.dot(dir), beside = dir.x() * rel.y() - dir.y() * rel.x();
     const double speed = d.velocity.norm();
-    if (ahead <= 0.0 || ahead > params.oncoming_range_m || std::abs(beside) > params.oncoming_width_m) continue;
-    if (speed > params.standing_speed_mps && -d.velocity.dot(dir) >= params.oncoming_min_cos * speed) {
-      const double c = std::cos(params.oncoming_turn_rad), s = std::sin(params.oncoming_turn_rad);
-      return position + Vec2(c * to.x() + s * to.y(), -s * to.x() + c * to.y());
+    if (!d.reciprocating || ahead <= 0.0 || ahead > params.oncoming_range_m ||
+        std::abs(beside) > params.oncoming_width_m) {
+      continue;
+    }
+    oncoming = speed > params.standing_speed_mps && -d.velocity.dot(dir) >= params.oncoming_min_cos * speed;
+  }
+  if (!oncoming) return steer_target;
+  constexpr double smallest_turn_rad = 0.05;
+  for (double turn = params.oncoming_turn_rad; turn >= smallest_turn_rad; turn *= 0.5) {
+    const double c = std::cos(turn), s = std::sin(turn);
+    const Vec2 turned(c * dir.x() + s * dir.y(), -s * dir.x() + c * dir.y());
+    if (params.oncoming_clear_m <= 0.0 ||
+        clear_of_statics(statics, static_count, position, position + params.oncoming_clear_m * turned, clearance_m)) {
+      return position + length * turned;
     }
   }
   return steer_target;
@@ -280,8 +313,15 @@ ControlOutput Controller::update(const Perception& in) noexcept {
     out.steer_target = detour_target(position, out.target, statics, static_count, standing_.data(),
                                      standing_.size(), config_.radius_m + config_.vo.safety_margin_m,
                                      config_.detour, detour_state_);
-    // 2b. Keep right of oncoming traffic (DetourParams::oncoming_turn_rad).
-    out.steer_target = keep_right_of_oncoming(position, out.steer_target, neighbours, neighbour_count, config_.detour);
+    // 2b. Keep right of oncoming traffic (DetourParams::oncoming_turn_rad), for a robot that
+    //     drives alone: a follower's place is its slot, which turns with its leader's path, and
+    //     a leader's own followers (catching up, or turning with it) would count as oncoming.
+    const bool leads = !std::isnan(in.followers_error_m);
+    if (!follower_ && !leads) {
+      out.steer_target = keep_right_of_oncoming(position, out.steer_target, neighbours, neighbour_count, statics,
+                                                static_count, config_.detour,
+                                                config_.radius_m + config_.vo.safety_margin_m);
+    }
     if (out.steer_target != out.target) {
       out.preferred = steer_towards(in.pose, out.steer_target, time_constant, drive, target_distance);
     }

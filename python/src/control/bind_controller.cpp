@@ -96,7 +96,8 @@ void init_controller(py::module_& m) {
           "One control cycle: own pose and (v, w), the period dt_s (s), the leader's pose for a "
           "follower (None: brake), other robots and humans, static obstacles, the leader's (v, w) "
           "for a follower (to predict its slot), and for a leader the largest formation error of "
-          "its followers (m; NaN: unknown). Never raises; invalid input gives a stop with "
+          "its followers (m; NaN: unknown; a finite value marks a leader, which does not keep right of "
+          "oncoming robots). Never raises; invalid input gives a stop with "
           "ControlFlag.invalid_input.")
       .def("reset", &Controller::reset)
       .def("reconfigure", &Controller::reconfigure, py::arg("config"),

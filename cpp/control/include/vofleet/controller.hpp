@@ -131,7 +131,9 @@ struct Perception {
   Twist leader_velocity;
   /// Path followers that lead: the largest formation error of their followers (m), as the
   /// followers report it (a radio message, or the simulation), for
-  /// ControllerConfig::leader_slowdown. NaN (the default): unknown, no slowdown.
+  /// ControllerConfig::leader_slowdown. NaN (the default): unknown, no slowdown. A finite
+  /// value also marks the robot as a leader, which does not keep right of oncoming robots
+  /// (DetourParams::oncoming_turn_rad): its own followers would count as oncoming.
   double followers_error_m = std::numeric_limits<double>::quiet_NaN();
 };
 

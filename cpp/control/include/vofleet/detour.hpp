@@ -22,8 +22,10 @@ struct DetourParams {
   double min_distance_m = 0.5;
   double standing_speed_mps = 0.05;
   bool keep_right_round_groups = true;
-  // Keeping right of oncoming traffic (off while oncoming_turn_rad is 0).
-  double oncoming_turn_rad = 0.0;
+  // Keeping right of oncoming traffic near walls (off while oncoming_turn_rad is 0).
+  double oncoming_turn_rad = 1.0;
+  double oncoming_wall_range_m = 5.0;
+  double oncoming_clear_m = 1.0;
   double oncoming_range_m = 6.0;
   double oncoming_width_m = 1.5;
   double oncoming_min_cos = 0.5;
@@ -48,12 +50,26 @@ struct DetourParams {
               "a group of two or more standing robots and humans (a jam: gaps a robot does not fit "
               "through) is gone round keeping right, whichever side deviates less; off: the side that "
               "deviates less, as for a single obstacle"),
-        // Two groups that meet head on pass side by side, each on its right, instead of meeting
-        // front to front and standing (neither fits through the other's gaps).
+        // Two groups of robots that meet head on in a corridor or a door pass side by side, each
+        // on its right, instead of meeting front to front and standing (neither fits through the
+        // other's gaps). In the open the velocity obstacles alone let them through each other.
+        // A convention works only among those that keep it: a human walking towards a formation
+        // turns no robot aside.
         field("oncoming_turn_rad", &P::oncoming_turn_rad, "rad", Check::non_negative,
-              "keep right of oncoming traffic: while a robot or human ahead drives towards the robot, the "
-              "direction to the target (after any detour) is turned right by this; 0 (the default) = off")
+              "keep right of oncoming traffic near walls, for a robot that drives alone (not a follower, nor "
+              "a leader that hears its followers' error): while another robot (a disc flagged "
+              "reciprocating; humans keep to no rule) ahead drives towards the robot and a static obstacle "
+              "is within oncoming_wall_range_m, the direction to the target (after any detour) is turned "
+              "right by this; 0 = off")
             .with_max(1.5707963267948966),
+        field("oncoming_wall_range_m", &P::oncoming_wall_range_m, "m", Check::non_negative,
+              "keeping right of oncoming traffic applies while a static obstacle is within this distance "
+              "of the robot's centre; 0 = everywhere, in the open too"),
+        // A robot beside the door's frame is not turned into it: it waits there otherwise.
+        field("oncoming_clear_m", &P::oncoming_clear_m, "m", Check::non_negative,
+              "the turn is halved (down to 0.05 rad, then none) until the turned direction keeps the "
+              "robot's radius plus the planner's safety margin from every static obstacle over this "
+              "distance; 0 = always the whole turn"),
         field("oncoming_range_m", &P::oncoming_range_m, "m", Check::positive,
               "oncoming traffic is ahead within this distance along the direction to the target"),
         field("oncoming_width_m", &P::oncoming_width_m, "m", Check::positive,
