@@ -14,16 +14,8 @@ bool finite_disc(const MovingDisc& d) {
   return is_finite(d.position) && is_finite(d.velocity) && std::isfinite(d.radius_m) && d.radius_m > 0.0;
 }
 
-bool inside_any(const StaticObstacle* statics, std::size_t count, const Vec2& p) {
-  for (std::size_t i = 0; i < count; ++i) {
-    if (point_obstacle_distance(statics[i], p) <= 0.0) return true;
-  }
-  return false;
-}
-
-/// Whether a static obstacle is within `range_m` of `p` (always true for a range of 0).
-bool near_static(const StaticObstacle* statics, std::size_t count, const Vec2& p, double range_m) {
-  if (range_m <= 0.0) return true;
+/// Whether a static obstacle is within `range_m` of `p` (0: p inside or on one).
+bool within_any(const StaticObstacle* statics, std::size_t count, const Vec2& p, double range_m) {
   for (std::size_t i = 0; i < count; ++i) {
     if (point_obstacle_distance(statics[i], p) <= range_m) return true;
   }
@@ -40,16 +32,16 @@ bool clear_of_statics(const StaticObstacle* statics, std::size_t count, const Ve
 }
 
 /// DetourParams::oncoming_turn_rad: `steer_target` turned right about `position` when another
-/// robot (a reciprocating disc) ahead drives towards the robot near a static obstacle, by the turn or by half of it, a
-/// quarter and so on while that direction would lead into a static obstacle within
-/// oncoming_clear_m (see the fields for what counts); else unchanged.
+/// robot (a reciprocating disc) ahead drives towards the robot near a static obstacle, by the
+/// turn or by half of it, a quarter and so on while that direction would lead into a static
+/// obstacle within oncoming_clear_m (see the fields for what counts); else unchanged. The
+/// traffic is looked at first: it is the cheaper test, and most calls meet none.
 Vec2 keep_right_of_oncoming(const Vec2& position, const Vec2& steer_target, const MovingDisc* discs,
                             std::size_t count, const StaticObstacle* statics, std::size_t static_count,
                             const DetourParams& params, double clearance_m) {
   const Vec2 to = steer_target - position;
   const double length = to.norm();
   if (!(params.oncoming_turn_rad > 0.0) || length < 1e-9) return steer_target;
-  if (!near_static(statics, static_count, position, params.oncoming_wall_range_m)) return steer_target;
   const Vec2 dir = to / length;
   bool oncoming = false;
   for (std::size_t j = 0; j < count && !oncoming; ++j) {
@@ -64,6 +56,8 @@ Vec2 keep_right_of_oncoming(const Vec2& position, const Vec2& steer_target, cons
     oncoming = speed > params.standing_speed_mps && -d.velocity.dot(dir) >= params.oncoming_min_cos * speed;
   }
   if (!oncoming) return steer_target;
+  const double wall_range_m = params.oncoming_wall_range_m;
+  if (wall_range_m > 0.0 && !within_any(statics, static_count, position, wall_range_m)) return steer_target;
   constexpr double smallest_turn_rad = 0.05;
   for (double turn = params.oncoming_turn_rad; turn >= smallest_turn_rad; turn *= 0.5) {
     const double c = std::cos(turn), s = std::sin(turn);
@@ -302,7 +296,7 @@ ControlOutput Controller::update(const Perception& in) noexcept {
   // 2. Round a static obstacle or a standing robot or human in the way. A slot inside a
   //    static obstacle can not be reached round it: the follower waits beside it instead.
   out.steer_target = out.target;
-  const bool reachable = !follower_ || !inside_any(statics, static_count, out.target);
+  const bool reachable = !follower_ || !within_any(statics, static_count, out.target, 0.0);
   if (config_.avoidance && config_.detour.enabled && target_distance > 0.0 && reachable) {
     standing_.clear();
     for (std::size_t j = 0; j < neighbour_count; ++j) {
