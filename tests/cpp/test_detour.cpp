@@ -121,6 +121,41 @@ TEST(Detour, AStandingDiscBehindOrBesideDoesNotBlock) {
   EXPECT_EQ(state.obstacle, 3);
 }
 
+// The same for a wall: a robot inside the clearance of a long wall (0.01 m from its face) is not
+// blocked by it when its way runs along or away from it, so a standing group ahead is gone round
+// on the open side (not along the wall towards its far corner); a way into the wall is blocked.
+TEST(Detour, AWallTheRobotIsPressedToBlocksOnlyAWayCloserToIt) {
+  const std::vector<StaticObstacle> wall{StaticObstacle::make_box({0.0, -2.15}, 20.0, 0.3, 0.0)};
+  const Vec2 from(0.0, -1.69);  // 0.31 m from the wall's face at y = -2: inside kClearance
+  DetourState free_way;
+  EXPECT_EQ(vofleet::detour_target(from, {-6.0, -1.69}, wall, {}, kClearance, DetourParams{}, free_way),
+            Vec2(-6.0, -1.69)) << "along the wall";
+  EXPECT_EQ(free_way.obstacle, -1);
+  DetourState away;
+  EXPECT_EQ(vofleet::detour_target(from, {-6.0, 0.5}, wall, {}, kClearance, DetourParams{}, away), Vec2(-6.0, 0.5));
+  DetourState into;
+  EXPECT_NE(vofleet::detour_target(from, {-6.0, -1.9}, wall, {}, kClearance, DetourParams{}, into), Vec2(-6.0, -1.9))
+      << "closer to the wall: blocked";
+  EXPECT_EQ(into.obstacle, 0);
+  EXPECT_FALSE(into.disc);
+
+  // Robots standing in a row along the wall ahead (as in a corridor's jam): round them, north.
+  const std::vector<DetourDisc> row{{{-0.67, -1.5}, 0.3, 0}, {{-1.34, -1.6}, 0.3, 3}, {{-2.08, -1.5}, 0.3, 4}};
+  DetourState state;
+  const DetourParams params;
+  const Vec2 round = vofleet::detour_target(from, {-6.0, -1.0}, wall, row, kClearance, params, state);
+  EXPECT_TRUE(state.disc) << "the row blocks, not the wall";
+  EXPECT_EQ(state.side, -1) << "a group: kept right, away from the wall";
+  EXPECT_GT(round.y(), from.y());
+  EXPECT_GE(vofleet::segment_obstacle_distance(wall[0], from, round), 0.31 - 1e-9) << "no closer to the wall";
+  // The nearest robot is within the detour's clearance already: the way gets no closer to it;
+  // the others it clears by the whole clearance.
+  EXPECT_GE(segment_gap(from, round, row[0]), segment_gap(from, from, row[0]) - 1e-9);
+  for (const DetourDisc& d : {row[1], row[2]}) {
+    EXPECT_GE(segment_gap(from, round, d), kClearance + params.extra_clearance_m - 1e-9) << "disc " << d.id;
+  }
+}
+
 TEST(Detour, DisabledOrDegenerateInputKeepsTheTarget) {
   DetourParams off;
   off.enabled = false;

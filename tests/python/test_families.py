@@ -124,7 +124,7 @@ JAMMED = {
     "swap2": "17 of 18 home in time; 0 contacts",
     "cross45": "17 of 18 home in time; 0 contacts",
     "cross90": "17 of 18 home in time; 0 contacts",
-    "corridor": "14 of 18 home in time: the last meet face to face between the walls; 0 contacts",
+    "corridor": "16 of 18 home in time: the last meet face to face between the walls; 0 contacts",
     "shuffle": "15 of 16 home in time; 0 contacts",
 }
 

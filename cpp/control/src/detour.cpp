@@ -50,8 +50,13 @@ Vec2 detour_target(const Vec2& position, const Vec2& target, const StaticObstacl
   double nearest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < static_count; ++i) {
     const StaticObstacle& o = statics[i];
-    if (segment_obstacle_distance(o, position, stop_short) >= clearance_m) continue;
+    const double along = segment_obstacle_distance(o, position, stop_short);
+    if (along >= clearance_m) continue;
+    // A robot already within the clearance (pressed to a wall) is not blocked by the wall it
+    // drives along or away from, only by a way that leads closer to it than now: else every
+    // way is blocked and the detour sends it along the wall to the wall's far corner.
     const double d = point_obstacle_distance(o, position);
+    if (d < clearance_m && along >= d - 1e-9) continue;
     if (d < nearest) {
       nearest = d;
       blocking = static_cast<int>(i);
