@@ -3885,7 +3885,7 @@ def controller_config(robot: RobotConfig, world: WorldConfig) -> ControllerConfi
     """
 def detour_target(position: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], statics: collections.abc.Sequence[StaticObstacle], discs: collections.abc.Sequence[DetourDisc], clearance_m: typing.SupportsFloat | typing.SupportsIndex, params: DetourParams, state: DetourState) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
     """
-    `target` when the segment from `position` to near it keeps clearance_m (m) from every static obstacle and standing disc; else a point on the tangent round the nearest blocking one. Updates `state` in place. Never raises.
+    `target` when the segment from `position` to near it keeps clearance_m (m) from every standing disc ahead and every static obstacle (from one the robot is already closer to: gets no closer to it); else a point on the tangent round the nearest blocking one. Updates `state` in place. Never raises.
     """
 def diamond_formation(followers: typing.SupportsInt | typing.SupportsIndex, spacing_m: typing.SupportsFloat | typing.SupportsIndex) -> list[SlotOffset]:
     """

@@ -129,8 +129,9 @@ void init_control(py::module_& m) {
         py::arg("statics"), py::arg("discs"),
         py::arg("clearance_m"), py::arg("params"), py::arg("state"),
         "`target` when the segment from `position` to near it keeps clearance_m (m) from every "
-        "static obstacle and standing disc; else a point on the tangent round the nearest "
-        "blocking one. Updates `state` in place. Never raises.");
+        "standing disc ahead and every static obstacle (from one the robot is already closer to: "
+        "gets no closer to it); else a point on the tangent round the nearest blocking one. "
+        "Updates `state` in place. Never raises.");
 
   // ---- Formation ----
   const SlotOffset slot0{};

@@ -101,7 +101,9 @@ struct DetourState {
 /// Returns `target` when the segment from `position` to near it (short of it by the detour
 /// clearance, clearance_m + extra_clearance_m) keeps `clearance_m` from every static obstacle
 /// and every standing disc ahead of the robot (a disc behind or beside it, (centre - position) .
-/// (target - position) <= 0, never blocks: the way leads away from it). Otherwise returns a
+/// (target - position) <= 0, never blocks: the way leads away from it; nor does a static obstacle
+/// the robot is already within clearance_m of, unless the segment comes closer to it than the
+/// robot is: a robot pressed to a wall may drive along it or away). Otherwise returns a
 /// point on the tangent from `position` to the nearest blocking obstacle inflated by
 /// `clearance_m + extra`; when that is a standing disc, to the
 /// group of standing discs linked to it by gaps narrower than twice that (a robot does not fit
