@@ -20,13 +20,17 @@ from . import _core
 from .schema import COORDINATE_MAX_M, INT_MAX, Field, Section, check_number
 from .suggest import closest
 
-__all__ = ["ScenarioError", "Reader", "read_yaml", "describe", "join_path", "MAX_FILE_BYTES", "MAX_FILE_VALUES"]
+__all__ = ["ScenarioError", "Reader", "read_yaml", "describe", "join_path", "MAX_FILE_BYTES", "MAX_FILE_VALUES",
+           "MAX_FILE_NESTING"]
 
 #: Scenario files larger than this are refused before parsing (bytes).
 MAX_FILE_BYTES = 4 * 1024 * 1024
 #: Values (mappings, lists and scalars) a file may expand to, an alias counted each time it is used: a
 #: few kilobytes of anchors and aliases can stand for a billion values, which no check may walk.
 MAX_FILE_VALUES = 1_000_000
+#: Mappings and lists may nest this deep (a scenario needs five levels). Deeper is refused as it is
+#: composed: PyYAML's cost grows with the square of the depth it reaches.
+MAX_FILE_NESTING = 64
 
 
 class ScenarioError(_core.ConfigError):
@@ -50,8 +54,27 @@ class ScenarioError(_core.ConfigError):
         return lines
 
 
+class _NestedTooDeep(yaml.composer.ComposerError):
+    """Collections nested deeper than MAX_FILE_NESTING: YAML, but no scenario."""
+
+
 class _UniqueKeyLoader(yaml.SafeLoader):
-    """A safe loader that rejects a key given twice in one mapping (a silent typo otherwise)."""
+    """A safe loader that rejects a key given twice in one mapping (a silent typo otherwise) and
+    collections nested more than MAX_FILE_NESTING deep."""
+
+    def __init__(self, stream: str):
+        super().__init__(stream)
+        self._depth = 0
+
+    def compose_node(self, parent: Optional[yaml.Node], index: Any) -> yaml.Node:
+        self._depth += 1
+        try:
+            if self._depth > MAX_FILE_NESTING:
+                raise _NestedTooDeep(None, None, f"nested more than {MAX_FILE_NESTING} deep",
+                                     self.peek_event().start_mark)
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
 
 
 def _construct_mapping(loader: _UniqueKeyLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
@@ -98,11 +121,10 @@ def read_yaml(path: Union[str, Path]) -> Any:
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        raise ScenarioError(source, [("", f"not valid YAML{where}: {error.problem}")]) from None
+        what = "not usable YAML" if isinstance(error, _NestedTooDeep) else "not valid YAML"
+        raise ScenarioError(source, [("", f"{what}{where}: {error.problem}")]) from None
     except yaml.YAMLError as error:
         raise ScenarioError(source, [("", f"not valid YAML: {error}")]) from None
-    except RecursionError:
-        raise ScenarioError(source, [("", "not usable YAML: nested too deeply")]) from None
     if _expanded_size(data, MAX_FILE_VALUES) > MAX_FILE_VALUES:
         raise ScenarioError(source, [("", f"expands to more than {MAX_FILE_VALUES} values (YAML anchors and "
                                           "aliases used over and over)")])

@@ -174,7 +174,9 @@ def test_cli_exits_2_with_one_line_per_problem_promptly(tmp_path: Path, valid_fi
         assert len(lines) <= ScenarioError.MAX_LINES + 1 and len(set(lines)) == len(lines), lines
         # Promptly: within 10x the CPU time of validating a small valid file (CPU time, which other
         # work on the machine does not inflate as it does the wall clock). The slowest of these,
-        # deep.yaml, takes 5-6x: PyYAML's scanner is quadratic in the nesting depth up to the
-        # recursion limit, where the loader stops. What the bound guards against costs far more:
-        # the bomb expanded is 9^9 = 387 million list entries (minutes), a hang is killed at 120 s.
+        # deep.yaml, takes about 2x: the loader stops at MAX_FILE_NESTING levels, but PyYAML's
+        # scanner has read up to 1024 characters ahead by then, each an open bracket it keeps track
+        # of (without the limit it went on to Python's recursion limit, 7-11x). What the bound
+        # guards against costs far more: the bomb expanded is 9^9 = 387 million list entries
+        # (minutes), a hang is killed at 120 s.
         assert cpu_s <= 10.0 * valid_file_cpu_s, (cpu_s, valid_file_cpu_s)

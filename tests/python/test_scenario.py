@@ -335,6 +335,20 @@ def test_files_empty_binary_not_yaml_not_mapping(tmp_path: Path) -> None:
         load_scenario(tmp_path / "missing.yaml")
 
 
+def test_nesting_is_refused_past_the_limit_at_the_line_it_goes_past(tmp_path: Path) -> None:
+    from vofleet.reader import MAX_FILE_NESTING, read_yaml
+    # `a:` is one level (the document's mapping), each list one more.
+    at_limit = tmp_path / "at_limit.yaml"
+    at_limit.write_text("a: " + "[" * (MAX_FILE_NESTING - 1) + "]" * (MAX_FILE_NESTING - 1) + "\n")
+    assert read_yaml(at_limit) is not None
+    block = tmp_path / "block.yaml"  # block style, one level per line
+    block.write_text("a:\n" + "".join("  " * depth + "- \n" for depth in range(1, MAX_FILE_NESTING + 5)))
+    with pytest.raises(ScenarioError) as info:
+        read_yaml(block)
+    assert info.value.lines() == [f"{block}: not usable YAML at line {MAX_FILE_NESTING + 1}, column "
+                                  f"{2 * MAX_FILE_NESTING + 1}: nested more than {MAX_FILE_NESTING} deep"]
+
+
 def test_scenario_error_is_the_project_exception() -> None:
     assert issubclass(ScenarioError, vofleet.ConfigError)
     assert issubclass(ScenarioError, ValueError)
