@@ -88,17 +88,17 @@ int arrived(const vofleet::RunMetrics& m) {
                                         [](const auto& r) { return r.time_to_target_s.has_value(); }));
 }
 
-// Fifty robots in perfect symmetry reach the ring where their neighbours' margins touch at the
-// same instant, and every one waits for the others for ever: none arrives. Seeded symmetry
-// breaking (speed_spread) makes them meet at different times; the ring no longer forms, robots
-// do arrive (how many within the time varies with the seed: see BENCHMARKS.md), and in every
-// run nobody touches anybody.
+// Forty robots in perfect symmetry reach the ring where their neighbours' margins touch at the
+// same instant, and every one waits for the others for ever: none arrives (so do 70 and 100; 50
+// happen to get through at the default horizon, 2.25 s, and freeze at 3 s). Seeded symmetry
+// breaking (speed_spread) makes them meet at different times; the ring no longer forms, all
+// arrive, and in every run nobody touches anybody.
 TEST(DenseCircle, SymmetryBreakingDissolvesThePerfectRing) {
-  const int n = 50;
+  const int n = 40;
   WorldConfig config = dense_circle(n, true);
-  config.time_limit_s = 145.0;  // about 6 times the free flight (24 s)
+  config.time_limit_s = 120.0;  // about 6 times the free flight (20 s)
   const vofleet::RunMetrics ring = Simulation(config).run();
-  std::cout << "[ circle ] n 50 without symmetry breaking: arrived " << arrived(ring) << ", contacts "
+  std::cout << "[ circle ] n " << n << " without symmetry breaking: arrived " << arrived(ring) << ", contacts "
             << ring.collisions.total() << "\n";
   EXPECT_EQ(arrived(ring), 0) << "the perfect ring is expected to freeze";
   EXPECT_EQ(ring.collisions.total(), 0);
@@ -107,9 +107,9 @@ TEST(DenseCircle, SymmetryBreakingDissolvesThePerfectRing) {
     spread.symmetry_seed = seed;
     for (RobotConfig& r : spread.robots) r.speed_spread = 0.05;
     const vofleet::RunMetrics m = Simulation(spread).run();
-    std::cout << "[ circle ] n 50, speed_spread 0.05, seed " << seed << ": arrived " << arrived(m) << " in "
+    std::cout << "[ circle ] n " << n << ", speed_spread 0.05, seed " << seed << ": arrived " << arrived(m) << " in "
               << m.steps << " steps, contacts " << m.collisions.total() << "\n";
-    EXPECT_GT(arrived(m), 0) << "seed " << seed;
+    EXPECT_EQ(arrived(m), n) << "seed " << seed;
     EXPECT_EQ(m.collisions.total(), 0) << "seed " << seed;
   }
 }

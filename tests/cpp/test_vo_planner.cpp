@@ -259,8 +259,10 @@ TEST(VoPlanner, HeadOnDiscMakesItAvoid) {
   PlannerRobot robot;  // at the origin, heading +x, r 0.3
   robot.current = Twist{0.5, 0.0};
   const Twist pref{0.5, 0.0};
-  // Closing at 1 m/s from a gap of 3 - 0.6 - 0.1 = 2.3 m: contact at 2.3 s < tau = 3 s.
-  const std::vector<MovingDisc> moving{{Vec2{3.0, 0.0}, Vec2{-0.5, 0.0}, 0.3}};
+  // Closing at 1 m/s from a gap (beyond the radii, 0.6 m, and the margin, 0.1 m) of 0.75 tau:
+  // contact with the margin at 0.75 tau.
+  const double gap_m = 0.75 * vo.horizon_s;
+  const std::vector<MovingDisc> moving{{Vec2{0.7 + gap_m, 0.0}, Vec2{-0.5, 0.0}, 0.3}};
   const PlanResult r = planner.plan(robot, pref, Vec2{10.0, 0.0}, moving, {}, 0.1);
   EXPECT_EQ(r.status, PlanStatus::avoiding) << vofleet::to_string(r.status);
   EXPECT_FALSE(r.command.v == pref.v && r.command.w == pref.w) << describe(r.command);

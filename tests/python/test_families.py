@@ -121,11 +121,8 @@ def test_scenes_for_sizes_the_families_and_caps_them() -> None:
 #: Families where not every robot is home within 6x its free flight yet, with what was
 #: measured (robots home of the scene's, and the overlaps: 0).
 JAMMED = {
-    "swap2": "17 of 18 home in time; 0 contacts",
-    "cross45": "17 of 18 home in time; 0 contacts",
-    "cross90": "17 of 18 home in time; 0 contacts",
-    "corridor": "16 of 18 home in time: the last meet face to face between the walls; 0 contacts",
-    "shuffle": "15 of 16 home in time; 0 contacts",
+    "corridor": "17 of 18 home in time: the last meet face to face between the walls; 0 contacts",
+    "shuffle": "14 of 16 home in time; 0 contacts",
 }
 
 

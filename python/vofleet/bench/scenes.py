@@ -56,7 +56,7 @@ class Scene:
     obstacles: np.ndarray = field(default_factory=lambda: np.zeros((0, 5)))
     linear_samples: int = 16  # S = 16 * 25 = 400 (v, w) samples
     angular_samples: int = 25
-    horizon_s: float = 3.0
+    horizon_s: float = _core.VoParams().horizon_s  # vofleet's default; the peers' time horizon too
     neighbour_range_m: float = 10.0
     max_neighbours: int = 10
     lookahead_m: float = 1.0  # Pure Pursuit: v = min(d / time_constant, v_max), d <= lookahead

@@ -22,8 +22,12 @@ const char* to_string(Reciprocity reciprocity);
 
 /// Every knob of the planner, with its unit and default.
 struct VoParams {
-  /// tau: the velocity obstacles of moving discs are truncated at this time (s); > 0.
-  double horizon_s = 3.0;
+  /// tau: the velocity obstacles of moving discs are truncated at this time (s); > 0. Longer
+  /// sees conflicts sooner but blocks more of a crowd: on the bench's scene families 2.25 s
+  /// brought more robots home in time than 2.5 or 3 s, as many as 1.5 or 2 s, without a contact
+  /// (with 1.5 s robots touched in the Circle and the crowd; with 2 s a Circle of 30 in perfect
+  /// symmetry took 10x its free flight); README, "The horizon".
+  double horizon_s = 2.25;
   /// Truncation time for static obstacles (s); > 0. A robot that can stop at once needs
   /// only to see as far as it can drive in this time.
   double static_horizon_s = 2.0;
@@ -94,8 +98,7 @@ struct VoParams {
   /// one that stays nearer its slot is preferred; like every term it only orders the samples.
   /// >= 0; 0 (the default) turns it off.
   double weight_slot = 0.0;
-  /// The look-ahead time of the slot term (s); > 0 and <= horizon_s. The default, 1 s, is the
-  /// end of the first of the default three pieces of the 3 s horizon.
+  /// The look-ahead time of the slot term (s); > 0 and <= horizon_s.
   double slot_lookahead_s = 1.0;
   /// Sensing uncertainty the planner is told (SensingParams in sensing.hpp): the standard
   /// deviation of each coordinate of a moving disc's perceived position (m) and velocity (m/s),
