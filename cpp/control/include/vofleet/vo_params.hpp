@@ -24,9 +24,9 @@ const char* to_string(Reciprocity reciprocity);
 struct VoParams {
   /// tau: the velocity obstacles of moving discs are truncated at this time (s); > 0. Longer
   /// sees conflicts sooner but blocks more of a crowd: on the bench's scene families 2.25 s
-  /// brought more robots home in time than 2.5 or 3 s, as many as 1.5 or 2 s, without a contact
-  /// (with 1.5 s robots touched in the Circle and the crowd; with 2 s a Circle of 30 in perfect
-  /// symmetry took 10x its free flight); README, "The horizon".
+  /// brought more robots home in time than 2.5 or 3 s and within 3 % of 1.5 or 2 s, without a
+  /// contact (with 1.5 s robots touched in the Circle and the crowd; with 2 s a Circle of 30 in
+  /// perfect symmetry took 10x its free flight); README, "The horizon".
   double horizon_s = 2.25;
   /// Truncation time for static obstacles (s); > 0. A robot that can stop at once needs
   /// only to see as far as it can drive in this time.
