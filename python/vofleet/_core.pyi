@@ -1265,7 +1265,7 @@ class MovingDisc:
     @property
     def reciprocating(self) -> bool:
         """
-        Another robot running this planner (takes its share under rvo, hrvo); false for humans
+        Another robot running this planner (takes its share under rvo, hrvo, and at most half the gap within a control period in every mode); false for humans
         """
     @reciprocating.setter
     def reciprocating(self, arg0: bool) -> None:

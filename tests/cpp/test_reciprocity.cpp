@@ -235,6 +235,101 @@ TEST(ReciprocalPlanner, DiscsNotFlaggedAreNeverTreatedReciprocally) {
   EXPECT_GT(avoiding, 200);  // the cases make it avoid
 }
 
+// Two robots that see each other (both flagged reciprocating) plan at the same time, each taking
+// the other to keep its velocity: whichever commands they pick, each takes at most half the gap
+// between them along the line between their centres over the control period
+// (keeps_to_half_gap), so that their arcs never touch. The pairs start inside the margin (gaps up to 0.08 m, most of
+// them small), turning on the spot (velocity 0: each takes the other for standing), each with the
+// other ahead to one side and preferring to drive on and turn away: arcs that first close in and
+// then leave, which the cones allow inside the margin (by up to a piece's deviation). Up to three
+// standing robots round them crowd the samples. Checked on the exact arcs at 200 instants of the
+// period, in every mode, at the default horizon and others. (Before the rule, 52 of these 3600
+// pairs touched and 393 robots took more than half the gap; in a Circle of 50 at a horizon of
+// 1.5 s two robots touched like this.)
+TEST(ReciprocalPlanner, TwoRobotsPlanningAtOnceNeverTouchWithinThePeriod) {
+  const unsigned seed = 20261225u;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double radius = 0.3, dt = 0.1;
+  vofleet::DiffDriveParams drive;
+  drive.v_max_mps = 1.0;
+  drive.w_max_radps = 2.0;
+  int approached = 0, cases = 0;
+  auto side = [&] { return rng() % 2 == 0 ? 1.0 : -1.0; };
+  const VoParams defaults;
+  for (int i = 0; i < 1200; ++i) {
+    // The default horizon and others about it (the rule must not depend on it).
+    const double horizon = i % 4 == 0 ? defaults.horizon_s : 1.0 + 0.5 * (i % 4);
+    const double piece_s = horizon / defaults.arc_segments;
+    const double u = unit(rng), gap = 0.001 + 0.08 * u * u;
+    // Each prefers to drive on at full speed and turn away from the other, the other about where
+    // the first chord of that arc runs past it square (the arc bulges towards it).
+    double w[2], bearing[2];
+    for (int r = 0; r < 2; ++r) {
+      const double s = side();
+      w[r] = -s * (0.8 + 1.2 * unit(rng));
+      bearing[r] = s * (0.5 * kPi - 0.5 * std::abs(w[r]) * piece_s + 0.3 * unit(rng) - 0.15);
+    }
+    const double heading = 2.0 * kPi * unit(rng), towards = heading + bearing[0];
+    const Vec2 b = (2.0 * radius + gap) * Vec2(std::cos(towards), std::sin(towards));
+    Pose2 pose[2] = {{0.0, 0.0, heading}, {b.x(), b.y(), towards + kPi - bearing[1]}};
+    Twist current[2], preferred[2];
+    Vec2 target[2];
+    for (int r = 0; r < 2; ++r) {
+      current[r] = Twist{0.0, 4.0 * unit(rng) - 2.0};
+      preferred[r] = Twist{1.0, w[r]};
+      const double ahead = pose[r].theta + 0.5 * w[r];
+      target[r] = pose[r].position() + 3.0 * Vec2(std::cos(ahead), std::sin(ahead));
+    }
+    std::vector<MovingDisc> standing;
+    const int crowd = static_cast<int>(rng() % 4);
+    while (static_cast<int>(standing.size()) < crowd) {
+      const double a = 2.0 * kPi * unit(rng), d = 0.7 + 1.5 * unit(rng);
+      const Vec2 at = 0.5 * b + d * Vec2(std::cos(a), std::sin(a));
+      if ((at - pose[0].position()).norm() < 0.65 || (at - pose[1].position()).norm() < 0.65) continue;
+      standing.push_back(MovingDisc{at, Vec2::Zero(), radius, 10 + static_cast<int>(standing.size()), true});
+    }
+    for (int m = 0; m < 3; ++m) {
+      VoParams vo;
+      vo.reciprocity = static_cast<Reciprocity>(m);
+      vo.horizon_s = horizon;
+      Twist command[2];
+      for (int r = 0; r < 2; ++r) {
+        const Pose2& o = pose[1 - r];
+        std::vector<MovingDisc> moving = standing;
+        moving.push_back(MovingDisc{o.position(), current[1 - r].v * Vec2(std::cos(o.theta), std::sin(o.theta)),
+                                    radius, 1 - r, true});
+        VoPlanner planner(vo, drive);
+        command[r] = planner.plan({pose[r], current[r], radius}, preferred[r], target[r], moving, {}, dt).command;
+      }
+      // Each takes at most half the gap along the line between them, and so they never touch.
+      const Vec2 n = b.normalized();  // from A to B
+      double least = std::numeric_limits<double>::infinity(), taken[2] = {0.0, 0.0};
+      for (int k = 0; k <= 200; ++k) {
+        const double t = dt * k / 200;
+        const Vec2 a_t = arc_position(pose[0], command[0], t), b_t = arc_position(pose[1], command[1], t);
+        least = std::min(least, (a_t - b_t).norm());
+        taken[0] = std::max(taken[0], (a_t - pose[0].position()).dot(n));
+        taken[1] = std::max(taken[1], -(b_t - pose[1].position()).dot(n));
+      }
+      for (int r = 0; r < 2; ++r) {
+        EXPECT_LE(taken[r], 0.5 * gap + 1e-12) << "seed " << seed << " case " << i << " robot " << r << " mode "
+                                               << vofleet::to_string(vo.reciprocity) << " horizon " << horizon;
+      }
+      ++cases;
+      const double end = (arc_position(pose[0], command[0], dt) - arc_position(pose[1], command[1], dt)).norm();
+      if (end < 2.0 * radius + gap - 1e-6) ++approached;
+      ASSERT_GE(least, 2.0 * radius - 1e-12)
+          << "seed " << seed << " case " << i << " mode " << vofleet::to_string(vo.reciprocity) << " horizon " << horizon << " gap " << gap
+          << " commands " << describe(command[0]) << ", " << describe(command[1]);
+    }
+  }
+  std::cout << "[ reciprocity ] pairs planning at once: " << cases << " cases, " << approached
+            << " came closer, none touched\n";
+  // The pairs do close in on each other (by at most the gap): the test is not of robots that stand.
+  EXPECT_GT(approached, cases / 10);
+}
+
 // ---------------------------------------------------------------- whole runs
 
 RobotConfig path_robot(const std::string& name, const Pose2& start, const Vec2& goal, Reciprocity mode) {

@@ -12,6 +12,7 @@ namespace vofleet {
 using vo_internal::bound_slack_m;
 using vo_internal::closest_squared;
 using vo_internal::comes_within;
+using vo_internal::inf;
 using vo_internal::rotate;
 
 bool VoPlanner::clear_within_period(std::size_t index, const NearDisc& d, double extra_m) const {
@@ -21,6 +22,24 @@ bool VoPlanner::clear_within_period(std::size_t index, const NearDisc& d, double
   const double reach = d.contact_real + period.inflation_m + extra_m;
   const double limit = std::min(P.squaredNorm() - 1e-12, reach * reach);
   return closest_squared(P, U, period_s_) >= limit;
+}
+
+// Two robots that run this planner never meet within a control period: each takes at most half
+// of the gap between them, measured along the line between their centres now. With n the unit
+// vector from the robot to the other and d(t) the robot's displacement, d(t).n <= gap / 2 for
+// the one and -d'(t).n <= gap / 2 for the other give (p' - p)(t).n >= distance - gap = the sum
+// of radii, so they cannot touch, whichever command each picks. (A ball round the other's
+// position now, of radius distance - gap / 2, would not do: moving sideways, both could take
+// more than half the gap along the line.) A robot that does not apply it to the other (the gap
+// is more than its stop_check reach) cannot take half the gap within the period anyway. Over
+// the period the displacement's part along n is at most the chord's (>= 0) plus the arc's
+// deviation from the chord point, and never more than the arc's length.
+bool VoPlanner::keeps_to_half_gap(std::size_t index, const NearDisc& d) const {
+  if (!(d.half_gap_m < inf)) return true;
+  const PeriodMotion period = sample_period(index);
+  const double along = (period.vx * d.now_x + period.vy * d.now_y) / std::sqrt(d.now_x * d.now_x + d.now_y * d.now_y);
+  const double length = std::abs(sample_twist(index).v) * period_s_;
+  return std::min(std::max(0.0, along * period_s_) + period.inflation_m, length) <= d.half_gap_m - 1e-12;
 }
 
 // A sample is admissible when no piece of its motion enters any obstacle's cone. For an
@@ -57,7 +76,8 @@ bool VoPlanner::admissible(std::size_t index, const Pose2& pose) {
         return false;
       }
     }
-    if (may_stop && d.stop_check && !clear_within_period(index, d, 0.0)) {
+    if (d.stop_check && ((may_stop && !clear_within_period(index, d, 0.0)) ||
+                         !keeps_to_half_gap(index, d))) {
       last_blocker_ = j;
       return false;
     }

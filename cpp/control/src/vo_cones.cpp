@@ -10,6 +10,7 @@
 
 namespace vofleet {
 
+using vo_internal::inf;
 using vo_internal::Range;
 using vo_internal::rotate;
 
@@ -129,12 +130,15 @@ bool VoPlanner::gather_moving(const PlannerRobot& robot, const VelocityWindow& w
     const double own_speed = d.velocity.norm();
     const bool stop_check = dist - contact_real <= (2.0 * reach + own_speed) * dt_s;
     const Vec2 now_local = scale == 1.0 ? rel_local : Vec2(2.0 * rel_local);
+    // Another robot within reach in the period: this one takes at most half the gap to it
+    // within the period (keeps_to_half_gap).
+    const double half_gap = d.reciprocating && stop_check && dist > contact_real ? 0.5 * (dist - contact_real) : inf;
     // Assigned in place: GCC compiled push_back of this braced temporary to a `rep movs` copy,
     // slow for 120 bytes; without it the planner took 0.80 of its time at n = 10,000 (0.96-0.98
     // at n = 100 and in the crowd; the same calls on two planner sets in one process).
     near_moving_[kept] = {vel_local.x(), vel_local.y(), r, r - moving_margin_m_ / scale, dist_frame,
                           dist_frame * dist_frame, dist_frame < r, scale, stop_check, now_local.x(),
-                          now_local.y(), contact_real, speed * params_.horizon_s, own_speed, d.reciprocating};
+                          now_local.y(), contact_real, speed * params_.horizon_s, own_speed, d.reciprocating, half_gap};
     any_stop_check = any_stop_check || stop_check;
     const std::size_t at = kept++ * m;
     for (std::size_t k = 0; k < m; ++k) {

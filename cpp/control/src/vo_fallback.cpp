@@ -94,14 +94,13 @@ bool VoPlanner::must_brake(std::size_t index, const PlannerRobot& robot, double 
   const double touch_s = time_to_collision(index, robot.pose, stop_s, false);
   // It also stops when, within the period, the sample would come within reach of a disc that
   // moves on at its speed in any direction (a stopped disc is the least of these), or would
-  // take more than half the gap to another robot: pressed like this one, it may pick its own
-  // fallback towards this one in the same period, and two halves of a gap never meet.
+  // take more than half the gap to another robot (keeps_to_half_gap): pressed like this one,
+  // the other may pick its own fallback towards this one in the same period, and two halves of
+  // a gap never meet.
   bool within_reach = false;
   for (const NearDisc& d : near_moving_) {
     if (!d.stop_check) continue;
-    double extra = d.speed_mps * dt_s;
-    if (d.reciprocating) extra = std::max(extra, 0.5 * (std::hypot(d.now_x, d.now_y) - d.contact_real));
-    within_reach = within_reach || !clear_within_period(index, d, extra);
+    within_reach = within_reach || !clear_within_period(index, d, d.speed_mps * dt_s) || !keeps_to_half_gap(index, d);
   }
   return (touch_s <= stop_s && touch_s < params_.horizon_s) || within_reach;
 }

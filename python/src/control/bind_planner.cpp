@@ -49,8 +49,8 @@ void init_planner(py::module_& m) {
       .def_readwrite("radius_m", &MovingDisc::radius_m, "m; > 0")
       .def_readwrite("id", &MovingDisc::id, "The caller's identity for it, stable across calls (-1: unknown)")
       .def_readwrite("reciprocating", &MovingDisc::reciprocating,
-                     "Another robot running this planner (takes its share under rvo, hrvo); false "
-                     "for humans");
+                     "Another robot running this planner (takes its share under rvo, hrvo, and at most half "
+                     "the gap within a control period in every mode); false for humans");
   add_struct_protocols(disc, {"position", "velocity", "radius_m", "id", "reciprocating"});
 
   const PlannerRobot robot0{};

@@ -73,8 +73,8 @@ struct VoParams {
   /// it faster than it drives, but it must not drive into anyone. It also stops when, within the
   /// period, that sample would come within contact of anywhere a disc can reach moving on at its
   /// current speed in any direction, or, for another robot (`reciprocating`), would take more
-  /// than half of the gap to it: a robot pressed like this one may pick a fallback towards it in
-  /// the same period, and two halves never meet. Off: it drives the fallback's sample (status
+  /// than half of the gap to it along the line between them: a robot pressed like this one may
+  /// pick a fallback towards it in the same period, and two halves never meet. Off: it drives the fallback's sample (status
   /// no_admissible) in every case.
   bool passive_safety = true;
   /// Neighbours may stop: a command must also keep out of contact (the sum of radii, without

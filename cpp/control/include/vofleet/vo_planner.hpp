@@ -26,8 +26,10 @@ struct MovingDisc {
   double radius_m = 0.3;         ///< > 0
   int id = -1;  ///< the caller's identity for it, stable across calls (-1: unknown)
   /// Another robot running this planner, which takes its share of the avoidance under
-  /// `VoParams::reciprocity` rvo or hrvo. False (the default) for humans and anything else
-  /// that is not known to react: those are always plain velocity obstacles.
+  /// `VoParams::reciprocity` rvo or hrvo, and in every mode at most half the gap to this robot
+  /// within a control period, as this one does towards it, so that two robots that plan at the
+  /// same time never touch. False (the default) for humans and anything else that is not known
+  /// to react: those are always plain velocity obstacles.
   bool reciprocating = false;
 };
 
@@ -126,9 +128,14 @@ class VoPlanner {
     double travel_m;      ///< how far it moves over the horizon, in this frame (m)
     double speed_mps;     ///< its real speed (m/s)
     bool reciprocating;   ///< MovingDisc::reciprocating: another robot that runs this planner
+    /// For another robot within reach in the period: half the gap between them (m), as much of
+    /// it as this one may take along the line between their centres within the period
+    /// (keeps_to_half_gap); +inf otherwise.
+    double half_gap_m;
     /// A sample beyond_reach() of the disc needs no test: true unless the disc is inside the
-    /// margin or the stop test (neighbours_may_stop) applies to it.
-    bool may_skip(bool may_stop) const { return !inside_margin && !(stop_check && may_stop); }
+    /// margin or a period test applies to it (the stop test under neighbours_may_stop, the half
+    /// gap to another robot).
+    bool may_skip(bool may_stop) const { return !inside_margin && !(stop_check && (may_stop || reciprocating)); }
     /// Out of reach over the horizon of a sample that strays `inflation` (m) from its chords
     /// and travels `travel` (m) (the stop test looks at less).
     bool beyond_reach(double inflation, double travel) const {
@@ -270,6 +277,7 @@ class VoPlanner {
   /// test of VoParams::neighbours_may_stop; with the disc's speed times the period, every place
   /// the disc can reach is kept out of (passive safety's test of the fallback).
   bool clear_within_period(std::size_t index, const NearDisc& d, double extra_m) const;
+  bool keeps_to_half_gap(std::size_t index, const NearDisc& d) const;
   // The same tests on every grid sample at once, vectorised (vo_filters.cpp).
   void cone_filter(std::size_t disc);
   void contact_filter(std::size_t disc, double until_s);
