@@ -238,12 +238,13 @@ TEST(ReciprocalPlanner, DiscsNotFlaggedAreNeverTreatedReciprocally) {
 // Two robots that see each other (both flagged reciprocating) plan at the same time, each taking
 // the other to keep its velocity: whichever commands they pick, each takes at most half the gap
 // between them along the line between their centres over the control period
-// (keeps_to_half_gap), so that their arcs never touch. The pairs start inside the margin (gaps up to 0.08 m, most of
-// them small), turning on the spot (velocity 0: each takes the other for standing), each with the
-// other ahead to one side and preferring to drive on and turn away: arcs that first close in and
-// then leave, which the cones allow inside the margin (by up to a piece's deviation). Up to three
-// standing robots round them crowd the samples. Checked on the exact arcs at 200 instants of the
-// period, in every mode, at the default horizon and others. (Before the rule, 52 of these 3600
+// (keeps_to_half_gap), so that their arcs never touch. The pairs start inside the margin (gaps
+// up to 0.08 m, most of them small), turning on the spot (velocity 0: each takes the other for
+// standing), each with the other ahead to one side and preferring to drive on and turn away:
+// arcs that first close in and then leave, which the cones allow inside the margin (by up to a
+// piece's deviation). Up to three standing robots round them crowd the samples. Checked on the
+// exact arcs at 200 instants of the period, in every mode, at the default horizon and at 1.5, 2
+// and 2.5 s. (Before the rule, 52 of these 3600
 // pairs touched and 393 robots took more than half the gap; in a Circle of 50 at a horizon of
 // 1.5 s two robots touched like this.)
 TEST(ReciprocalPlanner, TwoRobotsPlanningAtOnceNeverTouchWithinThePeriod) {
@@ -320,8 +321,8 @@ TEST(ReciprocalPlanner, TwoRobotsPlanningAtOnceNeverTouchWithinThePeriod) {
       const double end = (arc_position(pose[0], command[0], dt) - arc_position(pose[1], command[1], dt)).norm();
       if (end < 2.0 * radius + gap - 1e-6) ++approached;
       ASSERT_GE(least, 2.0 * radius - 1e-12)
-          << "seed " << seed << " case " << i << " mode " << vofleet::to_string(vo.reciprocity) << " horizon " << horizon << " gap " << gap
-          << " commands " << describe(command[0]) << ", " << describe(command[1]);
+          << "seed " << seed << " case " << i << " mode " << vofleet::to_string(vo.reciprocity) << " horizon "
+          << horizon << " gap " << gap << " commands " << describe(command[0]) << ", " << describe(command[1]);
     }
   }
   std::cout << "[ reciprocity ] pairs planning at once: " << cases << " cases, " << approached
