@@ -1,8 +1,8 @@
 // The dense differential-drive Circle of the benchmark (python/vofleet/bench/scenes.py, circle_scene):
 // N robots of radius 0.3 m on a circle of radius max(4, 1.2 N 2r / pi) swap to their antipodes at
 // 1 m/s with dt = 0.1 s. Every robot must arrive within 6 times its free-flight steps, with no
-// contact between footprints (FCL), and the same run twice gives the same result; larger Circles
-// freeze in perfect symmetry unless it is broken (RobotConfig::speed_spread).
+// contact between footprints (FCL), and the same run twice gives the same result, in perfect
+// symmetry and with it broken (RobotConfig::speed_spread).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,8 +49,13 @@ WorldConfig dense_circle(int n, bool avoidance) {
 
 class DenseCircleSwap : public ::testing::TestWithParam<int> {};
 
-// Ten and thirty robots in perfect symmetry: the thirty meet in a jam at the centre, which the
-// detour round groups of standing robots dissolves from its edge.
+// Robots in perfect symmetry: from 16 on they meet in a ring where each one's margin touches its
+// neighbours', all at the same instant, and the ring turns (every robot keeps right) with each
+// robot nose to tail behind the next. None may close in on the one ahead, so the ring turns at the
+// speed it formed at, for ever, and its robots leave it where their goals lie outward. It used to
+// form creeping at the lowest speed of the samples (1/15 m/s) and took about twice 6x the free
+// flight to turn far enough; below detour.standing_speed_mps (0.1 m/s) its robots count as
+// standing and the detour round them speeds the ring up to the next speed of the samples.
 TEST_P(DenseCircleSwap, EveryRobotArrivesWithinSixTimesFreeFlightWithoutContact) {
   const int n = GetParam();
   // Free flight: the same robots with nothing to avoid (avoidance off, collisions not counted).
@@ -81,26 +86,24 @@ TEST_P(DenseCircleSwap, EveryRobotArrivesWithinSixTimesFreeFlightWithoutContact)
   EXPECT_EQ(again.min_clearance_m, m.min_clearance_m);
 }
 
-INSTANTIATE_TEST_SUITE_P(Sizes, DenseCircleSwap, ::testing::Values(10, 30));
+INSTANTIATE_TEST_SUITE_P(Sizes, DenseCircleSwap, ::testing::Values(10, 16, 24, 30, 40));
 
 int arrived(const vofleet::RunMetrics& m) {
   return static_cast<int>(std::count_if(m.robots.begin(), m.robots.end(),
                                         [](const auto& r) { return r.time_to_target_s.has_value(); }));
 }
 
-// Forty robots in perfect symmetry reach the ring where their neighbours' margins touch at the
-// same instant, and every one waits for the others for ever: none arrives (so do 70 and 100; 50
-// happen to get through at the default horizon, 2.25 s, and freeze at 3 s). Seeded symmetry
-// breaking (speed_spread) makes them meet at different times; the ring no longer forms, all
-// arrive, and in every run nobody touches anybody.
-TEST(DenseCircle, SymmetryBreakingDissolvesThePerfectRing) {
+// Seeded symmetry breaking (speed_spread) makes forty robots meet at different times: the ring
+// does not form, all arrive sooner than from the perfect ring (above), and in every run nobody
+// touches anybody.
+TEST(DenseCircle, SymmetryBreakingArrivesSoonerThanThePerfectRing) {
   const int n = 40;
   WorldConfig config = dense_circle(n, true);
   config.time_limit_s = 120.0;  // about 6 times the free flight (20 s)
   const vofleet::RunMetrics ring = Simulation(config).run();
-  std::cout << "[ circle ] n " << n << " without symmetry breaking: arrived " << arrived(ring) << ", contacts "
-            << ring.collisions.total() << "\n";
-  EXPECT_EQ(arrived(ring), 0) << "the perfect ring is expected to freeze";
+  std::cout << "[ circle ] n " << n << " without symmetry breaking: arrived " << arrived(ring) << " in " << ring.steps
+            << " steps, contacts " << ring.collisions.total() << "\n";
+  ASSERT_EQ(arrived(ring), n);
   EXPECT_EQ(ring.collisions.total(), 0);
   for (std::uint64_t seed : {0u, 1u}) {
     WorldConfig spread = config;
@@ -110,6 +113,7 @@ TEST(DenseCircle, SymmetryBreakingDissolvesThePerfectRing) {
     std::cout << "[ circle ] n " << n << ", speed_spread 0.05, seed " << seed << ": arrived " << arrived(m) << " in "
               << m.steps << " steps, contacts " << m.collisions.total() << "\n";
     EXPECT_EQ(arrived(m), n) << "seed " << seed;
+    EXPECT_LT(m.steps, ring.steps) << "seed " << seed;
     EXPECT_EQ(m.collisions.total(), 0) << "seed " << seed;
   }
 }

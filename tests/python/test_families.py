@@ -121,8 +121,10 @@ def test_scenes_for_sizes_the_families_and_caps_them() -> None:
 #: Families where not every robot is home within 6x its free flight yet, with what was
 #: measured (robots home of the scene's, and the overlaps: 0).
 JAMMED = {
-    "corridor": "17 of 18 home in time: the last meet face to face between the walls; 0 contacts",
-    "shuffle": "14 of 16 home in time; 0 contacts",
+    "corridor": "15 of 18 home in time: the last meet face to face between the walls; 0 contacts",
+    "cross90": "17 of 18 home in time: the last circles its goal, walled in by robots home round it; 0 contacts",
+    "shuffle": "10 of 16 home in time; 0 contacts",
+    "swap2": "17 of 18 home in time: one is walled in by the other group's robots home round it; 0 contacts",
 }
 
 

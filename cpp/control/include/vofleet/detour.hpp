@@ -20,7 +20,7 @@ struct DetourParams {
   bool enabled = true;
   double extra_clearance_m = 0.2;
   double min_distance_m = 0.5;
-  double standing_speed_mps = 0.05;
+  double standing_speed_mps = 0.1;
   bool keep_right_round_groups = true;
   // Keeping right of oncoming traffic near walls (off while oncoming_turn_rad is 0).
   double oncoming_turn_rad = 1.0;
@@ -42,6 +42,10 @@ struct DetourParams {
               "the detour point is never closer than this to the robot, so the turn stays smooth"),
         // Two robots that stopped nose to nose (every safe command worse than waiting) then go
         // round each other, and standing robots packed too close to pass between go round as one.
+        // Above the lowest speed of the planner's default samples (1/15 of v_max, 0.067 m/s at
+        // 1 m/s): robots packed nose to tail in a ring creep round it at that speed for ever
+        // (none may close in on the one ahead), and only the detour round them as standing
+        // dissolves the ring.
         field("standing_speed_mps", &P::standing_speed_mps, "m/s", Check::non_negative,
               "robots and humans slower than this are gone round like static obstacles"),
         // Robots that all go round a jam the same way stream past each other instead of meeting
