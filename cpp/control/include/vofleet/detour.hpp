@@ -43,9 +43,11 @@ struct DetourParams {
         // Two robots that stopped nose to nose (every safe command worse than waiting) then go
         // round each other, and standing robots packed too close to pass between go round as one.
         // Above the lowest speed of the planner's default samples (1/15 of v_max, 0.067 m/s at
-        // 1 m/s): robots packed nose to tail in a ring creep round it at that speed for ever
-        // (none may close in on the one ahead), and only the detour round them as standing
-        // dissolves the ring.
+        // 1 m/s): robots packed nose to tail in a ring (a Circle in perfect symmetry) creep round
+        // it at the speed it formed at, for ever (none may close in on the one ahead). Counted as
+        // standing at that speed, they are gone round and the ring turns at the next speed of
+        // the samples, fast enough for its robots to leave it in time (README, "Rings in
+        // perfect symmetry").
         field("standing_speed_mps", &P::standing_speed_mps, "m/s", Check::non_negative,
               "robots and humans slower than this are gone round like static obstacles"),
         // Robots that all go round a jam the same way stream past each other instead of meeting
