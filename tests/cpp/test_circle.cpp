@@ -49,11 +49,11 @@ WorldConfig dense_circle(int n, bool avoidance) {
 
 class DenseCircleSwap : public ::testing::TestWithParam<int> {};
 
-// Robots in perfect symmetry: from 16 on they meet in a ring where each one's margin touches its
-// neighbours', all at the same instant, and the ring turns (every robot keeps right) with each
-// robot nose to tail behind the next. None may close in on the one ahead, so the ring turns at the
-// speed it formed at, for ever, and its robots leave it where their goals lie outward. It used to
-// form creeping at the lowest speed of the samples (1/15 m/s) and took about twice 6x the free
+// Robots in perfect symmetry meet in a ring where each one's margin touches its neighbours', all
+// at the same instant, and the ring turns (every robot keeps right) with each robot nose to tail
+// behind the next. None may close in on the one ahead, so the ring turns at the speed it formed
+// at, for ever, and its robots leave it where their goals lie outward. It used to form creeping at
+// the lowest speed of the samples (1/15 m/s), and from 16 robots on took longer than 6x the free
 // flight to turn far enough; below detour.standing_speed_mps (0.1 m/s) its robots count as
 // standing and the detour round them speeds the ring up to the next speed of the samples.
 TEST_P(DenseCircleSwap, EveryRobotArrivesWithinSixTimesFreeFlightWithoutContact) {
